@@ -1,0 +1,112 @@
+#pragma once
+// Load-side friction models of the plant (the "truth"), SPEC §2.3.
+//
+//   tustin_level  (default) F = [a0 + (a1 - a0) exp(-|v|/v_s)] sgn_eps(v) + a2 v      static level a1
+//   tustin_excess           F = [a0 + a1 exp(-|v|/v_s)] sgn_eps(v) + a2 v             static level a0 + a1
+//   tustin_gauss            F = [a0 + (a1 - a0) exp(-(v/v_s)^2)] sgn_eps(v) + a2 v    static level a1
+//   paper_dynamic           F = G mu + a2 v,  dmu/dt = -j mu + j mu_c sgn_eps(v),  j = lambda/v_s,
+//                           mu_c = a0/G (SPEC §2.3.2; the model the friction observer copies)
+//
+// v = dtheta_s/dt [rad/s]; a0, a1 [N m]; a2 [N m s/rad]; v_s [rad/s]; G [N m]; lambda [rad/s^2].
+// Optional Karnopp stick band (stick_band > 0): while |v| < stick_band, friction balances the applied
+// torque up to the static level, so a load at rest stays at rest (SPEC §7.4).
+//
+// Real-time safe, noexcept, C++17; T = float or double.
+#include <cmath>
+
+#include "lash/model/param_error.hpp"
+#include "lash/model/sign.hpp"
+
+namespace lash {
+
+enum class FrictionModel { tustin_level = 0, tustin_excess = 1, tustin_gauss = 2, paper_dynamic = 3 };
+
+template <typename T>
+struct FrictionParams {
+  FrictionModel model = FrictionModel::tustin_level;
+  T a0 = T(8);        ///< Coulomb torque [N m]
+  T a1 = T(10.5);     ///< stiction torque [N m]
+  T a2 = T(16);       ///< viscous coefficient [N m s/rad]
+  T v_s = T(0.1);     ///< Stribeck velocity [rad/s] (SPEC §7.4 assumption)
+  T eps = T(1e-3);    ///< sign smoothing [rad/s]; 0 = exact sign
+  T stick_band = T(0);  ///< Karnopp band [rad/s]; 0 = off
+  T G = T(16);        ///< paper_dynamic: torque per unit mu, G = pi P0 a^2 / 2 [N m]
+  T lambda = T(1);    ///< paper_dynamic: filter constant, j = lambda / v_s [rad/s^2]
+
+  ParamError validate() const noexcept {
+    if (static_cast<int>(model) < 0 || static_cast<int>(model) > 3)
+      return {"friction.model", "unknown friction model", static_cast<double>(static_cast<int>(model))};
+    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.a0", a0));
+    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.a1", a1));
+    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.a2", a2));
+    LASH_RETURN_IF_INVALID(detail::require_positive("friction.v_s", v_s));
+    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.eps", eps));
+    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.stick_band", stick_band));
+    LASH_RETURN_IF_INVALID(detail::require_positive("friction.G", G));
+    LASH_RETURN_IF_INVALID(detail::require_positive("friction.lambda", lambda));
+    return {};
+  }
+
+  /// Break-away (static) friction level |F(0+)| [N m].
+  T static_level() const noexcept {
+    return model == FrictionModel::tustin_excess ? a0 + a1 : (model == FrictionModel::paper_dynamic ? a0 : a1);
+  }
+  /// paper_dynamic filter pole j = lambda / v_s [1/s].
+  T pole() const noexcept { return lambda / v_s; }
+  /// paper_dynamic nominal friction coefficient mu_c = a0 / G.
+  T mu_c() const noexcept { return a0 / G; }
+};
+
+/// Static (memoryless) part of the friction torque for velocity v, before any stick handling [N m].
+/// For paper_dynamic this is G*mu + a2 v with the given internal state mu.
+template <typename T>
+inline T friction_torque(const FrictionParams<T>& p, T v, T mu = T(0)) noexcept {
+  const T s = sgn_eps(v, p.eps);
+  const T av = std::fabs(v) / p.v_s;
+  switch (p.model) {
+    case FrictionModel::tustin_excess:
+      return (p.a0 + p.a1 * std::exp(-av)) * s + p.a2 * v;
+    case FrictionModel::tustin_gauss:
+      return (p.a0 + (p.a1 - p.a0) * std::exp(-av * av)) * s + p.a2 * v;
+    case FrictionModel::paper_dynamic:
+      return p.G * mu + p.a2 * v;
+    case FrictionModel::tustin_level:
+    default:
+      return (p.a0 + (p.a1 - p.a0) * std::exp(-av)) * s + p.a2 * v;
+  }
+}
+
+/// Friction torque including the optional Karnopp stick band. `applied` is the other torque acting
+/// on the load (the transmitted torque C, scaled as the plant applies it).
+template <typename T>
+inline T friction_with_stick(const FrictionParams<T>& p, T v, T applied, T mu = T(0)) noexcept {
+  if (p.stick_band > T(0) && std::fabs(v) < p.stick_band) {
+    const T fs = p.static_level();
+    if (std::fabs(applied) <= fs) return applied;  // stuck: friction balances the applied torque
+    return applied > T(0) ? fs : -fs;              // breaking away
+  }
+  return friction_torque(p, v, mu);
+}
+
+/// paper_dynamic internal state derivative dmu/dt = -j mu + j mu_c sgn_eps(v) (0 for other models).
+template <typename T>
+inline T friction_state_derivative(const FrictionParams<T>& p, T v, T mu) noexcept {
+  if (p.model != FrictionModel::paper_dynamic) return T(0);
+  const T j = p.pole();
+  return -j * mu + j * p.mu_c() * sgn_eps(v, p.eps);
+}
+
+/// Contact-model friction, SPEC §2.3.1, eq. (7): F1 = pi P0 a^2 mu / 2 (nearly static mode).
+template <typename T>
+inline T contact_friction_F1(T P0, T a, T mu) noexcept {
+  return T(3.14159265358979323846) * P0 * a * a * mu / T(2);
+}
+
+/// Half-ellipse pressure distribution, eq. (1): P(x) = P0 sqrt(1 - x^2/a^2) on [-a, a], 0 outside.
+template <typename T>
+inline T contact_pressure(T P0, T a, T x) noexcept {
+  const T r = x / a;
+  return (std::fabs(r) <= T(1)) ? P0 * std::sqrt(T(1) - r * r) : T(0);
+}
+
+}  // namespace lash

@@ -1,0 +1,101 @@
+#pragma once
+// Two-mass actuator with a flexible link, a dead zone and load friction: SPEC §2.1, eqs (20)-(23).
+//
+//   load   J_s th_s'' + F = S C          S = 1 (load_torque_scaling = paper, eq. 20a as printed)
+//                                        S = N0 (physical, SPEC §8.1: the gear delivers N0 C)
+//   motor  J_m th_e'' + f_m th_e' + C = U
+//   link   C = K dth + w,  dth = th_e - N0 th_s          (21), (22); C from lash/model/transmission.hpp
+//
+// State x = [th_e, th_e', th_s, th_s', mu] (rad, rad/s, rad, rad/s, -); mu is the internal state of the
+// paper_dynamic friction model (its derivative is 0 for the static models). U [N m].
+// Immutable model: Plant holds only parameters; derivatives() is a pure function of (x, U).
+// Real-time safe, noexcept, C++17.
+#include <array>
+#include <cmath>
+
+#include "lash/model/friction.hpp"
+#include "lash/model/transmission.hpp"
+
+namespace lash {
+
+enum class LoadTorqueScaling { paper = 0, physical = 1 };
+
+template <typename T>
+struct PlantParams {
+  T Jm = T(0.000972);  ///< motor inertia [kg m^2]
+  T fm = T(0.00043);   ///< motor viscous friction [N m s/rad]
+  T Js = T(7.5);       ///< load inertia [kg m^2]
+  T K = T(1);          ///< link stiffness [N m/rad]
+  T N0 = T(59);        ///< reduction ratio [-]
+  LoadTorqueScaling load_torque_scaling = LoadTorqueScaling::paper;
+  FrictionParams<T> friction{};
+  BacklashParams<T> backlash{};
+
+  ParamError validate() const noexcept {
+    LASH_RETURN_IF_INVALID(detail::require_positive("Jm", Jm));
+    LASH_RETURN_IF_INVALID(detail::require_nonnegative("fm", fm));
+    LASH_RETURN_IF_INVALID(detail::require_positive("Js", Js));
+    LASH_RETURN_IF_INVALID(detail::require_positive("K", K));
+    LASH_RETURN_IF_INVALID(detail::require_positive("N0", N0));
+    LASH_RETURN_IF_INVALID(friction.validate());
+    LASH_RETURN_IF_INVALID(backlash.validate());
+    return {};
+  }
+  /// Factor S on C in the load equation.
+  T load_scale() const noexcept { return load_torque_scaling == LoadTorqueScaling::physical ? N0 : T(1); }
+};
+
+/// Indices of the plant state vector.
+struct PlantIndex {
+  static constexpr int th_e = 0, dth_e = 1, th_s = 2, dth_s = 3, mu = 4, size = 5;
+};
+
+/// Torques inside the plant at one state (for recording and for the oracle acceleration).
+template <typename T>
+struct PlantForces {
+  T dth = T(0);      ///< th_e - N0 th_s [rad]
+  T C = T(0);        ///< transmitted torque [N m]
+  T w = T(0);        ///< C - K dth [N m]
+  T F = T(0);        ///< load friction actually applied (after stick handling) [N m]
+  T ddth_s = T(0);   ///< load acceleration (S C - F)/Js [rad/s^2]
+};
+
+template <typename T>
+class Plant {
+ public:
+  using State = std::array<T, PlantIndex::size>;
+
+  Plant() = default;
+  explicit Plant(const PlantParams<T>& p) noexcept : p_(p), S_(p.load_scale()) {}
+
+  const PlantParams<T>& params() const noexcept { return p_; }
+
+  /// Torques at state x. Does not depend on U (so the load acceleration is available without an
+  /// algebraic loop, SPEC §5.6).
+  PlantForces<T> forces(const State& x) const noexcept {
+    PlantForces<T> f;
+    f.dth = x[PlantIndex::th_e] - p_.N0 * x[PlantIndex::th_s];
+    f.C = transmitted_torque(p_.backlash, p_.K, f.dth);
+    f.w = f.C - p_.K * f.dth;
+    const T applied = S_ * f.C;
+    f.F = friction_with_stick(p_.friction, x[PlantIndex::dth_s], applied, x[PlantIndex::mu]);
+    f.ddth_s = (applied - f.F) / p_.Js;
+    return f;
+  }
+
+  /// dx/dt for control torque U.
+  void derivatives(const State& x, T U, State& dx) const noexcept {
+    const PlantForces<T> f = forces(x);
+    dx[PlantIndex::th_e] = x[PlantIndex::dth_e];
+    dx[PlantIndex::dth_e] = (U - p_.fm * x[PlantIndex::dth_e] - f.C) / p_.Jm;
+    dx[PlantIndex::th_s] = x[PlantIndex::dth_s];
+    dx[PlantIndex::dth_s] = f.ddth_s;
+    dx[PlantIndex::mu] = friction_state_derivative(p_.friction, x[PlantIndex::dth_s], x[PlantIndex::mu]);
+  }
+
+ private:
+  PlantParams<T> p_{};
+  T S_ = T(1);
+};
+
+}  // namespace lash

@@ -1,0 +1,26 @@
+#pragma once
+// Smoothed sign function used by the friction models and the friction observer (SPEC §0.1, §7.4):
+//   sgn_eps(v) = tanh(v / eps)   for eps > 0,
+//   sgn_eps(v) = sign(v)         for eps == 0 (sign(0) = 0).
+// Real-time safe, noexcept, C++17.
+#include <cmath>
+
+namespace lash {
+
+template <typename T>
+inline T sgn_eps(T v, T eps) noexcept {
+  if (eps > T(0)) return std::tanh(v / eps);
+  return (v > T(0)) ? T(1) : ((v < T(0)) ? T(-1) : T(0));
+}
+
+/// d/dv sgn_eps(v) = (1 - tanh^2(v/eps)) / eps (0 for the exact sign away from 0).
+template <typename T>
+inline T sgn_eps_derivative(T v, T eps) noexcept {
+  if (eps > T(0)) {
+    const T t = std::tanh(v / eps);
+    return (T(1) - t * t) / eps;
+  }
+  return T(0);
+}
+
+}  // namespace lash

@@ -1,0 +1,40 @@
+#pragma once
+// Performance metrics of one run (issue 2 §8), computed from the recorded trajectory.
+//
+//   tracking (sine reference), window = the last two reference periods:
+//     max_abs_e_s = max |e_s|,  rms_e_s = sqrt(mean e_s^2)
+//     hysteresis_area  = |closed-curve integral of x dy| over the window, x = theta_e/N0, y = theta_s [rad^2]
+//     hysteresis_width = hysteresis_area / (max y - min y): the mean horizontal width of the loop [rad]
+//   regulation (step reference), window = the final 2 s:
+//     static_error = mean |e_s| over the window [rad]  (max_abs_e_s, rms_e_s over the same window)
+//   both: u_tv_per_s = sum |U_{k+1} - U_k| / duration over the whole run [N m/s] (total variation per
+//         second, at the recording rate), and the same over the window; max |U|; final e_s.
+// Metrics that do not apply are empty optionals (JSON null), never NaN.
+#include <optional>
+#include <string>
+
+#include "lash/sim/scenario.hpp"
+#include "lash/sim/trajectory.hpp"
+
+namespace lash::sim {
+
+struct Metrics {
+  std::string kind;                        ///< "tracking" or "regulation"
+  double window_start = 0.0, window_end = 0.0;  ///< [s]
+  double max_abs_e_s = 0.0;                ///< [rad]
+  double rms_e_s = 0.0;                    ///< [rad]
+  std::optional<double> static_error;      ///< regulation only [rad]
+  std::optional<double> hysteresis_width;  ///< tracking only [rad]
+  std::optional<double> hysteresis_area;   ///< tracking only [rad^2]
+  double u_tv_per_s = 0.0;                 ///< whole run [N m/s]
+  double u_tv_per_s_window = 0.0;          ///< window [N m/s]
+  double max_abs_U = 0.0;                  ///< [N m]
+  double final_e_s = 0.0;                  ///< [rad]
+  double final_j0_hat = 0.0;               ///< [rad]
+  double final_mu_hat = 0.0;               ///< [-]
+};
+
+/// Metrics of a trajectory produced by `scenario`. Throws std::invalid_argument on an empty trajectory.
+Metrics compute_metrics(const Trajectory& traj, const Scenario& scenario);
+
+}  // namespace lash::sim

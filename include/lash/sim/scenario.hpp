@@ -1,0 +1,57 @@
+#pragma once
+// A scenario: everything one simulation run needs (plant, controller, reference, initial state,
+// integration settings). Plain values; validate() throws lash::ConfigError naming the key path
+// exactly as it is spelled in a scenario TOML file (docs/scenarios.md).
+#include <optional>
+#include <string>
+
+#include "lash/control/controller_params.hpp"
+#include "lash/control/reference.hpp"
+#include "lash/model/plant.hpp"
+
+namespace lash::sim {
+
+/// Fixed-step integrators (Boost.Odeint steppers): explicit Euler (order 1), classic Runge-Kutta
+/// (order 4), Dormand-Prince 5(4) used at a fixed step (order 5).
+enum class Integrator { euler = 0, rk4 = 1, dopri5 = 2 };
+
+struct SimulationParams {
+  double duration = 50.0;     ///< [s]
+  double dt = 1e-4;           ///< integration step [s]
+  double sample_rate = 0.0;   ///< controller rate [Hz]; 0 = continuous-time controller
+  int decimation = 10;        ///< record every `decimation` integration steps
+  Integrator integrator = Integrator::rk4;
+  double max_position = 1e4;  ///< divergence bound on |theta_e|, |theta_s| [rad]
+  double max_velocity = 1e6;  ///< divergence bound on |dtheta_e|, |dtheta_s| [rad/s]
+  double max_state = 1e9;     ///< divergence bound on every other state
+
+  /// Integration steps per controller sample (1 when continuous). Valid only after validate().
+  int steps_per_sample() const noexcept;
+  ParamError validate() const noexcept;
+};
+
+struct InitialState {
+  double theta_s = 0.0;                ///< [rad]
+  double dtheta_s = 0.0;               ///< [rad/s]
+  std::optional<double> theta_e;       ///< [rad]; default N0 * theta_s (no link deflection)
+  double dtheta_e = 0.0;               ///< [rad/s]; the load velocity times N0 is NOT implied
+  double mu = 0.0;                     ///< paper_dynamic friction state
+  ParamError validate() const noexcept;
+};
+
+struct Scenario {
+  std::string name = "scenario";
+  std::string description;
+  PlantParams<double> plant{};
+  ControllerParams<double> controller{};
+  ReferenceParams<double> reference{};
+  InitialState initial{};
+  SimulationParams simulation{};
+
+  /// Throws lash::ConfigError("plant.backlash.j0: must be finite and > 0 (got -0.1)") etc.
+  void validate() const;
+  /// Tracking (sine reference) or regulation (step).
+  bool is_tracking() const noexcept { return reference.kind == ReferenceKind::sine; }
+};
+
+}  // namespace lash::sim

@@ -1,0 +1,594 @@
+#!/usr/bin/python3
+"""Draw the figures of Merzouki, Cadiou & M'Sirdi (2004) from a `lash reproduce` run.
+
+Usage:
+    /usr/bin/python3 lash_figures.py --run-dir OUT [--out OUT/figures]
+                                     [--only fig06,fig10] [--n0 59] [--dpi 110]
+
+Inputs (CSV: one header line of column names, then comma-separated numbers;
+columns are read by name, extra columns are ignored, a run that diverged may
+simply end early):
+    OUT/paper-simulation/{baseline,compensated}.csv
+    OUT/paper-experiment/{baseline,compensated}.csv
+    OUT/transmission.csv
+    OUT/metrics.json              (optional: numbers shown in legends)
+    OUT/paper-simulation/run.json (optional: "N0", used for Fig. 10)
+
+Exit status: 0 all requested figures written; 2 usage / configuration error
+(bad arguments, missing input file or column; nothing is written in that
+case); 1 unexpected failure while drawing.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+
+EXIT_OK = 0
+EXIT_FAIL = 1
+EXIT_USAGE = 2
+
+DEFAULT_N0 = 59.0
+HYSTERESIS_WINDOW_S = 20.0  # last two periods of the 10 s sine
+
+SIM = "paper-simulation"
+EXP = "paper-experiment"
+SIM_BASE = os.path.join(SIM, "baseline.csv")
+SIM_COMP = os.path.join(SIM, "compensated.csv")
+EXP_BASE = os.path.join(EXP, "baseline.csv")
+EXP_COMP = os.path.join(EXP, "compensated.csv")
+TRANSMISSION = "transmission.csv"
+
+# Colours / styles shared by every figure.
+C_BEFORE = "#d62728"   # before compensation (PD only)
+C_AFTER = "#1f77b4"    # after compensation
+C_DESIRED = "black"
+LBL_BEFORE = "before compensation"
+LBL_AFTER = "after compensation"
+
+# Axis labels (quantity [unit]).
+L_T = "time [s]"
+L_THS = r"$\theta_s$ [rad]"
+L_ES = r"$e_s = \theta_s - \theta_s^d$ [rad]"
+L_THE = r"$\theta_e$ [rad]"
+L_EE = r"$\theta_e - \theta_e^{ref}$ [rad]"
+L_U = r"$U$ [N m]"
+
+
+class ConfigError(Exception):
+    """A usage / configuration problem: reported on stderr, exit status 2."""
+
+
+# --------------------------------------------------------------------------
+# Figure table: name -> (file name stem, {input file: [columns]}, drawer).
+# Drawers are looked up by name after they are defined.
+# --------------------------------------------------------------------------
+FIGURES = [
+    ("fig03", "fig03_transmission",
+     {TRANSMISSION: ["dtheta_over_j0", "C_sigmoid_over_Kj0",
+                     "C_deadzone_j0_over_Kj0", "C_deadzone_4j0_over_Kj0"]}),
+    ("fig06", "fig06_sim_before", {SIM_BASE: ["t", "theta_sd", "theta_s", "e_s"]}),
+    ("fig07", "fig07_sim_after", {SIM_COMP: ["t", "theta_sd", "theta_s", "e_s"]}),
+    ("fig08", "fig08_sim_input_before", {SIM_BASE: ["t", "theta_eref", "theta_e", "e_e_ref"]}),
+    ("fig09", "fig09_sim_input_after", {SIM_COMP: ["t", "theta_eref", "theta_e", "e_e_ref"]}),
+    ("fig10", "fig10_hysteresis",
+     {SIM_BASE: ["t", "theta_e", "theta_s"], SIM_COMP: ["t", "theta_e", "theta_s"]}),
+    ("fig11", "fig11_torque",
+     {SIM_BASE: ["t", "U", "dtheta", "C"], SIM_COMP: ["t", "U", "dtheta", "C", "w_hat"]}),
+    ("fig12", "fig12_exp_position",
+     {EXP_BASE: ["t", "theta_sd", "theta_s"], EXP_COMP: ["t", "theta_sd", "theta_s"]}),
+    ("fig13", "fig13_exp_velocity", {EXP_BASE: ["t", "dtheta_s"], EXP_COMP: ["t", "dtheta_s"]}),
+    ("fig14", "fig14_exp_control", {EXP_BASE: ["t", "U"], EXP_COMP: ["t", "U"]}),
+    ("overview", "overview",
+     {SIM_BASE: ["t", "e_s", "theta_e", "theta_s"], SIM_COMP: ["t", "e_s", "theta_e", "theta_s"],
+      EXP_BASE: ["t", "theta_sd", "theta_s", "U"], EXP_COMP: ["t", "theta_sd", "theta_s", "U"]}),
+]
+FIGURE_KEYS = [f[0] for f in FIGURES]
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(
+        prog="lash_figures.py",
+        description="Draw the paper's figures (PNG) from the CSVs written by `lash reproduce`.")
+    p.add_argument("--run-dir", required=True, metavar="DIR",
+                   help="output folder of `lash reproduce` (holds paper-simulation/, "
+                        "paper-experiment/, transmission.csv)")
+    p.add_argument("--out", metavar="DIR", default=None,
+                   help="folder for the PNGs (created if missing; default RUN_DIR/figures)")
+    p.add_argument("--only", metavar="LIST", default=None,
+                   help="comma-separated subset of: " + ",".join(FIGURE_KEYS)
+                        + " (also accepts full file stems such as fig06_sim_before)")
+    p.add_argument("--n0", type=float, default=None,
+                   help="gear ratio N0 for Fig. 10 (default: 'N0' from "
+                        "paper-simulation/run.json, else 59)")
+    p.add_argument("--dpi", type=float, default=110.0, help="PNG resolution (default 110)")
+    args = p.parse_args(argv)
+
+    if args.only is None:
+        args.selected = list(FIGURE_KEYS)
+    else:
+        wanted = [w.strip() for w in args.only.split(",") if w.strip()]
+        if not wanted:
+            p.error("--only: empty figure list")
+        by_stem = {f[1]: f[0] for f in FIGURES}
+        sel = []
+        for w in wanted:
+            key = w[:-4] if w.endswith(".png") else w
+            key = by_stem.get(key, key)
+            if key.startswith("fig") and key[3:].isdigit() and len(key) == 4:
+                key = "fig0" + key[3:]  # fig6 -> fig06
+            if key not in FIGURE_KEYS:
+                p.error("--only: unknown figure '%s' (choose from %s)" % (w, ",".join(FIGURE_KEYS)))
+            if key not in sel:
+                sel.append(key)
+        args.selected = [k for k in FIGURE_KEYS if k in sel]
+    if args.n0 is not None and not (math.isfinite(args.n0) and args.n0 > 0):
+        p.error("--n0 must be a positive number")
+    if not (math.isfinite(args.dpi) and 20 <= args.dpi <= 1000):
+        p.error("--dpi must be between 20 and 1000")
+    return args
+
+
+# --------------------------------------------------------------------------
+# Input
+# --------------------------------------------------------------------------
+def read_header(path):
+    try:
+        with open(path, "r", newline="") as fh:
+            line = fh.readline()
+    except FileNotFoundError:
+        raise ConfigError("missing input file: %s" % path)
+    except OSError as exc:
+        raise ConfigError("cannot read input file %s: %s" % (path, exc))
+    names = [n.strip().strip('"') for n in line.strip().split(",")]
+    if not line.strip() or not any(names):
+        raise ConfigError("input file %s is empty (expected a header line of column names)" % path)
+    return names
+
+
+def load_columns(path, columns):
+    """Return {column: float ndarray} for the requested columns of a CSV file.
+
+    Tolerates a truncated last line (a run that stopped mid-write) and
+    non-numeric cells (read as NaN)."""
+    import numpy as np
+    names = read_header(path)
+    missing = [c for c in columns if c not in names]
+    if missing:
+        raise ConfigError("input file %s lacks required column%s: %s (has: %s)" % (
+            path, "s" if len(missing) > 1 else "", ", ".join(missing), ", ".join(names)))
+    idx = [names.index(c) for c in columns]
+    ncol = len(names)
+    data = None
+    try:
+        import warnings
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=idx, ndmin=2,
+                              dtype=float)
+    except ValueError:
+        data = None
+    if data is None:
+        rows = []
+        with open(path, "r", newline="") as fh:
+            fh.readline()
+            for line in fh:
+                cells = line.strip().split(",")
+                if len(cells) != ncol:
+                    continue  # truncated / malformed line
+                row = []
+                for i in idx:
+                    try:
+                        row.append(float(cells[i]))
+                    except ValueError:
+                        row.append(float("nan"))
+                rows.append(row)
+        data = np.array(rows, dtype=float).reshape(-1, len(idx))
+    return {c: data[:, k] for k, c in enumerate(columns)}
+
+
+def load_inputs(run_dir, selected):
+    """Check and load every file/column needed by the selected figures (before drawing)."""
+    need = {}
+    for key, _stem, files in FIGURES:
+        if key not in selected:
+            continue
+        for f, cols in files.items():
+            lst = need.setdefault(f, [])
+            for c in cols:
+                if c not in lst:
+                    lst.append(c)
+    # Report every missing file at once, then columns.
+    missing = [os.path.join(run_dir, f) for f in need if not os.path.isfile(os.path.join(run_dir, f))]
+    if missing:
+        raise ConfigError("missing input file%s: %s" % ("s" if len(missing) > 1 else "",
+                                                         ", ".join(missing)))
+    return {f: load_columns(os.path.join(run_dir, f), cols) for f, cols in need.items()}
+
+
+def load_json(path):
+    try:
+        with open(path, "r") as fh:
+            return json.load(fh)
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError) as exc:
+        print("lash_figures: warning: ignoring unreadable %s: %s" % (path, exc), file=sys.stderr)
+        return None
+
+
+def find_key(obj, key):
+    """First value of `key` found in a nested JSON object (breadth first)."""
+    queue = [obj]
+    while queue:
+        o = queue.pop(0)
+        if isinstance(o, dict):
+            if key in o:
+                return o[key]
+            queue.extend(o.values())
+        elif isinstance(o, list):
+            queue.extend(o)
+    return None
+
+
+def resolve_n0(args):
+    if args.n0 is not None:
+        return args.n0
+    run = load_json(os.path.join(args.run_dir, SIM, "run.json"))
+    if run is not None:
+        v = find_key(run, "N0")
+        try:
+            v = float(v)
+            if math.isfinite(v) and v > 0:
+                return v
+        except (TypeError, ValueError):
+            pass
+    return DEFAULT_N0
+
+
+def metric(metrics, scenario, run, name):
+    try:
+        v = float(metrics["scenarios"][scenario][run][name])
+        return v if math.isfinite(v) else None
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+# --------------------------------------------------------------------------
+# Drawing helpers
+# --------------------------------------------------------------------------
+def finite(*arrays):
+    import numpy as np
+    m = np.ones(len(arrays[0]), dtype=bool)
+    for a in arrays:
+        m &= np.isfinite(a)
+    return [a[m] for a in arrays]
+
+
+def t_end(d):
+    import numpy as np
+    t = d["t"][np.isfinite(d["t"])]
+    return float(t.max()) if t.size else float("nan")
+
+
+def note_early_end(ax, runs):
+    """If one run of a pair stops noticeably earlier than the other, say so on the axes."""
+    ends = [(lbl, t_end(d)) for lbl, d in runs]
+    if len(ends) < 2:
+        return
+    tmax = max(e for _l, e in ends if math.isfinite(e)) if any(math.isfinite(e) for _l, e in ends) else None
+    if tmax is None:
+        return
+    msgs = ["%s stops at t = %.3g s" % (lbl, e) for lbl, e in ends
+            if not math.isfinite(e) or e < 0.98 * tmax]
+    if msgs:
+        ax.text(0.01, 0.02, "; ".join(msgs) + " (run ended early)", transform=ax.transAxes,
+                fontsize=8, color="0.3", va="bottom", ha="left")
+
+
+def fmt(v, unit):
+    return "%.3g %s" % (v, unit)
+
+
+def style_axes(ax, xlabel, ylabel):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, alpha=0.3)
+
+
+def save(fig, out_dir, stem, dpi):
+    final = os.path.join(out_dir, stem + ".png")
+    tmp = os.path.join(out_dir, ".%s.png.tmp%d" % (stem, os.getpid()))
+    try:
+        fig.savefig(tmp, format="png", dpi=dpi)
+        os.replace(tmp, final)
+    finally:
+        if os.path.exists(tmp):
+            try:
+                os.remove(tmp)
+            except OSError:
+                pass
+    return final
+
+
+def plot_time_pair(ax, before, after, col, desired=None, desired_label=None):
+    """Overlay `col` vs t for the before/after runs (and optionally a desired signal)."""
+    if desired is not None:
+        t, y = finite(after["t"], after[desired]) if len(after["t"]) >= len(before["t"]) \
+            else finite(before["t"], before[desired])
+        ax.plot(t, y, color=C_DESIRED, ls="--", lw=1.2, label=desired_label, zorder=3)
+    ax.plot(*finite(before["t"], before[col]), color=C_BEFORE, lw=1.3, label=LBL_BEFORE)
+    ax.plot(*finite(after["t"], after[col]), color=C_AFTER, lw=1.3, label=LBL_AFTER)
+
+
+def hysteresis_xy(d, n0):
+    import numpy as np
+    te = t_end(d)
+    m = d["t"] >= te - HYSTERESIS_WINDOW_S
+    x, y = finite(d["theta_e"][m] / n0, d["theta_s"][m])
+    return x, y
+
+
+def width_label(base, metrics, run):
+    w = metric(metrics, SIM, run, "hysteresis_width")
+    return base if w is None else "%s (width %s)" % (base, fmt(w, "rad"))
+
+
+def hysteresis_axes(ax, before, after, n0, metrics, fontsize=None):
+    ax.plot(*hysteresis_xy(before, n0), color=C_BEFORE, lw=1.3,
+            label=width_label(LBL_BEFORE, metrics, "baseline"))
+    ax.plot(*hysteresis_xy(after, n0), color=C_AFTER, lw=1.3,
+            label=width_label(LBL_AFTER, metrics, "compensated"))
+    n0s = ("%g" % n0)
+    style_axes(ax, r"$\theta_e / N_0$ [rad]  ($N_0$ = %s)" % n0s, L_THS)
+    ax.legend(loc="upper left", fontsize=fontsize)
+
+
+# --------------------------------------------------------------------------
+# Figures
+# --------------------------------------------------------------------------
+def fig03(plt, data, ctx):
+    d = data[TRANSMISSION]
+    fig, ax = plt.subplots(figsize=(7.0, 5.0), constrained_layout=True)
+    x = d["dtheta_over_j0"]
+    ax.plot(*finite(x, d["C_deadzone_j0_over_Kj0"]), color="0.45", ls="--", lw=1.3,
+            label=r"ideal dead zone, half-width $j_0$")
+    ax.plot(*finite(x, d["C_deadzone_4j0_over_Kj0"]), color="0.45", ls=":", lw=1.6,
+            label=r"ideal dead zone, half-width $4j_0$")
+    ax.plot(*finite(x, d["C_sigmoid_over_Kj0"]), color=C_AFTER, lw=2.0,
+            label=r"sigmoid, eq. (15): $\Delta\theta - 4j_0\tanh(c\Delta\theta/2)$, $c = 1/(2j_0)$")
+    ax.axhline(0, color="0.7", lw=0.8)
+    ax.axvline(0, color="0.7", lw=0.8)
+    style_axes(ax, r"$\Delta\theta / j_0$ [-]", r"$C / (K j_0)$ [-]")
+    ax.set_title("Fig. 3 — approximation of the transmitted torque by a dead zone")
+    ax.legend(loc="upper left", fontsize=9)
+    return fig
+
+
+def _fig_sim_output(plt, d, title, run, ctx):
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8.0, 6.4), sharex=True, constrained_layout=True)
+    a.plot(*finite(d["t"], d["theta_sd"]), color=C_DESIRED, ls="--", lw=1.2,
+           label=r"desired $\theta_s^d$")
+    a.plot(*finite(d["t"], d["theta_s"]), color=C_BEFORE if run == "baseline" else C_AFTER,
+           lw=1.3, label=r"real $\theta_s$")
+    style_axes(a, "", L_THS)
+    a.legend(loc="upper right", fontsize=9)
+    a.set_title("(a) desired and real output position", fontsize=10)
+    b.plot(*finite(d["t"], d["e_s"]), color=C_BEFORE if run == "baseline" else C_AFTER, lw=1.3)
+    b.axhline(0, color="0.6", lw=0.8)
+    style_axes(b, L_T, L_ES)
+    b.set_title("(b) output position error", fontsize=10)
+    mx = metric(ctx["metrics"], SIM, run, "max_abs_e_s")
+    rms = metric(ctx["metrics"], SIM, run, "rms_e_s")
+    parts = []
+    if mx is not None:
+        parts.append(r"max $|e_s|$ = " + fmt(mx, "rad"))
+    if rms is not None:
+        parts.append(r"rms $e_s$ = " + fmt(rms, "rad"))
+    if parts:
+        b.text(0.99, 0.96, ",  ".join(parts), transform=b.transAxes, ha="right", va="top",
+               fontsize=9, bbox=dict(boxstyle="round", fc="white", ec="0.7", alpha=0.9))
+    fig.suptitle(title)
+    return fig
+
+
+def fig06(plt, data, ctx):
+    return _fig_sim_output(plt, data[SIM_BASE], "Fig. 6 — simulation, before compensation",
+                           "baseline", ctx)
+
+
+def fig07(plt, data, ctx):
+    return _fig_sim_output(plt, data[SIM_COMP], "Fig. 7 — simulation, after compensation",
+                           "compensated", ctx)
+
+
+def _fig_sim_input(plt, d, title, run):
+    col = C_BEFORE if run == "baseline" else C_AFTER
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8.0, 6.4), sharex=True, constrained_layout=True)
+    a.plot(*finite(d["t"], d["theta_eref"]), color=C_DESIRED, ls="--", lw=1.2,
+           label=r"desired $\theta_e^{ref}$")
+    a.plot(*finite(d["t"], d["theta_e"]), color=col, lw=1.3, label=r"real $\theta_e$")
+    style_axes(a, "", L_THE)
+    a.legend(loc="upper right", fontsize=9)
+    a.set_title("(a) desired and real input (motor) position", fontsize=10)
+    b.plot(*finite(d["t"], d["e_e_ref"]), color=col, lw=1.3)
+    b.axhline(0, color="0.6", lw=0.8)
+    style_axes(b, L_T, L_EE)
+    b.set_title("(b) input position error", fontsize=10)
+    fig.suptitle(title)
+    return fig
+
+
+def fig08(plt, data, ctx):
+    return _fig_sim_input(plt, data[SIM_BASE], "Fig. 8 — simulation, input, before compensation",
+                          "baseline")
+
+
+def fig09(plt, data, ctx):
+    return _fig_sim_input(plt, data[SIM_COMP], "Fig. 9 — simulation, input, after compensation",
+                          "compensated")
+
+
+def fig10(plt, data, ctx):
+    fig, ax = plt.subplots(figsize=(7.0, 5.6), constrained_layout=True)
+    hysteresis_axes(ax, data[SIM_BASE], data[SIM_COMP], ctx["n0"], ctx["metrics"], fontsize=9)
+    ax.set_title("Fig. 10 — hysteresis between input and output positions\n"
+                 "(simulation, last %g s of each run)" % HYSTERESIS_WINDOW_S)
+    note_early_end(ax, [("before", data[SIM_BASE]), ("after", data[SIM_COMP])])
+    return fig
+
+
+def fig11(plt, data, ctx):
+    base, comp = data[SIM_BASE], data[SIM_COMP]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11.0, 4.8), constrained_layout=True)
+    plot_time_pair(a, base, comp, "U")
+    style_axes(a, L_T, L_U)
+    a.legend(loc="upper right", fontsize=9)
+    a.set_title("(a) control torque", fontsize=10)
+    note_early_end(a, [("before", base), ("after", comp)])
+    b.plot(*finite(base["dtheta"], base["C"]), color=C_BEFORE, lw=1.3,
+           label=r"before: $C$")
+    b.plot(*finite(comp["dtheta"], comp["C"] - comp["w_hat"]), color=C_AFTER, lw=1.3,
+           label=r"after: $C - \hat w = K\Delta\theta + \tilde w$")
+    b.axhline(0, color="0.7", lw=0.8)
+    b.axvline(0, color="0.7", lw=0.8)
+    style_axes(b, r"$\Delta\theta = \theta_e - N_0\theta_s$ [rad]", r"transmitted torque [N m]")
+    b.legend(loc="upper left", fontsize=9)
+    b.set_title("(b) linearisation of the disturbed torque", fontsize=10)
+    fig.suptitle("Fig. 11 — simulation, control torque and transmitted torque, before/after")
+    return fig
+
+
+def _exp_static(ctx, run):
+    v = metric(ctx["metrics"], EXP, run, "static_error")
+    return "" if v is None else " (static error %s)" % fmt(v, "rad")
+
+
+def fig12(plt, data, ctx):
+    base, comp = data[EXP_BASE], data[EXP_COMP]
+    fig, ax = plt.subplots(figsize=(8.0, 4.8), constrained_layout=True)
+    plot_time_pair(ax, base, comp, "theta_s", desired="theta_sd",
+                   desired_label=r"desired $\theta_s^d$")
+    lines = ax.get_lines()
+    lines[1].set_label(LBL_BEFORE + _exp_static(ctx, "baseline"))
+    lines[2].set_label(LBL_AFTER + _exp_static(ctx, "compensated"))
+    style_axes(ax, L_T, L_THS)
+    ax.legend(loc="lower right", fontsize=9)
+    ax.set_title("Fig. 12 — experiment scenario, output position before and after compensation")
+    note_early_end(ax, [("before", base), ("after", comp)])
+    return fig
+
+
+def fig13(plt, data, ctx):
+    base, comp = data[EXP_BASE], data[EXP_COMP]
+    fig, ax = plt.subplots(figsize=(8.0, 4.8), constrained_layout=True)
+    plot_time_pair(ax, base, comp, "dtheta_s")
+    ax.axhline(0, color="0.6", lw=0.8)
+    style_axes(ax, L_T, r"$\dot\theta_s$ [rad/s]")
+    ax.legend(loc="upper right", fontsize=9)
+    ax.set_title("Fig. 13 — experiment scenario, output velocity before and after compensation")
+    note_early_end(ax, [("before", base), ("after", comp)])
+    return fig
+
+
+def fig14(plt, data, ctx):
+    base, comp = data[EXP_BASE], data[EXP_COMP]
+    fig, ax = plt.subplots(figsize=(8.0, 4.8), constrained_layout=True)
+    plot_time_pair(ax, base, comp, "U")
+    ax.axhline(0, color="0.6", lw=0.8)
+    style_axes(ax, L_T, L_U)
+    ax.legend(loc="upper right", fontsize=9)
+    ax.set_title("Fig. 14 — experiment scenario, control signal before and after compensation")
+    note_early_end(ax, [("before", base), ("after", comp)])
+    return fig
+
+
+def overview(plt, data, ctx):
+    sb, sc, eb, ec = data[SIM_BASE], data[SIM_COMP], data[EXP_BASE], data[EXP_COMP]
+    fig, axs = plt.subplots(2, 2, figsize=(11.0, 8.0), constrained_layout=True)
+    a, b, c, d = axs[0, 0], axs[0, 1], axs[1, 0], axs[1, 1]
+    plot_time_pair(a, sb, sc, "e_s")
+    a.axhline(0, color="0.6", lw=0.8)
+    style_axes(a, L_T, L_ES)
+    a.legend(loc="upper right", fontsize=8)
+    a.set_title("simulation: output error (Figs 6b, 7b)", fontsize=10)
+    hysteresis_axes(b, sb, sc, ctx["n0"], ctx["metrics"], fontsize=8)
+    b.set_title("simulation: hysteresis, last %g s (Fig. 10)" % HYSTERESIS_WINDOW_S, fontsize=10)
+    plot_time_pair(c, eb, ec, "theta_s", desired="theta_sd", desired_label=r"desired $\theta_s^d$")
+    lines = c.get_lines()
+    lines[1].set_label(LBL_BEFORE + _exp_static(ctx, "baseline"))
+    lines[2].set_label(LBL_AFTER + _exp_static(ctx, "compensated"))
+    style_axes(c, L_T, L_THS)
+    c.legend(loc="lower right", fontsize=8)
+    c.set_title("experiment scenario: output position (Fig. 12)", fontsize=10)
+    plot_time_pair(d, eb, ec, "U")
+    d.axhline(0, color="0.6", lw=0.8)
+    style_axes(d, L_T, L_U)
+    d.legend(loc="upper right", fontsize=8)
+    d.set_title("experiment scenario: control signal (Fig. 14)", fontsize=10)
+    for ax, pair in ((a, (sb, sc)), (b, (sb, sc)), (c, (eb, ec)), (d, (eb, ec))):
+        note_early_end(ax, [("before", pair[0]), ("after", pair[1])])
+    fig.suptitle("lash — Merzouki, Cadiou & M'Sirdi (2004): before vs after compensation")
+    return fig
+
+
+DRAWERS = {"fig03": fig03, "fig06": fig06, "fig07": fig07, "fig08": fig08, "fig09": fig09,
+           "fig10": fig10, "fig11": fig11, "fig12": fig12, "fig13": fig13, "fig14": fig14,
+           "overview": overview}
+
+
+# --------------------------------------------------------------------------
+def main(argv=None):
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    try:
+        if not os.path.isdir(args.run_dir):
+            raise ConfigError("run directory not found: %s" % args.run_dir)
+        data = load_inputs(args.run_dir, args.selected)
+        out_dir = args.out if args.out is not None else os.path.join(args.run_dir, "figures")
+        try:
+            os.makedirs(out_dir, exist_ok=True)
+        except OSError as exc:
+            raise ConfigError("cannot create output folder %s: %s" % (out_dir, exc))
+        if not os.access(out_dir, os.W_OK):
+            raise ConfigError("output folder is not writable: %s" % out_dir)
+    except ConfigError as exc:
+        print("lash_figures: error: %s" % exc, file=sys.stderr)
+        return EXIT_USAGE
+
+    metrics = load_json(os.path.join(args.run_dir, "metrics.json")) or {}
+    ctx = {"metrics": metrics, "n0": resolve_n0(args)}
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except Exception as exc:  # pragma: no cover - environment problem
+        print("lash_figures: error: cannot import matplotlib: %s" % exc, file=sys.stderr)
+        return EXIT_FAIL
+    matplotlib.rcParams.update({
+        "font.size": 10, "axes.titlesize": 11, "figure.titlesize": 12,
+        "legend.framealpha": 0.9, "agg.path.chunksize": 20000, "savefig.dpi": args.dpi,
+    })
+
+    stems = {f[0]: f[1] for f in FIGURES}
+    status = EXIT_OK
+    for key in args.selected:
+        fig = None
+        try:
+            fig = DRAWERS[key](plt, data, ctx)
+            path = save(fig, out_dir, stems[key], args.dpi)
+            print("wrote %s" % path)
+            sys.stdout.flush()
+        except Exception as exc:
+            print("lash_figures: error: drawing %s failed: %s: %s" % (
+                stems[key], type(exc).__name__, exc), file=sys.stderr)
+            status = EXIT_FAIL
+        finally:
+            if fig is not None:
+                plt.close(fig)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Install the Debian packages lash needs, only those that are missing.
+# Usage: scripts/install-deps.sh [--with-firmware]
+set -euo pipefail
+pkgs=(cmake make g++ libeigen3-dev libboost-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+      libgtest-dev libgmock-dev libbenchmark-dev pybind11-dev python3-numpy python3-matplotlib)
+if [[ "${1:-}" == "--with-firmware" || "${LASH_WITH_FIRMWARE:-0}" == "1" ]]; then
+  pkgs+=(gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm)
+fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#pkgs[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

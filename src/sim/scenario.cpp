@@ -1,0 +1,54 @@
+#include "lash/sim/scenario.hpp"
+
+#include <cmath>
+
+#include "lash/io/config_error.hpp"
+
+namespace lash::sim {
+
+int SimulationParams::steps_per_sample() const noexcept {
+  if (sample_rate <= 0.0) return 1;
+  return static_cast<int>(std::lround(1.0 / (sample_rate * dt)));
+}
+
+ParamError SimulationParams::validate() const noexcept {
+  LASH_RETURN_IF_INVALID(detail::require_positive("duration", duration));
+  LASH_RETURN_IF_INVALID(detail::require_positive("dt", dt));
+  if (dt > duration) return {"dt", "must not exceed duration", dt};
+  if (!(sample_rate >= 0.0) || !std::isfinite(sample_rate))
+    return {"sample_rate", "must be finite and >= 0 (0 = continuous)", sample_rate};
+  if (sample_rate > 0.0) {
+    const double ratio = 1.0 / (sample_rate * dt);
+    if (ratio < 1.0 - 1e-9)
+      return {"sample_rate", "is faster than the integration step can serve (needs 1/(sample_rate*dt) >= 1)",
+              sample_rate};
+    if (std::fabs(ratio - std::round(ratio)) > 1e-6 * ratio)
+      return {"sample_rate", "must make 1/(sample_rate*dt) a whole number of integration steps", sample_rate};
+  }
+  if (decimation < 1) return {"decimation", "must be >= 1", static_cast<double>(decimation)};
+  if (static_cast<int>(integrator) < 0 || static_cast<int>(integrator) > 2)
+    return {"integrator", "unknown integrator", static_cast<double>(static_cast<int>(integrator))};
+  LASH_RETURN_IF_INVALID(detail::require_positive("max_position", max_position));
+  LASH_RETURN_IF_INVALID(detail::require_positive("max_velocity", max_velocity));
+  LASH_RETURN_IF_INVALID(detail::require_positive("max_state", max_state));
+  return {};
+}
+
+ParamError InitialState::validate() const noexcept {
+  LASH_RETURN_IF_INVALID(detail::require_finite("theta_s", theta_s));
+  LASH_RETURN_IF_INVALID(detail::require_finite("dtheta_s", dtheta_s));
+  if (theta_e) LASH_RETURN_IF_INVALID(detail::require_finite("theta_e", *theta_e));
+  LASH_RETURN_IF_INVALID(detail::require_finite("dtheta_e", dtheta_e));
+  LASH_RETURN_IF_INVALID(detail::require_finite("mu", mu));
+  return {};
+}
+
+void Scenario::validate() const {
+  throw_if_invalid(plant.validate(), "plant");
+  throw_if_invalid(controller.validate(), "controller");
+  throw_if_invalid(reference.validate(), "reference");
+  throw_if_invalid(initial.validate(), "initial");
+  throw_if_invalid(simulation.validate(), "simulation");
+}
+
+}  // namespace lash::sim
