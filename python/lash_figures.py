@@ -61,8 +61,8 @@ class ConfigError(Exception):
 
 
 # --------------------------------------------------------------------------
-# Figure table: name -> (file name stem, {input file: [columns]}, drawer).
-# Drawers are looked up by name after they are defined.
+# Figure table: (key, file name stem, {input file: [columns needed]}); the drawer for
+# each key is in DRAWERS (below the drawing functions).
 # --------------------------------------------------------------------------
 FIGURES = [
     ("fig03", "fig03_transmission",
@@ -204,7 +204,11 @@ def load_inputs(run_dir, selected):
     if missing:
         raise ConfigError("missing input file%s: %s" % ("s" if len(missing) > 1 else "",
                                                          ", ".join(missing)))
-    return {f: load_columns(os.path.join(run_dir, f), cols) for f, cols in need.items()}
+    data = {}
+    for f, cols in need.items():
+        data[f] = load_columns(os.path.join(run_dir, f), cols)
+        data[f]["__file__"] = f
+    return data
 
 
 def load_json(path):
@@ -272,19 +276,115 @@ def t_end(d):
     return float(t.max()) if t.size else float("nan")
 
 
-def note_early_end(ax, runs):
-    """If one run of a pair stops noticeably earlier than the other, say so on the axes."""
-    ends = [(lbl, t_end(d)) for lbl, d in runs]
-    if len(ends) < 2:
+# Longest time span seen per scenario (set in main): a run shorter than that ended early.
+T_FULL = {}
+
+
+def scenario_of(d):
+    return os.path.dirname(d.get("__file__", ""))
+
+
+def ended_early(d):
+    te, full = t_end(d), T_FULL.get(scenario_of(d))
+    if full is None or not math.isfinite(full):
+        return False
+    return not math.isfinite(te) or te < 0.98 * full
+
+
+def early_end_note(runs):
+    """A short note naming the runs that stopped early (a diverged run's CSV simply ends)."""
+    msgs = []
+    for lbl, d in runs:
+        if ended_early(d):
+            te = t_end(d)
+            msgs.append("%s stops at t = %.3g s" % (lbl, te) if math.isfinite(te) else
+                        "%s has no data" % lbl)
+    return ("; ".join(msgs) + " (run ended early)") if msgs else None
+
+
+def divergence_onset(y):
+    """Index where a curve first leaves, by a wide margin (1.5 times its width), the range of
+    its first half: the onset of a divergence. len(y) if it never does (or is monotone, e.g. t)."""
+    import numpy as np
+    y = np.asarray(y, dtype=float)
+    n = y.size
+    ok = np.isfinite(y)
+    yf = y[ok]
+    if yf.size < 20 or np.all(np.diff(yf) >= 0):
+        return n
+    h = yf[: max(yf.size // 2, 10)]
+    lo, hi = float(h.min()), float(h.max())
+    span = max(hi - lo, 1e-9 * max(1.0, abs(lo), abs(hi)))
+    with np.errstate(invalid="ignore"):
+        bad = np.flatnonzero(~ok | (y < lo - 1.5 * span) | (y > hi + 1.5 * span))
+    # non-finite samples before the first-half range was established do not count as onset
+    bad = bad[ok[bad] | (bad >= n // 2)]
+    return int(bad[0]) if bad.size else n
+
+
+def clip_diverged(ax, any_early):
+    """Keep a diverging run from squashing the other curves: clip the axes to the curves'
+    ranges before their divergence when the extremes are far outside them."""
+    import numpy as np
+    lines = [ln for ln in ax.get_lines() if len(ln.get_xdata()) > 2]
+    sane = {"x": [], "y": []}
+    full = {"x": [], "y": []}
+    for ln in lines:
+        xy = {"x": np.asarray(ln.get_xdata(), dtype=float), "y": np.asarray(ln.get_ydata(), dtype=float)}
+        k = min(divergence_onset(xy["x"]), divergence_onset(xy["y"]))
+        for a in ("x", "y"):
+            v = xy[a][np.isfinite(xy[a])]
+            if v.size:
+                full[a].append((float(v.min()), float(v.max())))
+            v = xy[a][:k]
+            v = v[np.isfinite(v)]
+            if v.size:
+                sane[a].append((float(v.min()), float(v.max())))
+    clipped = []
+    for a, setter in (("y", ax.set_ylim), ("x", ax.set_xlim)):
+        if not sane[a] or not full[a]:
+            continue
+        lo, hi = min(r[0] for r in sane[a]), max(r[1] for r in sane[a])
+        span = max(hi - lo, 1e-9 * max(1.0, abs(lo), abs(hi)))
+        ratio = (max(r[1] for r in full[a]) - min(r[0] for r in full[a])) / span
+        if ratio > (2.0 if any_early else 10.0):
+            setter(lo - 0.08 * span, hi + 0.08 * span)
+            clipped.append(a)
+    return clipped
+
+
+def add_legend(ax, loc, fontsize=9, runs=None, ncol=1, room=False):
+    """Finish an axes: clip diverging data, optional head room for a top legend, then the
+    legend (loc=None: none) with notes about runs that ended early / clipped axes."""
+    from matplotlib.lines import Line2D
+    runs = runs or []
+    notes = []
+    note = early_end_note(runs)
+    if note:
+        notes.append(note)
+    clipped = clip_diverged(ax, any(ended_early(d) for _l, d in runs))
+    if clipped:
+        notes.append("%s axis clipped: diverging values off-scale" % " and ".join(clipped))
+    if room or (notes and loc is not None and loc.startswith("upper")):
+        headroom(ax, 0.22 + 0.08 * len(notes))
+    if loc is None:
+        if notes:
+            ax.text(0.01, 0.98, "\n".join(notes), transform=ax.transAxes, ha="left", va="top",
+                    fontsize=fontsize, color="0.25",
+                    bbox=dict(boxstyle="round", fc="white", ec="0.7", alpha=0.9))
         return
-    tmax = max(e for _l, e in ends if math.isfinite(e)) if any(math.isfinite(e) for _l, e in ends) else None
-    if tmax is None:
-        return
-    msgs = ["%s stops at t = %.3g s" % (lbl, e) for lbl, e in ends
-            if not math.isfinite(e) or e < 0.98 * tmax]
-    if msgs:
-        ax.text(0.01, 0.02, "; ".join(msgs) + " (run ended early)", transform=ax.transAxes,
-                fontsize=8, color="0.3", va="bottom", ha="left")
+    handles, labels = ax.get_legend_handles_labels()
+    for n in notes:
+        handles.append(Line2D([], [], ls="none"))
+        labels.append(n)
+    ax.legend(handles, labels, loc=loc, fontsize=fontsize, ncol=1 if notes else ncol)
+
+
+def headroom(ax, frac=0.22):
+    """Extend the y range upwards so that a legend at the top does not hide the curves."""
+    lo, hi = ax.get_ylim()
+    if math.isfinite(lo) and math.isfinite(hi) and hi > lo:
+        ax.set_ylim(lo, hi + frac * (hi - lo))
 
 
 def fmt(v, unit):
@@ -323,7 +423,6 @@ def plot_time_pair(ax, before, after, col, desired=None, desired_label=None):
 
 
 def hysteresis_xy(d, n0):
-    import numpy as np
     te = t_end(d)
     m = d["t"] >= te - HYSTERESIS_WINDOW_S
     x, y = finite(d["theta_e"][m] / n0, d["theta_s"][m])
@@ -342,7 +441,7 @@ def hysteresis_axes(ax, before, after, n0, metrics, fontsize=None):
             label=width_label(LBL_AFTER, metrics, "compensated"))
     n0s = ("%g" % n0)
     style_axes(ax, r"$\theta_e / N_0$ [rad]  ($N_0$ = %s)" % n0s, L_THS)
-    ax.legend(loc="upper left", fontsize=fontsize)
+    add_legend(ax, "upper left", fontsize=fontsize, runs=[("before", before), ("after", after)])
 
 
 # --------------------------------------------------------------------------
@@ -373,12 +472,12 @@ def _fig_sim_output(plt, d, title, run, ctx):
     a.plot(*finite(d["t"], d["theta_s"]), color=C_BEFORE if run == "baseline" else C_AFTER,
            lw=1.3, label=r"real $\theta_s$")
     style_axes(a, "", L_THS)
-    a.legend(loc="upper right", fontsize=9)
+    add_legend(a, "upper right", ncol=2, runs=[("this run", d)], room=True)
     a.set_title("(a) desired and real output position", fontsize=10)
     b.plot(*finite(d["t"], d["e_s"]), color=C_BEFORE if run == "baseline" else C_AFTER, lw=1.3)
     b.axhline(0, color="0.6", lw=0.8)
     style_axes(b, L_T, L_ES)
-    b.set_title("(b) output position error", fontsize=10)
+    add_legend(b, None, runs=[("this run", d)])
     mx = metric(ctx["metrics"], SIM, run, "max_abs_e_s")
     rms = metric(ctx["metrics"], SIM, run, "rms_e_s")
     parts = []
@@ -386,9 +485,8 @@ def _fig_sim_output(plt, d, title, run, ctx):
         parts.append(r"max $|e_s|$ = " + fmt(mx, "rad"))
     if rms is not None:
         parts.append(r"rms $e_s$ = " + fmt(rms, "rad"))
-    if parts:
-        b.text(0.99, 0.96, ",  ".join(parts), transform=b.transAxes, ha="right", va="top",
-               fontsize=9, bbox=dict(boxstyle="round", fc="white", ec="0.7", alpha=0.9))
+    b.set_title("(b) output position error" + (" — " + ",  ".join(parts) if parts else ""),
+                fontsize=10)
     fig.suptitle(title)
     return fig
 
@@ -410,11 +508,12 @@ def _fig_sim_input(plt, d, title, run):
            label=r"desired $\theta_e^{ref}$")
     a.plot(*finite(d["t"], d["theta_e"]), color=col, lw=1.3, label=r"real $\theta_e$")
     style_axes(a, "", L_THE)
-    a.legend(loc="upper right", fontsize=9)
+    add_legend(a, "upper right", ncol=2, runs=[("this run", d)], room=True)
     a.set_title("(a) desired and real input (motor) position", fontsize=10)
     b.plot(*finite(d["t"], d["e_e_ref"]), color=col, lw=1.3)
     b.axhline(0, color="0.6", lw=0.8)
     style_axes(b, L_T, L_EE)
+    add_legend(b, None, runs=[("this run", d)])
     b.set_title("(b) input position error", fontsize=10)
     fig.suptitle(title)
     return fig
@@ -435,7 +534,6 @@ def fig10(plt, data, ctx):
     hysteresis_axes(ax, data[SIM_BASE], data[SIM_COMP], ctx["n0"], ctx["metrics"], fontsize=9)
     ax.set_title("Fig. 10 — hysteresis between input and output positions\n"
                  "(simulation, last %g s of each run)" % HYSTERESIS_WINDOW_S)
-    note_early_end(ax, [("before", data[SIM_BASE]), ("after", data[SIM_COMP])])
     return fig
 
 
@@ -444,9 +542,8 @@ def fig11(plt, data, ctx):
     fig, (a, b) = plt.subplots(1, 2, figsize=(11.0, 4.8), constrained_layout=True)
     plot_time_pair(a, base, comp, "U")
     style_axes(a, L_T, L_U)
-    a.legend(loc="upper right", fontsize=9)
+    add_legend(a, "upper right", runs=[("before", base), ("after", comp)], ncol=2, room=True)
     a.set_title("(a) control torque", fontsize=10)
-    note_early_end(a, [("before", base), ("after", comp)])
     b.plot(*finite(base["dtheta"], base["C"]), color=C_BEFORE, lw=1.3,
            label=r"before: $C$")
     b.plot(*finite(comp["dtheta"], comp["C"] - comp["w_hat"]), color=C_AFTER, lw=1.3,
@@ -454,7 +551,7 @@ def fig11(plt, data, ctx):
     b.axhline(0, color="0.7", lw=0.8)
     b.axvline(0, color="0.7", lw=0.8)
     style_axes(b, r"$\Delta\theta = \theta_e - N_0\theta_s$ [rad]", r"transmitted torque [N m]")
-    b.legend(loc="upper left", fontsize=9)
+    add_legend(b, "upper left", runs=[("before", base), ("after", comp)])
     b.set_title("(b) linearisation of the disturbed torque", fontsize=10)
     fig.suptitle("Fig. 11 — simulation, control torque and transmitted torque, before/after")
     return fig
@@ -474,9 +571,8 @@ def fig12(plt, data, ctx):
     lines[1].set_label(LBL_BEFORE + _exp_static(ctx, "baseline"))
     lines[2].set_label(LBL_AFTER + _exp_static(ctx, "compensated"))
     style_axes(ax, L_T, L_THS)
-    ax.legend(loc="lower right", fontsize=9)
+    add_legend(ax, "lower right", runs=[("before", base), ("after", comp)])
     ax.set_title("Fig. 12 — experiment scenario, output position before and after compensation")
-    note_early_end(ax, [("before", base), ("after", comp)])
     return fig
 
 
@@ -486,9 +582,8 @@ def fig13(plt, data, ctx):
     plot_time_pair(ax, base, comp, "dtheta_s")
     ax.axhline(0, color="0.6", lw=0.8)
     style_axes(ax, L_T, r"$\dot\theta_s$ [rad/s]")
-    ax.legend(loc="upper right", fontsize=9)
+    add_legend(ax, "upper right", runs=[("before", base), ("after", comp)], ncol=2, room=True)
     ax.set_title("Fig. 13 — experiment scenario, output velocity before and after compensation")
-    note_early_end(ax, [("before", base), ("after", comp)])
     return fig
 
 
@@ -498,9 +593,8 @@ def fig14(plt, data, ctx):
     plot_time_pair(ax, base, comp, "U")
     ax.axhline(0, color="0.6", lw=0.8)
     style_axes(ax, L_T, L_U)
-    ax.legend(loc="upper right", fontsize=9)
+    add_legend(ax, "upper right", runs=[("before", base), ("after", comp)], ncol=2, room=True)
     ax.set_title("Fig. 14 — experiment scenario, control signal before and after compensation")
-    note_early_end(ax, [("before", base), ("after", comp)])
     return fig
 
 
@@ -511,7 +605,7 @@ def overview(plt, data, ctx):
     plot_time_pair(a, sb, sc, "e_s")
     a.axhline(0, color="0.6", lw=0.8)
     style_axes(a, L_T, L_ES)
-    a.legend(loc="upper right", fontsize=8)
+    add_legend(a, "upper right", fontsize=8, runs=[("before", sb), ("after", sc)], ncol=2, room=True)
     a.set_title("simulation: output error (Figs 6b, 7b)", fontsize=10)
     hysteresis_axes(b, sb, sc, ctx["n0"], ctx["metrics"], fontsize=8)
     b.set_title("simulation: hysteresis, last %g s (Fig. 10)" % HYSTERESIS_WINDOW_S, fontsize=10)
@@ -520,15 +614,13 @@ def overview(plt, data, ctx):
     lines[1].set_label(LBL_BEFORE + _exp_static(ctx, "baseline"))
     lines[2].set_label(LBL_AFTER + _exp_static(ctx, "compensated"))
     style_axes(c, L_T, L_THS)
-    c.legend(loc="lower right", fontsize=8)
+    add_legend(c, "lower right", fontsize=8, runs=[("before", eb), ("after", ec)])
     c.set_title("experiment scenario: output position (Fig. 12)", fontsize=10)
     plot_time_pair(d, eb, ec, "U")
     d.axhline(0, color="0.6", lw=0.8)
     style_axes(d, L_T, L_U)
-    d.legend(loc="upper right", fontsize=8)
+    add_legend(d, "upper right", fontsize=8, runs=[("before", eb), ("after", ec)], ncol=2, room=True)
     d.set_title("experiment scenario: control signal (Fig. 14)", fontsize=10)
-    for ax, pair in ((a, (sb, sc)), (b, (sb, sc)), (c, (eb, ec)), (d, (eb, ec))):
-        note_early_end(ax, [("before", pair[0]), ("after", pair[1])])
     fig.suptitle("lash — Merzouki, Cadiou & M'Sirdi (2004): before vs after compensation")
     return fig
 
@@ -558,6 +650,12 @@ def main(argv=None):
 
     metrics = load_json(os.path.join(args.run_dir, "metrics.json")) or {}
     ctx = {"metrics": metrics, "n0": resolve_n0(args)}
+    for f, d in data.items():
+        if "t" in d:
+            sc = os.path.dirname(f)
+            te = t_end(d)
+            if math.isfinite(te):
+                T_FULL[sc] = max(T_FULL.get(sc, te), te)
 
     try:
         import matplotlib

@@ -149,6 +149,8 @@ SimulationResult run(const Scenario& sc, int stages) {
       for (int i = 0; i < kPlantStates; ++i) x[i] = xp[i];
     } else {
       stepper.do_step(sys, x, t, sp.dt);
+      // projected integration: the stages may cross the bound the rate projection enforces
+      x[kPlantStates + ControllerIndex::j0_hat] = ctrl.project_j0(x[kPlantStates + ControllerIndex::j0_hat]);
     }
     res.rhs_evaluations += static_cast<std::size_t>(stages);
     ++res.steps;

@@ -5,6 +5,7 @@
 //                             so C = K (dth - 4 j0 tanh(dth / (4 j0))); flat at 0 (C'(0) = 0),
 //                             C(j0) = 0.0203 K j0, asymptotic offset 4 j0.
 //   deadzone (exact):         C = K DZ(dth),  DZ = dth - h sat(dth/h),  h = j0 or 4 j0.
+//   none (no play):           C = K dth (linear spring; for comparisons and analytic tests).
 //
 // The split of eq. (17)-(18): C = C0 + w with C0 = K dth and w = C - K dth (the "disturbing" torque).
 // dth = theta_e - N0 theta_s [rad]; K [N m/rad]; j0 [rad] (half-width of the dead zone).
@@ -16,7 +17,7 @@
 
 namespace lash {
 
-enum class BacklashModel { sigmoid = 0, deadzone = 1 };
+enum class BacklashModel { sigmoid = 0, deadzone = 1, none = 2 };
 enum class DeadzoneHalfwidth { j0 = 0, four_j0 = 1 };
 
 template <typename T>
@@ -26,7 +27,7 @@ struct BacklashParams {
   DeadzoneHalfwidth deadzone_halfwidth = DeadzoneHalfwidth::j0;  ///< deadzone model only: h = j0 or 4 j0
 
   ParamError validate() const noexcept {
-    if (static_cast<int>(model) < 0 || static_cast<int>(model) > 1)
+    if (static_cast<int>(model) < 0 || static_cast<int>(model) > 2)
       return {"backlash.model", "unknown backlash model", static_cast<double>(static_cast<int>(model))};
     LASH_RETURN_IF_INVALID(detail::require_positive("backlash.j0", j0));
     return {};
@@ -52,6 +53,7 @@ inline T deadzone(T dth, T h) noexcept {
 template <typename T>
 inline T transmitted_torque(const BacklashParams<T>& p, T K, T dth) noexcept {
   if (p.model == BacklashModel::deadzone) return K * deadzone(dth, p.halfwidth());
+  if (p.model == BacklashModel::none) return K * dth;
   const T c = T(1) / (T(2) * p.j0);
   return K * dth + sigmoid_disturbing_torque(K, p.j0, c, dth);
 }

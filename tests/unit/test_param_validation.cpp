@@ -1,0 +1,101 @@
+// One test per invalid parameter: each validate() names the field (full key path once prefixed by the
+// scenario) and the offending value.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "lash/io/config_error.hpp"
+#include "lash/sim/scenario.hpp"
+
+namespace {
+
+struct BadCase {
+  const char* key;          ///< expected key path in the message
+  double value;             ///< expected value in the message
+  std::function<void(lash::sim::Scenario&)> spoil;
+};
+
+const double kNan = std::numeric_limits<double>::quiet_NaN();
+
+class InvalidParameter : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(InvalidParameter, MessageNamesKeyAndValue) {
+  const BadCase& c = GetParam();
+  lash::sim::Scenario sc;
+  ASSERT_NO_THROW(sc.validate());
+  c.spoil(sc);
+  try {
+    sc.validate();
+    FAIL() << "no error for " << c.key;
+  } catch (const lash::ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(std::string(c.key) + ": ", 0), 0u) << msg;
+    EXPECT_EQ(e.key(), c.key);
+    if (std::isfinite(c.value)) EXPECT_NE(msg.find("(got " + lash::format_number(c.value) + ")"), std::string::npos) << msg;
+    else EXPECT_NE(msg.find("(got nan)"), std::string::npos) << msg;
+  }
+}
+
+using S = lash::sim::Scenario;
+INSTANTIATE_TEST_SUITE_P(
+    EveryField, InvalidParameter,
+    ::testing::Values(
+        BadCase{"plant.Jm", 0.0, [](S& s) { s.plant.Jm = 0.0; }},
+        BadCase{"plant.Jm", -1e-3, [](S& s) { s.plant.Jm = -1e-3; }},
+        BadCase{"plant.fm", -0.1, [](S& s) { s.plant.fm = -0.1; }},
+        BadCase{"plant.Js", -7.5, [](S& s) { s.plant.Js = -7.5; }},
+        BadCase{"plant.K", 0.0, [](S& s) { s.plant.K = 0.0; }},
+        BadCase{"plant.N0", kNan, [](S& s) { s.plant.N0 = kNan; }},
+        BadCase{"plant.friction.a0", -8.0, [](S& s) { s.plant.friction.a0 = -8.0; }},
+        BadCase{"plant.friction.a1", -1.0, [](S& s) { s.plant.friction.a1 = -1.0; }},
+        BadCase{"plant.friction.a2", -16.0, [](S& s) { s.plant.friction.a2 = -16.0; }},
+        BadCase{"plant.friction.v_s", 0.0, [](S& s) { s.plant.friction.v_s = 0.0; }},
+        BadCase{"plant.friction.eps", -1e-3, [](S& s) { s.plant.friction.eps = -1e-3; }},
+        BadCase{"plant.friction.stick_band", -1.0, [](S& s) { s.plant.friction.stick_band = -1.0; }},
+        BadCase{"plant.friction.G", 0.0, [](S& s) { s.plant.friction.G = 0.0; }},
+        BadCase{"plant.friction.lambda", -1.0, [](S& s) { s.plant.friction.lambda = -1.0; }},
+        BadCase{"plant.backlash.j0", 0.0, [](S& s) { s.plant.backlash.j0 = 0.0; }},
+        BadCase{"plant.backlash.j0", -0.1, [](S& s) { s.plant.backlash.j0 = -0.1; }},
+        BadCase{"controller.outer_loop_sign", 0.5, [](S& s) { s.controller.outer_loop_sign = 0.5; }},
+        BadCase{"controller.model.Js", 0.0, [](S& s) { s.controller.model.Js = 0.0; }},
+        BadCase{"controller.model.K", -1.0, [](S& s) { s.controller.model.K = -1.0; }},
+        BadCase{"controller.model.G", 0.0, [](S& s) { s.controller.model.G = 0.0; }},
+        BadCase{"controller.model.v_s", 0.0, [](S& s) { s.controller.model.v_s = 0.0; }},
+        BadCase{"controller.gains.KP1", -15.0, [](S& s) { s.controller.gains.KP1 = -15.0; }},
+        BadCase{"controller.gains.KD2", -0.3, [](S& s) { s.controller.gains.KD2 = -0.3; }},
+        BadCase{"controller.gains.k1", kNan, [](S& s) { s.controller.gains.k1 = kNan; }},
+        BadCase{"controller.friction_observer.k0", -1.0, [](S& s) { s.controller.friction_observer.k0 = -1.0; }},
+        BadCase{"controller.friction_observer.lambda", 0.0, [](S& s) { s.controller.friction_observer.lambda = 0.0; }},
+        BadCase{"controller.backlash_observer.k2", -0.01, [](S& s) { s.controller.backlash_observer.k2 = -0.01; }},
+        BadCase{"controller.backlash_observer.j0_hat0", 0.0, [](S& s) { s.controller.backlash_observer.j0_hat0 = 0.0; }},
+        BadCase{"controller.backlash_observer.j0_hat0", 2.0,
+                [](S& s) {
+                  s.controller.backlash_observer.projection = true;
+                  s.controller.backlash_observer.j0_hat0 = 2.0;
+                }},
+        BadCase{"controller.filters.omega_f", 0.0, [](S& s) { s.controller.filters.omega_f = 0.0; }},
+        BadCase{"controller.filters.zeta", -1.0, [](S& s) { s.controller.filters.zeta = -1.0; }},
+        BadCase{"reference.frequency", 0.0, [](S& s) { s.reference.frequency = 0.0; }},
+        BadCase{"reference.amplitude", kNan, [](S& s) { s.reference.amplitude = kNan; }},
+        BadCase{"initial.theta_s", kNan, [](S& s) { s.initial.theta_s = kNan; }},
+        BadCase{"simulation.dt", 0.0, [](S& s) { s.simulation.dt = 0.0; }},
+        BadCase{"simulation.dt", -1e-4, [](S& s) { s.simulation.dt = -1e-4; }},
+        BadCase{"simulation.duration", 0.0, [](S& s) { s.simulation.duration = 0.0; }},
+        BadCase{"simulation.sample_rate", 3000.0, [](S& s) { s.simulation.sample_rate = 3000.0; }},
+        BadCase{"simulation.sample_rate", 20000.0, [](S& s) { s.simulation.sample_rate = 20000.0; }},
+        BadCase{"simulation.decimation", 0.0, [](S& s) { s.simulation.decimation = 0; }},
+        BadCase{"simulation.max_position", -1.0, [](S& s) { s.simulation.max_position = -1.0; }}));
+
+TEST(ValidParameters, SampleRatesTheStepServes) {
+  lash::sim::Scenario sc;
+  for (double fs : {10000.0, 5000.0, 1000.0, 2500.0, 100.0}) {
+    sc.simulation.sample_rate = fs;
+    EXPECT_NO_THROW(sc.validate()) << fs;
+    EXPECT_EQ(sc.simulation.steps_per_sample(), static_cast<int>(std::lround(1e4 / fs)));
+  }
+}
+
+}  // namespace

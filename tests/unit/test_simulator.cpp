@@ -1,0 +1,191 @@
+// The fixed-step simulator: convergence order of each integrator on a linear two-mass closed loop with
+// an analytic solution (matrix exponential), divergence reporting, sampled (ZOH) controller.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "lash/io/config_error.hpp"
+#include "lash/sim/closed_loop.hpp"
+#include "lash/sim/simulator.hpp"
+#include "paper_cases.hpp"
+
+namespace {
+
+using lash::sim::Column;
+using lash::sim::Integrator;
+
+/// A linear case: no play (C = K dth), viscous friction only, pure PD with oracle acceleration.
+/// The plant part of the closed loop is then x' = A x exactly (the controller states do not feed back).
+lash::sim::Scenario linear_case() {
+  auto sc = lash::test::paper_simulation(1.0);
+  sc.plant.backlash.model = lash::BacklashModel::none;
+  sc.plant.Jm = 0.05;  // a slower motor pole than the paper's (-478 1/s) keeps the errors above rounding
+  sc.simulation.duration = 2.0;
+  sc.plant.friction.a0 = 0.0;
+  sc.plant.friction.a1 = 0.0;
+  sc.controller.mode = lash::ControllerMode::pure_pd;
+  sc.controller.model = lash::NominalModel<double>::from_plant(sc.plant);
+  sc.reference.kind = lash::ReferenceKind::step;
+  sc.reference.amplitude = 0.0;
+  sc.initial.theta_s = 0.2;
+  sc.initial.theta_e = 59 * 0.2 + 0.5;  // deflected link
+  sc.initial.dtheta_e = 3.0;
+  sc.simulation.decimation = 1000000;    // only the first and last rows
+  return sc;
+}
+
+/// Plant-state Jacobian of the closed loop by central differences (exact for a linear system up to
+/// rounding); the analytic solution is then expm(A t) x0.
+Eigen::Matrix4d plant_matrix(const lash::sim::Scenario& sc) {
+  const lash::Plant<double> plant(sc.plant);
+  const lash::CompensatingController<double> ctrl(sc.controller);
+  const lash::sim::ClosedLoopSystem sys(plant, ctrl, sc.reference);
+  Eigen::Matrix4d A;
+  const double h = 1e-3;
+  lash::sim::ClosedLoopState x0{};
+  for (int j = 0; j < 4; ++j) {
+    auto xp = x0, xm = x0;
+    xp[j] += h;
+    xm[j] -= h;
+    lash::sim::ClosedLoopState fp{}, fm{};
+    sys(xp, fp, 0.0);
+    sys(xm, fm, 0.0);
+    for (int i = 0; i < 4; ++i) A(i, j) = (fp[i] - fm[i]) / (2 * h);
+  }
+  return A;
+}
+
+double final_error(const lash::sim::Scenario& sc, const Eigen::Vector4d& exact) {
+  const auto res = lash::sim::simulate(sc);
+  EXPECT_TRUE(res.ok());
+  const auto& last = res.trajectory.row(res.trajectory.size() - 1);
+  EXPECT_NEAR(last[static_cast<std::size_t>(Column::t)], sc.simulation.duration, 1e-12);
+  const Eigen::Vector4d x(last[static_cast<std::size_t>(Column::theta_e)], last[static_cast<std::size_t>(Column::dtheta_e)],
+                          last[static_cast<std::size_t>(Column::theta_s)], last[static_cast<std::size_t>(Column::dtheta_s)]);
+  return (x - exact).cwiseAbs().maxCoeff();
+}
+
+struct OrderCase {
+  Integrator integrator;
+  double order;
+  double dt0;
+};
+
+class ConvergenceOrder : public ::testing::TestWithParam<OrderCase> {};
+
+TEST_P(ConvergenceOrder, ErrorFallsAsDtToTheOrder) {
+  const auto c = GetParam();
+  auto sc = linear_case();
+  sc.simulation.integrator = c.integrator;
+  const Eigen::Matrix4d A = plant_matrix(sc);
+  const Eigen::Vector4d x0(*sc.initial.theta_e, sc.initial.dtheta_e, sc.initial.theta_s, sc.initial.dtheta_s);
+  const Eigen::Vector4d exact = (A * sc.simulation.duration).exp() * x0;
+  double prev = 0;
+  for (int k = 0; k < 3; ++k) {
+    sc.simulation.dt = c.dt0 / std::pow(2.0, k);
+    const double err = final_error(sc, exact);
+    if (k > 0) {
+      const double observed = std::log2(prev / err);
+      EXPECT_NEAR(observed, c.order, 0.25) << "dt " << sc.simulation.dt << " err " << err << " prev " << prev;
+    }
+    prev = err;
+  }
+  EXPECT_GT(prev, 1e-13);  // still above rounding, so the orders are meaningful
+}
+
+INSTANTIATE_TEST_SUITE_P(Steppers, ConvergenceOrder,
+                         ::testing::Values(OrderCase{Integrator::euler, 1.0, 1e-3}, OrderCase{Integrator::rk4, 4.0, 1e-2},
+                                           OrderCase{Integrator::dopri5, 5.0, 1e-2}));
+
+TEST(Simulator, LinearCaseMatchesAnalyticSolutionAtDefaultStep) {
+  auto sc = linear_case();
+  const Eigen::Matrix4d A = plant_matrix(sc);
+  const Eigen::Vector4d x0(*sc.initial.theta_e, sc.initial.dtheta_e, sc.initial.theta_s, sc.initial.dtheta_s);
+  EXPECT_LT(final_error(sc, (A * sc.simulation.duration).exp() * x0), 1e-9);
+}
+
+TEST(Simulator, DivergenceIsReportedWithTimeAndState) {
+  auto sc = lash::test::paper_simulation(50.0);
+  sc.controller.outer_loop_sign = +1.0;
+  sc.controller.gains.KP2 = 100.0;  // A0 = KP1 (N0 - KP2) < 0: exponentially unstable
+  sc.simulation.max_position = 100.0;
+  const auto res = lash::sim::simulate(sc);
+  EXPECT_EQ(res.status, lash::sim::RunStatus::diverged);
+  EXPECT_LT(res.t_end, 50.0);
+  EXPECT_FALSE(res.diverged_state.empty());
+  EXPECT_TRUE(res.diverged_state == "theta_e" || res.diverged_state == "theta_s") << res.diverged_state;
+  ASSERT_FALSE(res.trajectory.empty());
+  for (const auto& r : res.trajectory.rows())
+    for (double v : r) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_LE(res.trajectory.at(res.trajectory.size() - 1, Column::t), res.t_end);
+}
+
+TEST(Simulator, NonFiniteStateIsCaughtAsDivergence) {
+  auto sc = lash::test::paper_simulation(5.0);
+  sc.simulation.max_position = 1e300;
+  sc.simulation.max_velocity = 1e300;
+  sc.simulation.max_state = 1e300;
+  sc.simulation.dt = 1e-2;  // lambda dt = 4.8, beyond RK4's stability limit 2.78 for the -478 1/s pole
+  const auto res = lash::sim::simulate(sc);
+  EXPECT_EQ(res.status, lash::sim::RunStatus::diverged);
+  for (const auto& r : res.trajectory.rows())
+    for (double v : r) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(Simulator, SampledControllerApproachesContinuous) {
+  auto cont = lash::test::paper_simulation(20.0);
+  const auto rc = lash::sim::simulate(cont);
+  auto samp = cont;
+  samp.simulation.sample_rate = 5000.0;  // 2 integration steps per sample
+  const auto rs = lash::sim::simulate(samp);
+  ASSERT_TRUE(rc.ok());
+  ASSERT_TRUE(rs.ok());
+  ASSERT_EQ(rc.trajectory.size(), rs.trajectory.size());
+  double worst = 0, peak = 0;
+  for (std::size_t i = 0; i < rc.trajectory.size(); ++i) {
+    worst = std::max(worst, std::fabs(rc.trajectory.at(i, Column::e_s) - rs.trajectory.at(i, Column::e_s)));
+    peak = std::max(peak, std::fabs(rc.trajectory.at(i, Column::e_s)));
+  }
+  EXPECT_LT(worst, 0.05 * peak);
+  // The held command is piecewise constant: within one sample period U does not change.
+  auto slow = cont;
+  slow.simulation.duration = 0.05;
+  slow.simulation.sample_rate = 100.0;  // Ts = 10 ms = 100 steps
+  slow.simulation.decimation = 10;
+  const auto rh = lash::sim::simulate(slow);
+  ASSERT_TRUE(rh.ok());
+  EXPECT_EQ(rh.trajectory.at(1, Column::U), rh.trajectory.at(9, Column::U));
+  EXPECT_NE(rh.trajectory.at(9, Column::U), rh.trajectory.at(10, Column::U));
+}
+
+TEST(Simulator, RejectsBadSimulationSettings) {
+  auto sc = lash::test::paper_simulation(1.0);
+  sc.simulation.sample_rate = 3000.0;  // 1/(3000 * 1e-4) = 3.33 steps
+  try {
+    (void)lash::sim::simulate(sc);
+    FAIL() << "expected ConfigError";
+  } catch (const lash::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.sample_rate"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("3000"), std::string::npos) << e.what();
+  }
+  sc.simulation.sample_rate = 20000.0;  // faster than the step
+  EXPECT_THROW((void)lash::sim::simulate(sc), lash::ConfigError);
+  sc.simulation.sample_rate = 0.0;
+  sc.simulation.dt = -1e-4;
+  EXPECT_THROW((void)lash::sim::simulate(sc), lash::ConfigError);
+}
+
+TEST(Simulator, DeterministicAndCountsWork) {
+  auto sc = lash::test::paper_experiment(1.0);
+  const auto a = lash::sim::simulate(sc);
+  const auto b = lash::sim::simulate(sc);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) EXPECT_EQ(a.trajectory.row(i), b.trajectory.row(i));
+  EXPECT_EQ(a.steps, 10000u);
+  EXPECT_EQ(a.rhs_evaluations, 40000u);
+  EXPECT_EQ(a.trajectory.size(), 1001u);  // every 10th step plus t = 0
+}
+
+}  // namespace
