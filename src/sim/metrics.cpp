@@ -18,7 +18,7 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
   m.window_start = std::max(t_begin, t_end - span);
 
   double sum_sq = 0.0, sum_abs = 0.0, tv = 0.0, tv_w = 0.0;
-  double ymin = INFINITY, ymax = -INFINITY, area = 0.0;
+  double ymin = INFINITY, ymax = -INFINITY, area = 0.0, area_d = 0.0;
   std::size_t n = 0;
   const double N0 = sc.plant.N0;
   for (std::size_t i = 0; i < traj.size(); ++i) {
@@ -44,6 +44,7 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
       const double x0 = traj.at(i - 1, Column::theta_e) / N0, x1 = traj.at(i, Column::theta_e) / N0;
       const double y0 = traj.at(i - 1, Column::theta_s);
       area += 0.5 * (x0 + x1) * (y - y0);
+      area_d += 0.5 * (traj.at(i - 1, Column::theta_sd) + traj.at(i, Column::theta_sd)) * (y - y0);
     }
   }
   m.rms_e_s = n ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0;
@@ -54,6 +55,7 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
   if (tracking) {
     m.hysteresis_area = std::fabs(area);
     m.hysteresis_width = (ymax > ymin) ? std::fabs(area) / (ymax - ymin) : 0.0;
+    m.hysteresis_width_desired = (ymax > ymin) ? std::fabs(area_d) / (ymax - ymin) : 0.0;
   } else {
     m.static_error = n ? sum_abs / static_cast<double>(n) : 0.0;
   }

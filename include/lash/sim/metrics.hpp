@@ -5,6 +5,8 @@
 //     max_abs_e_s = max |e_s|,  rms_e_s = sqrt(mean e_s^2)
 //     hysteresis_area  = |closed-curve integral of x dy| over the window, x = theta_e/N0, y = theta_s [rad^2]
 //     hysteresis_width = hysteresis_area / (max y - min y): the mean horizontal width of the loop [rad]
+//     hysteresis_width_desired: the same for the loop x = theta_sd, y = theta_s (the closed loop's own
+//         input/output hysteresis; see docs/paper.md, Fig. 10, for why both are reported)
 //   regulation (step reference), window = the final 2 s:
 //     static_error = mean |e_s| over the window [rad]  (max_abs_e_s, rms_e_s over the same window)
 //   both: u_tv_per_s = sum |U_{k+1} - U_k| / duration over the whole run [N m/s] (total variation per
@@ -26,6 +28,7 @@ struct Metrics {
   std::optional<double> static_error;      ///< regulation only [rad]
   std::optional<double> hysteresis_width;  ///< tracking only [rad]
   std::optional<double> hysteresis_area;   ///< tracking only [rad^2]
+  std::optional<double> hysteresis_width_desired;  ///< tracking only, loop (theta_sd, theta_s) [rad]
   double u_tv_per_s = 0.0;                 ///< whole run [N m/s]
   double u_tv_per_s_window = 0.0;          ///< window [N m/s]
   double max_abs_U = 0.0;                  ///< [N m]
