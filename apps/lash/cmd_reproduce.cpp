@@ -1,0 +1,159 @@
+// lash reproduce --out DIR [--preset NAME] [--set key=value]... [--no-figures] [--check]
+//
+// Loads the two shipped paper scenarios (paper-simulation.toml, paper-experiment.toml from the data
+// folder: $LASH_DATA_DIR/scenarios, the source tree, or the install dir), runs each baseline and
+// compensated, writes
+//   DIR/paper-simulation/{baseline,compensated}.csv, run.json
+//   DIR/paper-experiment/{baseline,compensated}.csv, run.json
+//   DIR/transmission.csv          (Fig. 3: C/(K j0) against dtheta/j0, sigmoid and dead zones)
+//   DIR/metrics.json              (every run's metrics and status, and the claims)
+//   DIR/figures/*.png             (python/lash_figures.py, unless --no-figures)
+// and prints the table "claim | paper | baseline | compensated | verdict".
+//
+// Exit status: 0 done; 1 the figure script failed, or --check and a claim failed; 2 bad input,
+// unwritable --out, or figures requested but python3/matplotlib missing (checked before running).
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "lash/io/output.hpp"
+#include "lash/io/run_output.hpp"
+#include "lash/io/scenario.hpp"
+#include "lash/sim/paper_claims.hpp"
+#include "run_report.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+
+struct ReproduceOptions {
+  std::string out;
+  std::string preset;
+  std::vector<std::string> sets;
+  bool no_figures = false;
+  bool check = false;
+  bool serial = false;
+};
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') q += "'\\''";
+    else q += c;
+  }
+  return q + "'";
+}
+
+std::string python_exe() {
+  if (const char* p = std::getenv("LASH_PYTHON"); p && *p) return p;
+  return "/usr/bin/python3";
+}
+
+int exit_status(int system_rc) {
+  if (system_rc == -1) return 127;
+  if (WIFEXITED(system_rc)) return WEXITSTATUS(system_rc);
+  return 128;
+}
+
+int run_reproduce(const ReproduceOptions& o) {
+  // 1. Inputs, all checked before anything runs or is written.
+  std::vector<lash::io::Override> overrides;
+  for (const auto& s : o.sets) overrides.push_back(lash::io::parse_override(s));
+  const std::optional<std::string> preset = o.preset.empty() ? std::nullopt : std::optional<std::string>(o.preset);
+
+  const auto dir = lash::io::scenario_dir();
+  if (!dir) {
+    std::string tried;
+    for (const auto& c : lash::io::scenario_dir_candidates()) tried += (tried.empty() ? "" : ", ") + c.string();
+    throw lash::ConfigError("scenario folder", "not found (set LASH_DATA_DIR to the folder holding scenarios/)",
+                            "looked in " + tried);
+  }
+  std::vector<lash::io::ScenarioFile> files;
+  files.push_back(lash::io::load_scenario_file(*dir / "paper-simulation.toml", preset, overrides));
+  files.push_back(lash::io::load_scenario_file(*dir / "paper-experiment.toml", preset, overrides));
+
+  std::optional<fs::path> script;
+  const std::string py = python_exe();
+  if (!o.no_figures) {
+    script = lash::io::figure_script_path();
+    if (!script) {
+      std::string tried;
+      for (const auto& c : lash::io::figure_script_candidates()) tried += (tried.empty() ? "" : ", ") + c.string();
+      throw lash::cli::UsageError("figures: lash_figures.py not found (looked in " + tried +
+                                  "); set LASH_DATA_DIR or pass --no-figures");
+    }
+    const std::string probe = shell_quote(py) + " -c 'import numpy, matplotlib' >/dev/null 2>&1";
+    if (exit_status(std::system(probe.c_str())) != 0)
+      throw lash::cli::UsageError("figures: " + py +
+                                  " cannot import numpy and matplotlib, so the figures cannot be drawn; install "
+                                  "them (Debian: apt-get install python3-matplotlib python3-numpy) or pass "
+                                  "--no-figures to get the data and the table only (nothing was run or written)");
+  }
+  lash::io::prepare_outputs(o.out, files);
+
+  // 2. Run (all four runs concurrently unless --serial), then write everything.
+  std::cout << "running " << files[0].scenario.name << " and " << files[1].scenario.name
+            << " (baseline and compensated, preset " << files[0].preset << ") ..." << std::endl;
+  const auto outcomes = lash::io::run_scenario_files(files, !o.serial);
+  const auto claims = lash::sim::evaluate_paper_claims(outcomes[1].claims_input(), outcomes[0].claims_input());
+  lash::io::write_file_atomic(fs::path(o.out) / "transmission.csv", lash::io::transmission_csv());
+  lash::io::write_outputs(o.out, outcomes, &claims);
+
+  // 3. Report.
+  std::cout << "\n";
+  for (const auto& s : outcomes) lash::cli::print_run_summary(std::cout, s);
+  std::cout << "\n";
+  lash::cli::print_claims(std::cout, claims);
+  if (files[0].preset == "paper_literal") {
+    std::cout << "\npreset paper_literal: outer-loop sign +1 as printed; SPEC §5.5 predicts an unstable base loop.\n";
+    for (const auto& s : outcomes)
+      for (const auto& r : s.runs) std::cout << "  " << s.file.scenario.name << "/" << r.name << ": " << r.summary.behaviour() << "\n";
+  }
+  std::cout << "\ndata in " << o.out << " (metrics.json, transmission.csv, <scenario>/{baseline,compensated}.csv, run.json)\n";
+
+  int rc = 0;
+  if (script) {
+    const fs::path figs = fs::path(o.out) / "figures";
+    const std::string cmd = shell_quote(py) + " " + shell_quote(script->string()) + " --run-dir " +
+                            shell_quote(o.out) + " --out " + shell_quote(figs.string());
+    std::cout << "drawing figures: " << cmd << std::endl;
+    const int st = exit_status(std::system(cmd.c_str()));
+    if (st != 0) {
+      std::cerr << "lash: error: the figure script failed (exit status " << st << "); the data files are complete\n";
+      rc = 1;
+    } else {
+      std::cout << "figures in " << figs.string() << "\n";
+    }
+  }
+  if (o.check) {
+    for (const auto& c : claims)
+      if (!c.passed) {
+        std::cerr << "lash: --check: claim failed: " << c.name << "\n";
+        rc = 1;
+      }
+  }
+  return rc;
+}
+
+const lash::cli::Registrar reg{"reproduce", [](CLI::App& root) -> lash::cli::Runner {
+  auto opts = std::make_shared<ReproduceOptions>();
+  CLI::App* sub = root.add_subcommand("reproduce", "Reproduce the paper: both scenarios, metrics, claims table, figures");
+  sub->add_option("--out,-o", opts->out, "output folder (created if needed)")->required();
+  sub->add_option("--preset", opts->preset, "paper_literal | paper_corrected (default) | physical");
+  sub->add_option("--set", opts->sets, "override one key in both scenarios, e.g. --set simulation.duration=5 (repeatable)")
+      ->allow_extra_args(false);
+  sub->add_flag("--no-figures", opts->no_figures, "write the data and the table only (no python needed)");
+  sub->add_flag("--check", opts->check, "exit 1 if a claim of the paper is not reproduced");
+  sub->add_flag("--serial", opts->serial, "run one simulation at a time (default: concurrently)");
+  sub->footer(
+      "Exit status: 0 done; 1 figure script failed or (--check) a claim failed; 2 bad input, unwritable --out,\n"
+      "or python3 + matplotlib missing without --no-figures (checked before anything runs).");
+  return [opts] { return run_reproduce(*opts); };
+}};
+
+}  // namespace

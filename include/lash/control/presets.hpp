@@ -1,0 +1,78 @@
+#pragma once
+// Configuration presets (SPEC §9). A preset is a set of values applied to the parameter structs
+// AFTER their defaults and BEFORE any key of a scenario file, so every key stays overridable.
+//
+// | key                                   | paper_literal  | paper_corrected (default) | physical      |
+// |---------------------------------------|----------------|---------------------------|---------------|
+// | plant.load_torque_scaling             | paper          | paper                     | physical §8.1 |
+// | controller.model.load_torque_scaling  | paper          | paper                     | physical      |
+// | controller.outer_loop_sign            | +1 (printed)   | -1 (corrected, §5.5)      | -1            |
+// | controller.friction_observer.mu_nominal | printed      | consistent (§3.3)         | consistent    |
+// | backlash_observer: variant A, c_mode fixed_initial, projection off, regressor off  (all three)   |
+// | plant: friction tustin_level, backlash sigmoid                                     (all three)   |
+// | filters.omega_f = 200 rad/s, accel_source = oracle                                 (all three)   |
+//
+// With paper_literal the outer loop has the printed sign and the base loop is unstable (SPEC §5.5):
+// simulations show a growing oscillation. `physical` uses the paper's gains, which SPEC §8.1 shows
+// need retuning for that plant.
+//
+// Header only, C++17, no exceptions, no allocation: failure is a return value (the io layer turns it
+// into a lash::ConfigError).
+#include <array>
+#include <string_view>
+
+#include "lash/control/controller_params.hpp"
+#include "lash/model/plant.hpp"
+
+namespace lash::control {
+
+enum class Preset { paper_literal = 0, paper_corrected = 1, physical = 2 };
+
+/// Preset names as written in scenario files and on the command line, in enum order.
+inline constexpr std::array<std::string_view, 3> kPresetNames = {"paper_literal", "paper_corrected", "physical"};
+inline constexpr Preset kDefaultPreset = Preset::paper_corrected;
+
+inline constexpr std::string_view preset_name(Preset p) noexcept {
+  return kPresetNames[static_cast<std::size_t>(p)];
+}
+
+/// Parse a preset name; returns false (and leaves `out` unchanged) for an unknown name.
+inline bool parse_preset(std::string_view name, Preset& out) noexcept {
+  for (std::size_t i = 0; i < kPresetNames.size(); ++i) {
+    if (kPresetNames[i] == name) {
+      out = static_cast<Preset>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Apply preset `p` to the plant and controller parameters (see the table above).
+template <typename T>
+inline void apply_preset(Preset p, PlantParams<T>& plant, ControllerParams<T>& ctrl) noexcept {
+  const LoadTorqueScaling s = (p == Preset::physical) ? LoadTorqueScaling::physical : LoadTorqueScaling::paper;
+  plant.load_torque_scaling = s;
+  ctrl.model.load_torque_scaling = s;
+  ctrl.outer_loop_sign = (p == Preset::paper_literal) ? T(1) : T(-1);
+  ctrl.friction_observer.mu_nominal = (p == Preset::paper_literal) ? MuNominal::printed : MuNominal::consistent;
+  // Rows common to all three presets (SPEC §9).
+  ctrl.backlash_observer.variant = J0ObserverVariant::A;
+  ctrl.backlash_observer.c_mode = CMode::fixed_initial;
+  ctrl.backlash_observer.projection = false;
+  ctrl.backlash_observer.regressor = false;
+  plant.friction.model = FrictionModel::tustin_level;
+  plant.backlash.model = BacklashModel::sigmoid;
+  ctrl.filters.omega_f = T(200);
+  ctrl.accel_source = AccelSource::oracle;
+}
+
+/// Apply the preset called `name`; returns false (nothing changed) for an unknown name.
+template <typename T>
+inline bool apply_preset(std::string_view name, PlantParams<T>& plant, ControllerParams<T>& ctrl) noexcept {
+  Preset p{};
+  if (!parse_preset(name, p)) return false;
+  apply_preset(p, plant, ctrl);
+  return true;
+}
+
+}  // namespace lash::control

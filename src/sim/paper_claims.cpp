@@ -1,0 +1,178 @@
+#include "lash/sim/paper_claims.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace lash::sim {
+
+std::optional<double> envelope_growth(const Trajectory& traj, const Scenario& sc) {
+  if (traj.size() < 2) return std::nullopt;
+  const double W = sc.is_tracking() ? sc.reference.period() : 2.0;
+  const double t0 = traj.at(0, Column::t);
+  const double t_end = traj.at(traj.size() - 1, Column::t);
+  if (!(W > 0.0) || t_end - t0 < 3.0 * W - 1e-9) return std::nullopt;
+  double first = 0.0, last = 0.0;
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    const double t = traj.at(i, Column::t) - t0;
+    const double e = std::fabs(traj.at(i, Column::e_s));
+    if (t >= W && t <= 2.0 * W) first = std::max(first, e);
+    if (t >= t_end - t0 - W) last = std::max(last, e);
+  }
+  if (!(first > 0.0)) return std::nullopt;
+  return last / first;
+}
+
+RunSummary RunSummary::from(const SimulationResult& r, const Scenario& sc) {
+  RunSummary s;
+  s.status = r.status;
+  s.t_end = r.t_end;
+  s.diverged_state = r.diverged_state;
+  if (!r.trajectory.empty()) s.metrics = compute_metrics(r.trajectory, sc);
+  s.envelope_growth = ::lash::sim::envelope_growth(r.trajectory, sc);
+  return s;
+}
+
+namespace {
+std::string fmt(const char* f, double v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+}  // namespace
+
+std::string RunSummary::behaviour() const {
+  if (!completed()) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "diverged at t = %.4g s in state %s", t_end, diverged_state.c_str());
+    return buf;
+  }
+  if (envelope_growth && *envelope_growth > kGrowingOscillationThreshold) return "growing oscillation (envelope x" + fmt("%.3g", *envelope_growth) + ")";
+  return "completed";
+}
+
+namespace {
+
+struct Pair {
+  const RunSummary* b = nullptr;
+  const RunSummary* c = nullptr;
+};
+
+Pair pair_of(const ScenarioRuns& r) { return {r.baseline ? &*r.baseline : nullptr, r.compensated ? &*r.compensated : nullptr}; }
+
+template <typename Get>
+std::optional<double> value(const RunSummary* r, Get get) {
+  if (!r || !r->metrics) return std::nullopt;
+  return get(*r->metrics);
+}
+
+/// Notes about runs that did not behave: diverged or growing oscillation.
+std::string run_notes(const Pair& p) {
+  std::string n;
+  auto add = [&](const char* label, const RunSummary* r) {
+    if (!r) {
+      n += std::string(n.empty() ? "" : "; ") + label + ": not run";
+      return;
+    }
+    const std::string b = r->behaviour();
+    if (b != "completed") n += std::string(n.empty() ? "" : "; ") + label + ": " + b;
+  };
+  add("baseline", p.b);
+  add("compensated", p.c);
+  return n;
+}
+
+/// A claim compares two runs only if both completed without a growing oscillation.
+bool healthy(const RunSummary* r) {
+  return r && r->completed() && !(r->envelope_growth && *r->envelope_growth > kGrowingOscillationThreshold);
+}
+bool both_completed(const Pair& p) { return healthy(p.b) && healthy(p.c); }
+
+}  // namespace
+
+std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking) {
+  std::vector<ClaimResult> out;
+  const Pair reg = pair_of(regulation), trk = pair_of(tracking);
+
+  {
+    ClaimResult c;
+    c.name = "regulation static error [rad]";
+    c.paper = "~0.32 before, ~0 after";
+    c.criterion = "baseline in [0.2, 0.45] and compensated < 0.05";
+    c.baseline = value(reg.b, [](const Metrics& m) { return m.static_error; });
+    c.compensated = value(reg.c, [](const Metrics& m) { return m.static_error; });
+    c.passed = both_completed(reg) && c.baseline && c.compensated && *c.baseline >= 0.2 && *c.baseline <= 0.45 &&
+               *c.compensated < 0.05;
+    c.note = run_notes(reg);
+    out.push_back(std::move(c));
+  }
+  {
+    ClaimResult c;
+    c.name = "tracking max |e_s| [rad]";
+    c.paper = "smaller after (Figs 6-7)";
+    c.criterion = "compensated < 0.7 x baseline";
+    c.baseline = value(trk.b, [](const Metrics& m) { return std::optional<double>(m.max_abs_e_s); });
+    c.compensated = value(trk.c, [](const Metrics& m) { return std::optional<double>(m.max_abs_e_s); });
+    c.passed = both_completed(trk) && c.baseline && c.compensated && *c.compensated < 0.7 * *c.baseline;
+    c.note = run_notes(trk);
+    out.push_back(std::move(c));
+  }
+  {
+    ClaimResult c;
+    c.name = "hysteresis width [rad]";
+    c.paper = "narrower after (Fig. 10)";
+    c.criterion = "loop (theta_sd, theta_s): compensated < baseline";
+    c.baseline = value(trk.b, [](const Metrics& m) { return m.hysteresis_width_desired; });
+    c.compensated = value(trk.c, [](const Metrics& m) { return m.hysteresis_width_desired; });
+    c.passed = both_completed(trk) && c.baseline && c.compensated && *c.compensated < *c.baseline;
+    c.note = run_notes(trk);
+    // The (theta_e/N0, theta_s) loop is reported too: its width is set by the torque the compliant link
+    // must pass against friction, whichever controller tracks (docs/paper.md, Fig. 10).
+    const auto be = value(trk.b, [](const Metrics& m) { return m.hysteresis_width; });
+    const auto ce = value(trk.c, [](const Metrics& m) { return m.hysteresis_width; });
+    if (be && ce) {
+      c.note += std::string(c.note.empty() ? "" : "; ") + "loop (theta_e/N0, theta_s): baseline " + fmt("%.4g", *be) +
+                ", compensated " + fmt("%.4g", *ce) + " rad (set by the link torque, docs/paper.md Fig. 10)";
+    }
+    out.push_back(std::move(c));
+  }
+  {
+    ClaimResult c;
+    c.name = "U total variation [N m/s]";
+    c.paper = "control signal clearer after (Fig. 14)";
+    c.criterion = "compensated < baseline (paper-experiment, whole run)";
+    c.baseline = value(reg.b, [](const Metrics& m) { return std::optional<double>(m.u_tv_per_s); });
+    c.compensated = value(reg.c, [](const Metrics& m) { return std::optional<double>(m.u_tv_per_s); });
+    c.passed = both_completed(reg) && c.baseline && c.compensated && *c.compensated < *c.baseline;
+    c.note = run_notes(reg);
+    out.push_back(std::move(c));
+  }
+  {
+    // Stability (SPEC §5.5): the tracking-error envelope of the compensated tracking run.
+    ClaimResult c;
+    c.name = "error envelope growth [-]";
+    c.paper = "stable, no growing oscillation (SPEC 5.5: needs s_out = -1)";
+    c.criterion = "every run completes and growth <= 1.05 (max |e_s| last period / first steady period)";
+    c.baseline = trk.b ? trk.b->envelope_growth : std::nullopt;
+    c.compensated = trk.c ? trk.c->envelope_growth : std::nullopt;
+    const auto ok = [](const RunSummary* r) {
+      return r && r->completed() && (!r->envelope_growth || *r->envelope_growth <= kGrowingOscillationThreshold);
+    };
+    c.passed = ok(trk.b) && ok(trk.c) && ok(reg.b) && ok(reg.c);
+    std::string n;
+    const auto add = [&](const char* label, const RunSummary* r) {
+      if (!r) return;
+      const std::string b = r->behaviour();
+      if (b != "completed") n += std::string(n.empty() ? "" : "; ") + label + ": " + b;
+    };
+    add("tracking baseline", trk.b);
+    add("tracking compensated", trk.c);
+    add("regulation baseline", reg.b);
+    add("regulation compensated", reg.c);
+    c.note = n;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace lash::sim
