@@ -96,7 +96,6 @@ TEST_F(PaperReproduction, LibraryClaimsAgree) {
   const auto claims = lash::sim::evaluate_paper_claims(reg, trk);
   ASSERT_FALSE(claims.empty());
   for (const auto& c : claims) {
-    if (c.name.find("total variation") != std::string::npos) continue;  // reported, not a pass criterion here
     EXPECT_TRUE(c.passed) << c.name << ": " << c.criterion << " " << c.note;
   }
 }

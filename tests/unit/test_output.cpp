@@ -230,6 +230,7 @@ lash::sim::RunSummary summary(double static_error, double max_e, double width, d
   m.hysteresis_width = width;
   m.hysteresis_width_desired = width;
   m.u_tv_per_s = tv;
+  m.u_tv_per_s_window = tv / 10;
   s.metrics = m;
   s.envelope_growth = 1.0;
   return s;

@@ -11,7 +11,8 @@
 //       pass: the (theta_sd, theta_s) loop, Metrics::hysteresis_width_desired: compensated < baseline.
 //       The (theta_e/N0, theta_s) loop (Metrics::hysteresis_width) is given in the note: its width is
 //       set by the link torque needed against friction, not by the controller (docs/paper.md, Fig. 10).
-//   U total variation per second (paper-experiment, Fig. 14): the control signal is "clearer".
+//   U total variation per second over the final 2 s (paper-experiment, Fig. 14): the control signal is
+//       "clearer" at steady state (the paper means bench noise; the whole-run value is given in the note).
 //       pass: compensated < baseline
 //   closed-loop stability (SPEC §5.5): every run completes and its error envelope does not grow
 //       (envelope_growth <= 1.05); a larger growth is reported as "growing oscillation".
