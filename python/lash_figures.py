@@ -73,7 +73,7 @@ FIGURES = [
     ("fig08", "fig08_sim_input_before", {SIM_BASE: ["t", "theta_eref", "theta_e", "e_e_ref"]}),
     ("fig09", "fig09_sim_input_after", {SIM_COMP: ["t", "theta_eref", "theta_e", "e_e_ref"]}),
     ("fig10", "fig10_hysteresis",
-     {SIM_BASE: ["t", "theta_e", "theta_s"], SIM_COMP: ["t", "theta_e", "theta_s"]}),
+     {SIM_BASE: ["t", "theta_e", "theta_s", "theta_sd"], SIM_COMP: ["t", "theta_e", "theta_s", "theta_sd"]}),
     ("fig11", "fig11_torque",
      {SIM_BASE: ["t", "U", "dtheta", "C"], SIM_COMP: ["t", "U", "dtheta", "C", "w_hat"]}),
     ("fig12", "fig12_exp_position",
@@ -81,7 +81,7 @@ FIGURES = [
     ("fig13", "fig13_exp_velocity", {EXP_BASE: ["t", "dtheta_s"], EXP_COMP: ["t", "dtheta_s"]}),
     ("fig14", "fig14_exp_control", {EXP_BASE: ["t", "U"], EXP_COMP: ["t", "U"]}),
     ("overview", "overview",
-     {SIM_BASE: ["t", "e_s", "theta_e", "theta_s"], SIM_COMP: ["t", "e_s", "theta_e", "theta_s"],
+     {SIM_BASE: ["t", "e_s", "theta_e", "theta_s", "theta_sd"], SIM_COMP: ["t", "e_s", "theta_e", "theta_s", "theta_sd"],
       EXP_BASE: ["t", "theta_sd", "theta_s", "U"], EXP_COMP: ["t", "theta_sd", "theta_s", "U"]}),
 ]
 FIGURE_KEYS = [f[0] for f in FIGURES]
@@ -422,25 +422,32 @@ def plot_time_pair(ax, before, after, col, desired=None, desired_label=None):
     ax.plot(*finite(after["t"], after[col]), color=C_AFTER, lw=1.3, label=LBL_AFTER)
 
 
-def hysteresis_xy(d, n0):
+def hysteresis_xy(d, n0, desired=False):
+    """The loop over the last window: x = theta_e/N0 (input reducer position), or x = theta_sd
+    (the closed loop's input) when desired=True; y = theta_s."""
     te = t_end(d)
     m = d["t"] >= te - HYSTERESIS_WINDOW_S
-    x, y = finite(d["theta_e"][m] / n0, d["theta_s"][m])
+    xs = d["theta_sd"][m] if desired else d["theta_e"][m] / n0
+    x, y = finite(xs, d["theta_s"][m])
     return x, y
 
 
-def width_label(base, metrics, run):
-    w = metric(metrics, SIM, run, "hysteresis_width")
+def width_label(base, metrics, run, key="hysteresis_width"):
+    w = metric(metrics, SIM, run, key)
     return base if w is None else "%s (width %s)" % (base, fmt(w, "rad"))
 
 
-def hysteresis_axes(ax, before, after, n0, metrics, fontsize=None):
-    ax.plot(*hysteresis_xy(before, n0), color=C_BEFORE, lw=1.3,
-            label=width_label(LBL_BEFORE, metrics, "baseline"))
-    ax.plot(*hysteresis_xy(after, n0), color=C_AFTER, lw=1.3,
-            label=width_label(LBL_AFTER, metrics, "compensated"))
+def hysteresis_axes(ax, before, after, n0, metrics, fontsize=None, desired=False):
+    key = "hysteresis_width_desired" if desired else "hysteresis_width"
+    ax.plot(*hysteresis_xy(before, n0, desired), color=C_BEFORE, lw=1.3,
+            label=width_label(LBL_BEFORE, metrics, "baseline", key))
+    ax.plot(*hysteresis_xy(after, n0, desired), color=C_AFTER, lw=1.3,
+            label=width_label(LBL_AFTER, metrics, "compensated", key))
     n0s = ("%g" % n0)
-    style_axes(ax, r"$\theta_e / N_0$ [rad]  ($N_0$ = %s)" % n0s, L_THS)
+    if desired:
+        style_axes(ax, r"desired $\theta_s^d$ [rad]", L_THS)
+    else:
+        style_axes(ax, r"$\theta_e / N_0$ [rad]  ($N_0$ = %s)" % n0s, L_THS)
     add_legend(ax, "upper left", fontsize=fontsize, runs=[("before", before), ("after", after)])
 
 
@@ -530,10 +537,14 @@ def fig09(plt, data, ctx):
 
 
 def fig10(plt, data, ctx):
-    fig, ax = plt.subplots(figsize=(7.0, 5.6), constrained_layout=True)
-    hysteresis_axes(ax, data[SIM_BASE], data[SIM_COMP], ctx["n0"], ctx["metrics"], fontsize=9)
-    ax.set_title("Fig. 10 — hysteresis between input and output positions\n"
-                 "(simulation, last %g s of each run)" % HYSTERESIS_WINDOW_S)
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12.0, 5.4), constrained_layout=True)
+    hysteresis_axes(a, data[SIM_BASE], data[SIM_COMP], ctx["n0"], ctx["metrics"], fontsize=8)
+    a.set_title("(a) input reducer vs output position", fontsize=10)
+    hysteresis_axes(b, data[SIM_BASE], data[SIM_COMP], ctx["n0"], ctx["metrics"], fontsize=8,
+                    desired=True)
+    b.set_title("(b) desired vs real output position", fontsize=10)
+    fig.suptitle("Fig. 10 — hysteresis between input and output (simulation, last %g s of each run)"
+                 % HYSTERESIS_WINDOW_S)
     return fig
 
 
@@ -607,8 +618,8 @@ def overview(plt, data, ctx):
     style_axes(a, L_T, L_ES)
     add_legend(a, "upper right", fontsize=8, runs=[("before", sb), ("after", sc)], ncol=2, room=True)
     a.set_title("simulation: output error (Figs 6b, 7b)", fontsize=10)
-    hysteresis_axes(b, sb, sc, ctx["n0"], ctx["metrics"], fontsize=8)
-    b.set_title("simulation: hysteresis, last %g s (Fig. 10)" % HYSTERESIS_WINDOW_S, fontsize=10)
+    hysteresis_axes(b, sb, sc, ctx["n0"], ctx["metrics"], fontsize=8, desired=True)
+    b.set_title("simulation: input/output loop, last %g s (Fig. 10b)" % HYSTERESIS_WINDOW_S, fontsize=10)
     plot_time_pair(c, eb, ec, "theta_s", desired="theta_sd", desired_label=r"desired $\theta_s^d$")
     lines = c.get_lines()
     lines[1].set_label(LBL_BEFORE + _exp_static(ctx, "baseline"))
