@@ -4,8 +4,11 @@
 set -euo pipefail
 pkgs=(cmake make g++ libeigen3-dev libboost-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
       libgtest-dev libgmock-dev libbenchmark-dev pybind11-dev python3-numpy python3-matplotlib)
+# Firmware tests (tests/firmware.cmake) are optional and skip cleanly without these: about 100 MB to
+# download and ~0.9 GB installed (qemu-system-arm pulls in many libraries), ~1 min on the build machine.
+# libstdc++-arm-none-eabi-dev supplies the C++ headers the Cortex-M build needs (nothing is linked).
 if [[ "${1:-}" == "--with-firmware" || "${LASH_WITH_FIRMWARE:-0}" == "1" ]]; then
-  pkgs+=(gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm)
+  pkgs+=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev qemu-system-arm)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

@@ -26,8 +26,15 @@ ParamError SimulationParams::validate() const noexcept {
       return {"sample_rate", "must make 1/(sample_rate*dt) a whole number of integration steps", sample_rate};
   }
   if (decimation < 1) return {"decimation", "must be >= 1", static_cast<double>(decimation)};
-  if (static_cast<int>(integrator) < 0 || static_cast<int>(integrator) > 2)
+  if (static_cast<int>(integrator) < 0 || static_cast<int>(integrator) > 3)
     return {"integrator", "unknown integrator", static_cast<double>(static_cast<int>(integrator))};
+  if (integrator == Integrator::rosenbrock4) {
+    if (!(rtol > 0.0) || !(rtol < 1.0)) return {"rtol", "must be in (0, 1)", rtol};
+    if (!(atol > 0.0) || !std::isfinite(atol)) return {"atol", "must be finite and > 0", atol};
+    if (sample_rate > 0.0)
+      return {"integrator", "rosenbrock4 needs a continuous-time controller (sample_rate = 0)",
+              static_cast<double>(static_cast<int>(integrator))};
+  }
   LASH_RETURN_IF_INVALID(detail::require_positive("max_position", max_position));
   LASH_RETURN_IF_INVALID(detail::require_positive("max_velocity", max_velocity));
   LASH_RETURN_IF_INVALID(detail::require_positive("max_state", max_state));
@@ -49,6 +56,26 @@ void Scenario::validate() const {
   throw_if_invalid(reference.validate(), "reference");
   throw_if_invalid(initial.validate(), "initial");
   throw_if_invalid(simulation.validate(), "simulation");
+  throw_if_invalid(sensors.validate(), "sensors");
+  if (sensors.active()) {
+    // Sensors and the torque limit act through the RealtimeCompensator, which is a sampled controller.
+    if (!(simulation.sample_rate > 0.0))
+      throw ConfigError("simulation.sample_rate",
+                        "must be > 0 when [sensors] are active (the realtime compensator is sampled)",
+                        "got " + format_number(simulation.sample_rate));
+    if (simulation.integrator == Integrator::rosenbrock4)
+      throw ConfigError("simulation.integrator", "must be a fixed-step integrator when [sensors] are active",
+                        "got rosenbrock4");
+    const double Ts = simulation.dt * simulation.steps_per_sample();
+    const ConfigureResult r = RealtimeCompensator<double>().configure(sensors.compensator(controller, Ts));
+    if (!r.ok()) {
+      std::string key;
+      if (r.prefix == nullptr) key = std::string("simulation.sample_rate (realtime ") + r.error.field + ")";
+      else if (std::string(r.prefix) == "law") key = std::string("controller.") + r.error.field;
+      else key = std::string("sensors.") + r.prefix + "_bandwidth";
+      throw ConfigError(key, r.error.reason, "got " + format_number(r.error.value));
+    }
+  }
 }
 
 }  // namespace lash::sim

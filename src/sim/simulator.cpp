@@ -5,7 +5,10 @@
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <cmath>
 
+#include "lash/control/realtime_compensator.hpp"
 #include "lash/sim/closed_loop.hpp"
+#include "lash/sim/sensors.hpp"
+#include "stiff_run.hpp"
 
 namespace lash::sim {
 namespace {
@@ -106,6 +109,12 @@ SimulationResult run(const Scenario& sc, int stages) {
 
   ClosedLoopEval held{};  // sampled mode: last controller evaluation (its U is held)
   ClosedLoopState dx{};
+  // Sampled mode with [sensors] (lash/sim/sensors.hpp): the RealtimeCompensator reads quantised, noisy,
+  // delayed encoder positions; the actuator clips U. Configured once here (validate() checked it).
+  const bool realtime = sampled && sc.sensors.active();
+  SensorModel sensors(sc.sensors);
+  RealtimeCompensator<double> rt;
+  if (realtime) (void)rt.configure(sc.sensors.compensator(sc.controller, Ts));
   auto record = [&](double t) {
     ClosedLoopEval e;
     sys.evaluate(x, dx, t, e);
@@ -128,7 +137,17 @@ SimulationResult run(const Scenario& sc, int stages) {
   double t = 0.0;
   for (std::size_t k = 0; k <= n_steps; ++k) {
     t = static_cast<double>(k) * sp.dt;
-    if (sampled && k % static_cast<std::size_t>(per_sample) == 0) {
+    if (realtime && k % static_cast<std::size_t>(per_sample) == 0) {
+      // Controller sample, hardware-like: read encoders -> step -> write (clipped) torque.
+      const Measurement<double> m = sensors.sample(x[PlantIndex::th_e], x[PlantIndex::th_s]);
+      const ReferenceSample<double> ref = sample_reference(sc.reference, t);
+      const Command<double> cmd = rt.step(m, ref);
+      held.out = cmd.diag.law;
+      held.out.U = saturate(cmd.U, sc.sensors.torque_limit);
+      held.ref = ref;
+      for (int i = 0; i < kControllerStates; ++i) x[kPlantStates + i] = rt.state()[static_cast<std::size_t>(i)];
+      ++res.rhs_evaluations;
+    } else if (sampled && k % static_cast<std::size_t>(per_sample) == 0) {
       // Controller sample: evaluate with the current plant state, advance controller states (Euler).
       sys.evaluate(x, dx, t, held);
       for (int i = 0; i < kControllerStates; ++i) x[kPlantStates + i] += Ts * dx[kPlantStates + i];
@@ -180,6 +199,8 @@ SimulationResult simulate(const Scenario& scenario) {
       return run<EulerStepper>(scenario, 1);
     case Integrator::dopri5:
       return run<Dopri5Stepper>(scenario, 6);
+    case Integrator::rosenbrock4:  // adaptive stiff integrator, src/sim/stiff_integrator.cpp
+      return detail::run_rosenbrock4(scenario, {&make_row, &first_bad_state, &first_nonfinite});
     case Integrator::rk4:
     default:
       return run<Rk4Stepper>(scenario, 4);

@@ -84,8 +84,10 @@ class Plant {
   }
 
   /// dx/dt for control torque U.
-  void derivatives(const State& x, T U, State& dx) const noexcept {
-    const PlantForces<T> f = forces(x);
+  void derivatives(const State& x, T U, State& dx) const noexcept { derivatives(x, U, forces(x), dx); }
+
+  /// dx/dt for control torque U, with the forces of this state already computed (f = forces(x)).
+  void derivatives(const State& x, T U, const PlantForces<T>& f, State& dx) const noexcept {
     dx[PlantIndex::th_e] = x[PlantIndex::dth_e];
     dx[PlantIndex::dth_e] = (U - p_.fm * x[PlantIndex::dth_e] - f.C) / p_.Jm;
     dx[PlantIndex::th_s] = x[PlantIndex::dth_s];

@@ -62,7 +62,7 @@ class ClosedLoopSystem {
     CompensatingController<double>::State dxc{};
     ctrl_.evaluate(xc, e.input, e.ref, e.out, dxc);
     Plant<double>::State dxp{};
-    plant_.derivatives(xp, e.out.U, dxp);
+    plant_.derivatives(xp, e.out.U, e.forces, dxp);
     for (int i = 0; i < kPlantStates; ++i) dxdt[i] = dxp[i];
     for (int i = 0; i < kControllerStates; ++i) dxdt[kPlantStates + i] = dxc[i];
   }

@@ -8,12 +8,16 @@
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
 #include "lash/model/plant.hpp"
+#include "lash/sim/sensors.hpp"
 
 namespace lash::sim {
 
 /// Fixed-step integrators (Boost.Odeint steppers): explicit Euler (order 1), classic Runge-Kutta
 /// (order 4), Dormand-Prince 5(4) used at a fixed step (order 5).
-enum class Integrator { euler = 0, rk4 = 1, dopri5 = 2 };
+/// rosenbrock4: adaptive, L-stable RODAS4 Rosenbrock method for the stiff sticking phase
+/// (lash/sim/stiff_integrator.hpp): steps chosen by rtol/atol, rows still recorded every
+/// dt * decimation (dense output); continuous-time controller only (sample_rate = 0).
+enum class Integrator { euler = 0, rk4 = 1, dopri5 = 2, rosenbrock4 = 3 };
 
 struct SimulationParams {
   double duration = 50.0;     ///< [s]
@@ -21,6 +25,8 @@ struct SimulationParams {
   double sample_rate = 0.0;   ///< controller rate [Hz]; 0 = continuous-time controller
   int decimation = 10;        ///< record every `decimation` integration steps
   Integrator integrator = Integrator::rk4;
+  double rtol = 1e-6;         ///< rosenbrock4: relative tolerance per step
+  double atol = 1e-6;         ///< rosenbrock4: absolute tolerance per step
   double max_position = 1e4;  ///< divergence bound on |theta_e|, |theta_s| [rad]
   double max_velocity = 1e6;  ///< divergence bound on |dtheta_e|, |dtheta_s| [rad/s]
   double max_state = 1e9;     ///< divergence bound on every other state
@@ -47,6 +53,7 @@ struct Scenario {
   ReferenceParams<double> reference{};
   InitialState initial{};
   SimulationParams simulation{};
+  SensorParams sensors{};  ///< encoders, delay, torque limit (defaults: ideal; lash/sim/sensors.hpp)
 
   /// Throws lash::ConfigError("plant.backlash.j0: must be finite and > 0 (got -0.1)") etc.
   void validate() const;

@@ -1,0 +1,10 @@
+# Benchmarks (issue 4, point 6): `make bench` builds lash_bench and writes build/bench.json.
+#   bench_controller.cpp  controller step latency: median / p99 / max per call, allocations per call
+#   bench_scenarios.cpp   the paper experiment (20 s) and simulation (50 s) end to end, per integrator,
+#                         with RHS counts and the final-state accuracy against a much smaller step
+find_package(benchmark REQUIRED)
+file(GLOB LASH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(lash_bench ${LASH_BENCH_SOURCES})
+target_link_libraries(lash_bench PRIVATE lash::lash benchmark::benchmark benchmark::benchmark_main
+                                         nlohmann_json::nlohmann_json lash_warnings)
+target_compile_definitions(lash_bench PRIVATE LASH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -1,0 +1,192 @@
+// Controller step latency (issue 4, point 6; target: median <= 50 ns, p99 <= 200 ns, 0 allocations).
+//
+// Every benchmark iteration is ONE call, timed on its own with the invariant TSC (lfence-fenced rdtsc,
+// calibrated against steady_clock; the median cost of an empty timed region is subtracted). Durations
+// go into an array allocated before the loop; median / p99 / p99.9 / max are reported as counters.
+// Inputs replay the paper experiment (closed loop, RK4 at 1e-4 s, sampled every 1 ms) so branches and
+// values are those of a real run, not a constant input. allocs_per_call counts global operator new
+// calls inside the timed loop (must be 0).
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+
+#include "bench_common.hpp"
+#include "lash/control/compensating_controller.hpp"
+#include "lash/sim/closed_loop.hpp"
+#if __has_include("lash/control/realtime_compensator.hpp")
+#include "lash/control/realtime_compensator.hpp"
+#define LASH_BENCH_HAVE_REALTIME 1
+#endif
+
+// ---- allocation counter (whole process; read around the timed loops) --------------------------
+// GCC warns about free() on memory from the (replaced) operator new once both are inlined; they are
+// the matching pair here.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+namespace {
+std::atomic<std::size_t> g_allocs{0};
+}
+void* operator new(std::size_t n) {
+  g_allocs.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using lash::sim::ClosedLoopState;
+using lash::sim::ClosedLoopSystem;
+constexpr std::size_t kCalls = std::size_t{1} << 18;  // timed calls per repetition
+
+/// The experiment's closed-loop state every 1 ms over 20 s (20 001 samples), computed once.
+const std::vector<ClosedLoopState>& experiment_states() {
+  static const std::vector<ClosedLoopState> v = [] {
+    const lash::sim::Scenario sc = lash::bench::paper_experiment();
+    const lash::Plant<double> plant(sc.plant);
+    const lash::CompensatingController<double> ctrl(sc.controller);
+    const ClosedLoopSystem sys(plant, ctrl, sc.reference);
+    lash::Plant<double>::State xp{};
+    xp[lash::PlantIndex::th_s] = sc.initial.theta_s;
+    xp[lash::PlantIndex::th_e] = sc.initial.theta_e.value_or(sc.plant.N0 * sc.initial.theta_s);
+    ClosedLoopState x = sys.initial_state(xp, 0.0);
+    boost::numeric::odeint::runge_kutta4<ClosedLoopState> rk;
+    std::vector<ClosedLoopState> out;
+    out.reserve(20001);
+    const double dt = 1e-4;
+    for (int k = 0; k <= 200000; ++k) {
+      if (k % 10 == 0) out.push_back(x);
+      rk.do_step(sys, x, k * dt, dt);
+    }
+    return out;
+  }();
+  return v;
+}
+
+void add_alloc_counter(benchmark::State& st, std::size_t before, std::size_t calls) {
+  st.counters["allocs_per_call"] =
+      static_cast<double>(g_allocs.load(std::memory_order_relaxed) - before) / static_cast<double>(calls);
+}
+
+// ---- CompensatingController<double>::evaluate (the continuous-time law) ------------------------
+void BM_CompensatingController_evaluate(benchmark::State& st) {
+  const lash::sim::Scenario sc = lash::bench::paper_experiment();
+  const lash::Plant<double> plant(sc.plant);
+  const lash::CompensatingController<double> ctrl(sc.controller);
+  const auto& states = experiment_states();
+  // Precomputed inputs (what the simulator hands the law at every stage).
+  struct Case {
+    lash::CompensatingController<double>::State xc;
+    lash::ControllerInput<double> in;
+    lash::ReferenceSample<double> ref;
+  };
+  std::vector<Case> cases;
+  cases.reserve(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const auto xp = ClosedLoopSystem::plant_part(states[i]);
+    cases.push_back({ClosedLoopSystem::controller_part(states[i]),
+                     ClosedLoopSystem::input_from(xp, plant.forces(xp).ddth_s),
+                     lash::sample_reference(sc.reference, 1e-3 * static_cast<double>(i))});
+  }
+  lash::bench::LatencyRecorder rec(kCalls);
+  lash::ControllerOutput<double> out;
+  lash::CompensatingController<double>::State dx{};
+  std::size_t i = 0, c = 0;
+  const std::size_t allocs0 = g_allocs.load();
+  for (auto _ : st) {
+    const Case& k = cases[c];
+    const std::uint64_t t0 = lash::bench::ticks();
+    ctrl.evaluate(k.xc, k.in, k.ref, out, dx);
+    benchmark::DoNotOptimize(out);
+    benchmark::DoNotOptimize(dx);
+    const std::uint64_t t1 = lash::bench::ticks();
+    rec.put(i++, t1 - t0);
+    if (++c == cases.size()) c = 0;
+  }
+  add_alloc_counter(st, allocs0, i);
+  rec.report(st, i);
+  st.SetLabel("double, paper experiment inputs");
+}
+
+#ifdef LASH_BENCH_HAVE_REALTIME
+// The experiment's law (SPEC §7.2) in scalar type T.
+template <typename T>
+lash::ControllerParams<T> experiment_law() {
+  lash::PlantParams<T> plant;
+  plant.K = T(2);
+  plant.backlash.j0 = T(0.48);
+  lash::ControllerParams<T> c;
+  c.model = lash::NominalModel<T>::from_plant(plant);
+  c.gains = {T(1), T(0.01), T(10), T(5), T(1)};
+  c.backlash_observer.k2 = T(0.02);
+  c.backlash_observer.k3 = T(1);
+  c.backlash_observer.j0_hat0 = T(0.24);
+  return c;
+}
+
+// ---- RealtimeCompensator<T>::step (1 kHz, positions only, estimated velocities) ----------------
+template <typename T>
+void BM_RealtimeCompensator_step(benchmark::State& st) {
+  const auto& states = experiment_states();
+  std::vector<lash::Measurement<T>> meas(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    meas[i].theta_e = static_cast<T>(states[i][lash::PlantIndex::th_e]);
+    meas[i].theta_s = static_cast<T>(states[i][lash::PlantIndex::th_s]);
+  }
+  lash::RealtimeParams<T> p;
+  p.law = experiment_law<T>();
+  p.sample_period = T(1e-3);
+  lash::RealtimeCompensator<T> comp;
+  if (!comp.configure(p).ok()) {
+    st.SkipWithError("configure failed");
+    return;
+  }
+  const lash::ReferenceSample<T> ref{};  // regulation: theta_s^d = 0
+  comp.reset(meas[0], ref);
+  lash::bench::LatencyRecorder rec(kCalls);
+  std::size_t i = 0, c = 1, not_ok = 0;
+  const std::size_t allocs0 = g_allocs.load();
+  for (auto _ : st) {
+    const std::uint64_t t0 = lash::bench::ticks();
+    const lash::Command<T> cmd = comp.step(meas[c], ref);
+    benchmark::DoNotOptimize(cmd);
+    const std::uint64_t t1 = lash::bench::ticks();
+    rec.put(i++, t1 - t0);
+    not_ok += cmd.status == lash::CompensatorStatus::ok ? 0 : 1;
+    if (++c == meas.size()) {  // replay from the start (outside the measured call)
+      c = 1;
+      comp.reset(meas[0], ref);
+    }
+  }
+  add_alloc_counter(st, allocs0, i);
+  st.counters["not_ok_fraction"] = static_cast<double>(not_ok) / static_cast<double>(i == 0 ? 1 : i);
+  rec.report(st, i);
+  st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, encoder positions only");
+}
+#endif
+
+double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
+}  // namespace
+
+BENCHMARK(BM_CompensatingController_evaluate)
+    ->Name("controller/CompensatingController<double>::evaluate")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+#ifdef LASH_BENCH_HAVE_REALTIME
+BENCHMARK(BM_RealtimeCompensator_step<float>)
+    ->Name("controller/RealtimeCompensator<float>::step")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double>)
+    ->Name("controller/RealtimeCompensator<double>::step")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+#endif

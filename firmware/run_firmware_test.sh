@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Firmware tests (tests/firmware.cmake). Exit 77 = skipped (a tool is missing), never a failure.
+#   run_firmware_test.sh cross <src-dir> <out-dir>
+#       cross-compile firmware/harness.cpp for Cortex-M4F with arm-none-eabi-g++ and report the code
+#       size of the compensator's step (arm-none-eabi-nm --size-sort) and of the whole image.
+#   run_firmware_test.sh qemu <src-dir> <out-dir> <host-harness>
+#       run the cross-compiled harness under qemu-system-arm -M mps2-an386 (Cortex-M4F) with
+#       semihosting and compare its checksum with the host float run of the same source.
+set -uo pipefail
+mode=$1 src=$2 out=$3
+SKIP=77
+CFLAGS=(-std=c++17 -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -Os -ffp-contract=off
+        -ffreestanding -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections
+        -Wall -Wextra -Wdouble-promotion -Wconversion -Werror -I"$src/include" -DLASH_FW_SEMIHOSTING)
+# Linked with the C driver (arm-none-eabi-gcc): nothing of libstdc++ is linked, only its headers are
+# used, so the Debian package libstdc++-arm-none-eabi-dev (headers, 17 MB) suffices; newlib-nano
+# provides libm and memcpy.
+LDFLAGS=(-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -nostartfiles --specs=nano.specs
+         --specs=nosys.specs -T "$src/firmware/mps2_an386.ld" -Wl,--gc-sections)
+case "$mode" in
+cross)
+  for t in arm-none-eabi-g++ arm-none-eabi-gcc arm-none-eabi-size arm-none-eabi-nm; do
+    command -v "$t" >/dev/null || { echo "SKIP: $t not found (apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi)"; exit $SKIP; }
+  done
+  mkdir -p "$out"
+  if ! printf '#include <array>\n#include <cmath>\nint f(float x) { return std::array<float, 1>{std::tanh(x)}[0] > 0; }\n' |
+       arm-none-eabi-g++ "${CFLAGS[@]}" -x c++ -c - -o "$out/probe.o" 2>"$out/probe.log"; then
+    echo "SKIP: arm-none-eabi C++ headers or newlib missing (apt-get install libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev):"
+    cat "$out/probe.log"
+    exit $SKIP
+  fi
+  echo "arm-none-eabi-g++ $(arm-none-eabi-g++ -dumpversion); flags: ${CFLAGS[*]}"
+  arm-none-eabi-g++ "${CFLAGS[@]}" -c "$src/firmware/harness.cpp" -o "$out/harness.o" &&
+    arm-none-eabi-g++ "${CFLAGS[@]}" -c "$src/firmware/startup_cortex_m.cpp" -o "$out/startup.o" ||
+    { echo "FAIL: cross-compilation"; exit 1; }
+  arm-none-eabi-gcc "${LDFLAGS[@]}" "$out/harness.o" "$out/startup.o" -lm -Wl,-Map="$out/harness.map" \
+      -o "$out/harness.elf" || { echo "FAIL: link"; exit 1; }
+  arm-none-eabi-size "$out/harness.elf"
+  nm_out=$(arm-none-eabi-nm --size-sort -S -C "$out/harness.elf")
+  size_of() {  # sum of the sizes (hex, column 2) of the symbols whose line contains $1
+    local total=0 line sz
+    while IFS= read -r line; do
+      [[ "$line" == *"$1"* ]] || continue
+      sz=$(awk '{ print $2 }' <<<"$line")
+      total=$((total + 16#$sz))
+    done <<<"$nm_out"
+    echo "$total"
+  }
+  step=$(size_of "RealtimeCompensator<float>::step(")
+  [[ "$step" -gt 0 ]] || step=$(size_of "lash_fw_step")  # fully inlined into the wrapper
+  wrap=$(size_of "lash_fw_step")
+  tanh=$(size_of " tanhf")
+  expm1=$(size_of " expm1f")
+  conf=$(size_of "RealtimeCompensator<float>::configure(")
+  zoh=$(size_of "zoh_second_order<float>")
+  echo "$nm_out" | grep -E "RealtimeCompensator|lash_fw_step|zoh_second|tanhf|expm1f|validate" || true
+  echo "CODE SIZE (Cortex-M4F, -Os): step() ${step} B (+ wrapper ${wrap} B), libm it calls: tanhf ${tanh} B + expm1f ${expm1} B;" \
+       "step total $((step + tanh + expm1)) B; configure(): $([[ $conf -gt 0 ]] && echo "$conf B" || echo "inlined into its caller") + zoh_second_order ${zoh} B"
+  echo "$step $tanh $expm1" >"$out/step_size.txt"
+  ;;
+qemu)
+  host=$4
+  command -v qemu-system-arm >/dev/null || { echo "SKIP: qemu-system-arm not found (apt-get install qemu-system-arm)"; exit $SKIP; }
+  [[ -f "$out/harness.elf" ]] || { echo "SKIP: $out/harness.elf missing (cross build skipped or failed)"; exit $SKIP; }
+  qemu-system-arm -M help | grep -q '^mps2-an386' || { echo "SKIP: this qemu has no mps2-an386 board"; exit $SKIP; }
+  # semihosting output goes to qemu's stderr
+  target=$(timeout 120 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
+           -semihosting-config enable=on,target=native -kernel "$out/harness.elf" 2>&1)
+  rc=$?
+  echo "target: $target (exit $rc)"
+  [[ $rc -eq 0 ]] || { echo "FAIL: the harness failed on the target"; exit 1; }
+  hostline=$("$host") || { echo "FAIL: host harness failed"; exit 1; }
+  echo "host:   $hostline"
+  get() { sed -n "s/.*$1=\([^ ]*\).*/\1/p" <<<"$2"; }
+  tb=$(get bits "$target") hb=$(get bits "$hostline")
+  if [[ -n "$tb" && "$tb" == "$hb" ]]; then
+    echo "MATCH: float checksum bit-identical on Cortex-M4F (qemu) and host ($tb)"
+    exit 0
+  fi
+  # libm (newlib vs glibc tanhf/expf) may differ by an ulp: accept 1e-4 relative on the checksum.
+  tc=$(get checksum "$target") hc=$(get checksum "$hostline")
+  if awk -v a="$tc" -v b="$hc" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
+    echo "MATCH: float checksum within 1e-4 relative (target $tc, host $hc; bits $tb vs $hb)"
+    exit 0
+  fi
+  echo "FAIL: checksums differ (target $tc, host $hc)"
+  exit 1
+  ;;
+*)
+  echo "usage: $0 cross|qemu <src-dir> <out-dir> [host-harness]"
+  exit 2
+  ;;
+esac

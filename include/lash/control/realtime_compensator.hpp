@@ -1,0 +1,696 @@
+#pragma once
+// RealtimeCompensator<T>: the compensating controller of Merzouki et al. (2004) as a fixed-rate,
+// discrete-time component for a hardware control loop (issue 4, docs/realtime.md).
+//
+//   configure(params)            non-real-time: validates (ParamError "field: reason (got value)"),
+//                                precomputes the discretisation. Never allocates either.
+//   reset(measurement, ref)      starts closed loop bumplessly: velocity filters at rest on the
+//                                measured positions (or at the measured velocities), observers at
+//                                their initial values, the z_d filter on z_d, so the first command is
+//                                the steady command for that state.
+//   reset(measurement, ref, U)   bumpless transfer from another controller commanding U: the first
+//                                command is U, the difference fades with the z_d filter (~50 ms).
+//   step(measurement, ref)       noexcept, allocation-free, no I/O, bounded time: returns the torque,
+//                                a status and the observer diagnostics.
+//
+// The control law is NOT re-implemented here: every sample calls CompensatingController<T>::evaluate
+// (law (31)/(32), observers (11), (35), (38); lash/control/compensating_controller.hpp) on the
+// measured positions and the estimated (or measured) velocities, then advances the controller state
+// xc = [mu_hat, j0_hat, z_f, dz_f, accel] over one sample period Ts:
+//   mu_hat, j0_hat, accel : forward Euler with the derivative evaluate() returns (nonlinear terms;
+//                           j Ts <= 1 and omega_a Ts <= 1 are required; forward Euler makes the
+//                           dirty derivative exact for ramps: y_k+1 = y_k + Ts omega_a (v_k - y_k)).
+//   z_f, dz_f             : exact zero-order-hold discretisation of the linear state-variable filter
+//                           x1' = x2, x2' = wf^2 (z_d - x1) - 2 zeta wf x2 with z_d held over the sample:
+//                           [x1 x2]_k+1 = Phi [x1 x2]_k + Gamma z_d,k  (Phi = e^(A Ts), computed at
+//                           configure; stable for every Ts).
+// Velocities from encoder positions (per encoder, VelocityFilterParams):
+//   tracking         : discrete type-2 tracking loop (the "PLL" of ODrive-style encoder estimators,
+//                      the discrete counterpart of the state-variable differentiator
+//                      v/theta = w^2 s / (s^2 + 2 zeta w s + w^2)):
+//                        p_pred = p + n Ts v;  e = theta - p_pred;  p = p_pred + Ts kp e;  v += Ts ki e
+//                        kp = 2 zeta w, ki = w^2, acceleration estimate a = ki e,
+//                      n = samples since the last accepted reading. Exact in steady state for position
+//                      ramps (velocity) and parabolas (acceleration). Stable iff
+//                      0 < 2 zeta w Ts < 2 and 4 - 4 zeta w Ts - (w Ts)^2 > 0 (checked by validate).
+//   dirty_derivative : p += w Ts (theta - p) with v = (p_new - p_old)/Ts (first-order lag w, exact for
+//                      ramps), acceleration = backward difference of v. Requires w Ts <= 1.
+// The load acceleration the law needs (e_s'' in th_ed', SPEC §5.6) is chosen by `acceleration`, which
+// overrides law.accel_source:
+//   estimated (default): the law's own dirty derivative (omega_a, state `accel`) of the load velocity
+//                        the law is given (law.accel_source := filter);
+//   measured           : Measurement::ddtheta_s (law.accel_source := oracle); when a sample carries no
+//                        (or a non-finite) acceleration, the tracking loop's a = ki e is used instead.
+//
+// Measurement faults (never a non-finite torque; filter and observer states are kept, not poisoned):
+//   motor reading unusable (flag false, non-finite, or |theta - theta_pred| > n max_jump with
+//   theta_pred = last accepted reading + n Ts v_hat, n = samples since it)
+//       -> invalid_measurement, safe command `on_invalid` (hold last U, zero after max_hold_samples,
+//          or zero); all states frozen.
+//   load reading unusable -> load_encoder_lost, `on_load_lost`:
+//       dead_reckoning (default): theta_s := theta_s,last + n Ts v_s,last, theta_s' := v_s,last (held),
+//          mu_hat and j0_hat frozen; the law keeps running on the motor encoder, so the inner loop
+//          (PD on theta_e and -k1 e_z with e_z = K (theta_e - N0 theta_s) - z_f) keeps the actuator
+//          stiff around its operating point, bumpless at the loss. (Substituting theta_e/N0 for the
+//          load would be wrong: the law's load-velocity paths F_hat -> z_d -> Jm/K z_f'' and KD1 KD2
+//          e_s'' then feed the motor velocity and acceleration back positively and the loop diverges.)
+//       hold / zero: safe command as above (motor filter still updated).
+//   reference non-finite -> invalid_reference (safe command); non-finite law output -> numerical_fault
+//   (safe command, state not committed); not configured -> not_configured, U = 0.
+// Saturation |U| <= U_max (status saturated): conditional-integration anti-wind-up: mu_hat is not
+// integrated when its rate has the sign of the saturation (dU/dmu_hat > 0), j0_hat not when its rate
+// times sgn(dth) has it (dU/dj0_hat has the sign of tanh(c_hat dth/2)).
+//
+// C++17, header-only, no exceptions, no RTTI, no heap, no I/O in step(). T = float or double.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+
+#include "lash/control/compensating_controller.hpp"
+#include "lash/control/controller_params.hpp"
+#include "lash/control/reference.hpp"
+#include "lash/model/param_error.hpp"
+
+namespace lash {
+
+/// Outcome of one step() (SPEC-style outcome, not an error). Ordered by increasing severity.
+enum class CompensatorStatus : std::uint8_t {
+  ok = 0,                   ///< normal operation
+  saturated = 1,            ///< |U| clipped to U_max; observers protected from wind-up
+  load_encoder_lost = 2,    ///< load reading unusable this sample; `on_load_lost` policy applied
+  invalid_measurement = 3,  ///< motor reading unusable; safe command `on_invalid`
+  invalid_reference = 4,    ///< reference sample non-finite; safe command `on_invalid`
+  numerical_fault = 5,      ///< the law produced a non-finite value; safe command, state not committed
+  not_configured = 6        ///< configure() has not succeeded; U = 0
+};
+
+inline constexpr const char* to_string(CompensatorStatus s) noexcept {
+  switch (s) {
+    case CompensatorStatus::ok: return "ok";
+    case CompensatorStatus::saturated: return "saturated";
+    case CompensatorStatus::load_encoder_lost: return "load_encoder_lost";
+    case CompensatorStatus::invalid_measurement: return "invalid_measurement";
+    case CompensatorStatus::invalid_reference: return "invalid_reference";
+    case CompensatorStatus::numerical_fault: return "numerical_fault";
+    case CompensatorStatus::not_configured: return "not_configured";
+  }
+  return "?";
+}
+
+/// Fault bits in Diagnostics::faults (why a reading was rejected).
+namespace fault {
+constexpr std::uint16_t motor_flag = 1u << 0;         ///< theta_e_valid == false
+constexpr std::uint16_t motor_nonfinite = 1u << 1;    ///< theta_e NaN/inf
+constexpr std::uint16_t motor_jump = 1u << 2;         ///< |theta_e - last| > n max_jump_e
+constexpr std::uint16_t load_flag = 1u << 3;
+constexpr std::uint16_t load_nonfinite = 1u << 4;
+constexpr std::uint16_t load_jump = 1u << 5;
+constexpr std::uint16_t velocity_nonfinite = 1u << 6; ///< a supplied velocity was non-finite (estimate used)
+constexpr std::uint16_t accel_nonfinite = 1u << 7;    ///< the supplied acceleration was non-finite (estimate used)
+constexpr std::uint16_t reference_nonfinite = 1u << 8;
+constexpr std::uint16_t output_nonfinite = 1u << 9;
+constexpr std::uint16_t hold_expired = 1u << 10;      ///< hold lasted max_hold_samples: zero torque
+constexpr std::uint16_t motor_resync = 1u << 11;      ///< motor estimator re-seeded after a gap (> 4 samples)
+constexpr std::uint16_t load_resync = 1u << 12;       ///< load estimator re-seeded after a gap
+}  // namespace fault
+
+/// Safe command when the motor reading (or the reference) is unusable.
+enum class SafeCommand : std::uint8_t { hold = 0, zero = 1 };
+/// What to do while the load encoder is unusable.
+enum class LoadLossPolicy : std::uint8_t { dead_reckoning = 0, hold = 1, zero = 2 };
+enum class VelocityFilterKind : std::uint8_t { tracking = 0, dirty_derivative = 1 };
+/// Where a derivative comes from: the filters (estimated) or the Measurement (measured / simulator oracle).
+enum class SignalSource : std::uint8_t { estimated = 0, measured = 1 };
+
+/// One sample from the hardware. Positions are the encoder positions (reducer input theta_e and load
+/// theta_s) in rad. Velocities and the load acceleration are optional (tachometer, simulator oracle)
+/// and used only when the corresponding SignalSource is `measured`.
+template <typename T>
+struct Measurement {
+  T theta_e = T(0);           ///< motor-side (reducer input) position [rad]
+  T theta_s = T(0);           ///< load position [rad]
+  bool theta_e_valid = true;  ///< false: encoder fault / no new reading
+  bool theta_s_valid = true;
+  T dtheta_e = T(0), dtheta_s = T(0);  ///< optional velocities [rad/s]
+  bool has_dtheta_e = false, has_dtheta_s = false;
+  T ddtheta_s = T(0);                  ///< optional load acceleration [rad/s^2]
+  bool has_ddtheta_s = false;
+};
+
+template <typename T>
+struct VelocityFilterParams {
+  VelocityFilterKind kind = VelocityFilterKind::tracking;
+  T bandwidth = T(300);  ///< w [rad/s]
+  T zeta = T(1);         ///< tracking loop damping [-]
+
+  ParamError validate(T Ts) const noexcept {
+    if (static_cast<int>(kind) > 1)
+      return {"kind", "unknown velocity filter kind", static_cast<double>(static_cast<int>(kind))};
+    LASH_RETURN_IF_INVALID(detail::require_positive("bandwidth", bandwidth));
+    LASH_RETURN_IF_INVALID(detail::require_positive("zeta", zeta));
+    const T x = bandwidth * Ts;
+    if (kind == VelocityFilterKind::dirty_derivative) {
+      if (x > T(1)) return {"bandwidth", "must satisfy bandwidth * sample_period <= 1", static_cast<double>(bandwidth)};
+    } else {
+      const T alpha = T(2) * zeta * x;
+      if (!(alpha < T(2)) || !(T(4) - T(2) * alpha - x * x > T(0)))
+        return {"bandwidth",
+                "is too high for the sample period (tracking loop unstable: needs 4 - 4 zeta w Ts - (w Ts)^2 > 0)",
+                static_cast<double>(bandwidth)};
+    }
+    return {};
+  }
+};
+
+template <typename T>
+struct RealtimeParams {
+  ControllerParams<T> law{};       ///< the continuous-time law and observers (SPEC §3-§5)
+  T sample_period = T(1e-3);       ///< Ts [s], fixed
+  VelocityFilterParams<T> motor_filter{};
+  VelocityFilterParams<T> load_filter{};
+  SignalSource velocity = SignalSource::estimated;      ///< measured: Measurement velocities when present
+  SignalSource acceleration = SignalSource::estimated;  ///< overrides law.accel_source (see above)
+  T U_max = std::numeric_limits<T>::infinity();         ///< torque limit [N m]
+  T max_jump_e = std::numeric_limits<T>::infinity();    ///< plausibility bound per sample [rad]
+  T max_jump_s = std::numeric_limits<T>::infinity();    ///< [rad]
+  SafeCommand on_invalid = SafeCommand::hold;
+  std::uint32_t max_hold_samples = 100;                 ///< hold at most this many samples, then zero
+  LoadLossPolicy on_load_lost = LoadLossPolicy::dead_reckoning;
+
+  ParamError validate() const noexcept {
+    LASH_RETURN_IF_INVALID(detail::require_positive("sample_period", sample_period));
+    if (!(U_max > T(0))) return {"U_max", "must be > 0 (infinity = no limit)", static_cast<double>(U_max)};
+    if (!(max_jump_e > T(0))) return {"max_jump_e", "must be > 0 (infinity = off)", static_cast<double>(max_jump_e)};
+    if (!(max_jump_s > T(0))) return {"max_jump_s", "must be > 0 (infinity = off)", static_cast<double>(max_jump_s)};
+    if (static_cast<int>(velocity) > 1)
+      return {"velocity", "unknown signal source", static_cast<double>(static_cast<int>(velocity))};
+    if (static_cast<int>(acceleration) > 1)
+      return {"acceleration", "unknown signal source", static_cast<double>(static_cast<int>(acceleration))};
+    if (static_cast<int>(on_invalid) > 1)
+      return {"on_invalid", "unknown safe command", static_cast<double>(static_cast<int>(on_invalid))};
+    if (static_cast<int>(on_load_lost) > 2)
+      return {"on_load_lost", "unknown load-loss policy", static_cast<double>(static_cast<int>(on_load_lost))};
+    const T Ts = sample_period;
+    const T jTs = law.friction_pole() * Ts;
+    if (law.mode != ControllerMode::pure_pd && law.friction_observer.lambda > T(0) && law.model.v_s > T(0) &&
+        jTs > T(1))
+      return {"sample_period", "too long for the friction observer (needs lambda / v_s * Ts <= 1)",
+              static_cast<double>(Ts)};
+    if (acceleration == SignalSource::estimated && law.filters.omega_a * Ts > T(1))
+      return {"sample_period", "too long for the acceleration filter (needs omega_a * Ts <= 1)",
+              static_cast<double>(Ts)};
+    return {};
+  }
+};
+
+/// ParamError plus the prefix of the struct it came from ("law", "motor_filter", ...).
+struct ConfigureResult {
+  ParamError error{};
+  const char* prefix = nullptr;  ///< nullptr: field is relative to RealtimeParams itself
+  constexpr bool ok() const noexcept { return error.ok(); }
+  /// "prefix.field: reason (got value)", the format of lash::ConfigError. Returns snprintf's result.
+  int format(char* buf, std::size_t n) const noexcept {
+    if (error.ok()) return std::snprintf(buf, n, "ok");
+    if (prefix != nullptr)
+      return std::snprintf(buf, n, "%s.%s: %s (got %.12g)", prefix, error.field, error.reason, error.value);
+    return std::snprintf(buf, n, "%s: %s (got %.12g)", error.field, error.reason, error.value);
+  }
+};
+
+template <typename T>
+struct Diagnostics {
+  ControllerOutput<T> law{};   ///< every signal of the law at this sample (law.U is before saturation)
+  T theta_s = T(0);            ///< load position the law used (measured or dead-reckoned) [rad]
+  T dtheta_e = T(0);           ///< motor velocity the law used [rad/s]
+  T dtheta_s = T(0);           ///< load velocity the law used [rad/s]
+  T ddtheta_s = T(0);          ///< load acceleration supplied to the law (oracle input) [rad/s^2]
+  T dtheta_e_est = T(0), dtheta_s_est = T(0);  ///< filter estimates (even when measured ones are used)
+  std::uint16_t faults = 0;    ///< fault:: bits
+  bool mu_frozen = false;      ///< mu_hat not integrated this sample (saturation, load loss, fault)
+  bool j0_frozen = false;
+  std::uint32_t sample = 0;    ///< samples since reset()
+};
+
+template <typename T>
+struct Command {
+  T U = T(0);                                             ///< torque to apply [N m], always finite
+  CompensatorStatus status = CompensatorStatus::not_configured;
+  bool saturated = false;                                 ///< |U| was clipped (also with other statuses)
+  Diagnostics<T> diag{};
+  constexpr bool ok() const noexcept { return status == CompensatorStatus::ok; }
+};
+
+namespace detail {
+
+template <typename T>
+inline bool all_finite(T a, T b, T c) noexcept {
+  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
+}
+
+/// Exact ZOH discretisation of x1' = x2, x2' = w^2 (u - x1) - 2 zeta w x2 over Ts:
+/// x_k+1 = Phi x_k + Gamma u_k. Computed in normalised coordinates (x2 / w) by scaling and squaring
+/// of the augmented 3x3 matrix exponential (Taylor order 12). Non-real-time (configure) helper.
+template <typename T>
+inline void zoh_second_order(T w, T zeta, T Ts, std::array<T, 4>& Phi, std::array<T, 2>& Gamma) noexcept {
+  using M3 = std::array<T, 9>;
+  // Augmented M = Ts * [[0, w, 0], [-w, -2 zeta w, w], [0, 0, 0]] for y = [x1, x2/w, u].
+  M3 M{};
+  M[1] = Ts * w;
+  M[3] = -Ts * w;
+  M[4] = -T(2) * zeta * w * Ts;
+  M[5] = Ts * w;
+  T norm = T(0);
+  for (int i = 0; i < 9; ++i) norm += std::fabs(M[static_cast<std::size_t>(i)]);
+  int s = 0;
+  while (norm > T(0.25) && s < 60) {
+    norm /= T(2);
+    ++s;
+  }
+  T scale = T(1);
+  for (int i = 0; i < s; ++i) scale /= T(2);
+  for (auto& v : M) v *= scale;
+  auto mul = [](const M3& a, const M3& b) {
+    M3 c{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        T acc = T(0);
+        for (int k = 0; k < 3; ++k) acc += a[static_cast<std::size_t>(3 * i + k)] * b[static_cast<std::size_t>(3 * k + j)];
+        c[static_cast<std::size_t>(3 * i + j)] = acc;
+      }
+    return c;
+  };
+  M3 E{};  // Taylor series
+  M3 term{};
+  for (int i = 0; i < 3; ++i) E[static_cast<std::size_t>(4 * i)] = term[static_cast<std::size_t>(4 * i)] = T(1);
+  for (int k = 1; k <= 12; ++k) {
+    term = mul(term, M);
+    for (auto& v : term) v /= T(k);
+    for (std::size_t i = 0; i < 9; ++i) E[i] += term[i];
+  }
+  for (int i = 0; i < s; ++i) E = mul(E, E);
+  // Back to x2 = w y2.
+  Phi = {E[0], E[1] / w, E[3] * w, E[4]};
+  Gamma = {E[2], E[5] * w};
+}
+
+/// Velocity (and acceleration) estimator from one encoder's positions (see the header comment).
+/// `last`/`gap`: the last accepted reading and the samples since (plausibility, dead reckoning).
+/// Numerics: the position estimate is stored as an offset d from the position it was last advanced on
+/// (p = base + d), and innovations are formed from the increment theta - base, which is exact in
+/// floating point for nearby values. A float filter on a 30 rad motor angle therefore resolves
+/// 1e-9 rad innovations instead of the 2e-6 rad spacing of floats near 30.
+template <typename T>
+class PositionDifferentiator {
+ public:
+  void configure(const VelocityFilterParams<T>& p, T Ts) noexcept {
+    kind_ = p.kind;
+    Ts_ = Ts;
+    kp_ = T(2) * p.zeta * p.bandwidth;
+    ki_ = p.bandwidth * p.bandwidth;
+    alpha_ = p.bandwidth * Ts;
+  }
+  void reset(T theta, T velocity) noexcept {
+    base_ = theta;
+    d_ = T(0);
+    v_ = velocity;
+    a_ = T(0);
+    last_ = theta;
+    gap_ = pending_ = 0;
+  }
+  /// Plausibility of a finite reading: |theta - (last + n Ts v)| <= n max_jump, n = samples since the
+  /// last accepted reading (a fast but smooth motion passes; the bound grows over a gap).
+  /// After more than kLockoutGap samples without an accepted reading any finite reading is accepted
+  /// (and re-seeds the estimator): a wrong prediction cannot lock an encoder out for good.
+  static constexpr std::uint32_t kLockoutGap = 8;
+  bool plausible(T theta, T max_jump) const noexcept {
+    if (!std::isfinite(max_jump) || gap_ > kLockoutGap) return true;
+    const T n = static_cast<T>(gap_ + 1u);
+    return std::fabs((theta - last_) - n * Ts_ * v_) <= max_jump * n;
+  }
+  /// Dead-reckoned position now: last accepted reading advanced at the held velocity.
+  T extrapolate() const noexcept { return last_ + static_cast<T>(gap_) * Ts_ * v_; }
+  /// Accept a real reading and update the estimates. After a gap of more than kResyncGap samples the
+  /// estimator is re-seeded (position = reading, velocity = mean velocity over the gap) instead of
+  /// feeding the whole dead-reckoning error into the loop as one innovation.
+  static constexpr std::uint32_t kResyncGap = 4;
+  bool resyncs_next() const noexcept { return gap_ > kResyncGap; }
+  void update(T theta) noexcept {
+    if (gap_ > kResyncGap) {
+      const T n = static_cast<T>(gap_ + 1u);
+      v_ = (theta - last_) / (n * Ts_);
+      a_ = T(0);
+      d_ = T(0);
+      base_ = theta;
+      pending_ = 0;
+    } else {
+      advance(theta);
+    }
+    last_ = theta;
+    gap_ = 0;
+  }
+  /// No usable reading this sample: estimates kept (not poisoned), the gap grows.
+  void skip() noexcept {
+    bump(gap_);
+    bump(pending_);
+  }
+  T velocity() const noexcept { return v_; }
+  T acceleration() const noexcept { return a_; }
+  T position() const noexcept { return base_ + d_; }
+  T last() const noexcept { return last_; }
+  std::uint32_t gap() const noexcept { return gap_; }
+
+ private:
+  static void bump(std::uint32_t& c) noexcept {
+    if (c < 0xFFFFFFF0u) ++c;
+  }
+  void advance(T theta) noexcept {
+    const std::uint32_t steps = pending_ + 1u;
+    const T n = static_cast<T>(steps);
+    const T inc = theta - base_;  // exact for nearby floats
+    if (kind_ == VelocityFilterKind::tracking) {
+      // pred = base + d + n Ts v;  e = theta - pred;  p_new = pred + Ts kp e  =>  d_new = p_new - theta.
+      const T e = inc - d_ - n * Ts_ * v_;
+      d_ = -(T(1) - Ts_ * kp_) * e;
+      v_ += Ts_ * ki_ * e;
+      a_ = ki_ * e;
+    } else {
+      // p_new = theta + k (p_old - theta), k = (1 - w Ts)^steps; v = (p_new - p_old) / (n Ts).
+      T k = T(1);
+      for (std::uint32_t i = 0; i < steps && i < 64u; ++i) k *= (T(1) - alpha_);
+      const T d_new = k * (d_ - inc);
+      const T v_new = (inc + d_new - d_) / (n * Ts_);
+      a_ = (v_new - v_) / (n * Ts_);
+      v_ = v_new;
+      d_ = d_new;
+    }
+    base_ = theta;
+    pending_ = 0;
+  }
+
+  VelocityFilterKind kind_ = VelocityFilterKind::tracking;
+  T Ts_ = T(1e-3), kp_ = T(0), ki_ = T(0), alpha_ = T(0);
+  T base_ = T(0), d_ = T(0), v_ = T(0), a_ = T(0), last_ = T(0);
+  std::uint32_t gap_ = 0, pending_ = 0;
+};
+
+}  // namespace detail
+
+template <typename T>
+class RealtimeCompensator {
+ public:
+  using Params = RealtimeParams<T>;
+  using Law = CompensatingController<T>;
+  using State = typename Law::State;
+
+  RealtimeCompensator() = default;
+
+  /// Validate and precompute. Non-real-time, but allocation- and exception-free. On failure the
+  /// compensator is left unconfigured (step() returns not_configured).
+  ConfigureResult configure(const Params& p) noexcept {
+    configured_ = false;
+    initialised_ = false;
+    ConfigureResult r;
+    r.error = p.law.validate();
+    if (!r.error.ok()) { r.prefix = "law"; return r; }
+    r.error = p.motor_filter.validate(p.sample_period);
+    if (!r.error.ok()) { r.prefix = "motor_filter"; return r; }
+    r.error = p.load_filter.validate(p.sample_period);
+    if (!r.error.ok()) { r.prefix = "load_filter"; return r; }
+    r.error = p.validate();
+    if (!r.error.ok()) return r;
+    p_ = p;
+    p_.law.accel_source = p.acceleration == SignalSource::measured ? AccelSource::oracle : AccelSource::filter;
+    law_ = Law(p_.law);
+    motor_.configure(p.motor_filter, p.sample_period);
+    load_.configure(p.load_filter, p.sample_period);
+    detail::zoh_second_order(p.law.filters.omega_f, p.law.filters.zeta, p.sample_period, Phi_, Gamma_);
+    configured_ = true;
+    return r;
+  }
+
+  /// Start closed loop on measurement `m`: bumpless (first command = steady command for that state).
+  /// Needs both encoders valid and finite; returns ok, invalid_measurement, load_encoder_lost,
+  /// invalid_reference or not_configured (then the compensator stays uninitialised).
+  CompensatorStatus reset(const Measurement<T>& m, const ReferenceSample<T>& ref = {}) noexcept {
+    if (!configured_) return CompensatorStatus::not_configured;
+    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) return CompensatorStatus::invalid_reference;
+    if (!m.theta_e_valid || !std::isfinite(m.theta_e)) return CompensatorStatus::invalid_measurement;
+    if (!m.theta_s_valid || !std::isfinite(m.theta_s)) return CompensatorStatus::load_encoder_lost;
+    const T ve = (m.has_dtheta_e && std::isfinite(m.dtheta_e)) ? m.dtheta_e : T(0);
+    const T vs = (m.has_dtheta_s && std::isfinite(m.dtheta_s)) ? m.dtheta_s : T(0);
+    motor_.reset(m.theta_e, ve);
+    load_.reset(m.theta_s, vs);
+    ControllerInput<T> in;
+    in.th_e = m.theta_e;
+    in.dth_e = ve;
+    in.th_s = m.theta_s;
+    in.dth_s = vs;
+    in.ddth_s = T(0);
+    x_ = law_.initial_state(in, ref);
+    in_reset_ = in;
+    U_last_ = T(0);
+    hold_count_ = 0;
+    sample_ = 0;
+    initialised_ = true;
+    return CompensatorStatus::ok;
+  }
+
+  /// Bumpless transfer from another controller that is commanding `U_now`: as reset(m, ref), then the
+  /// z_d filter state is offset so that the first command equals U_now (U is affine in z_f with slope
+  /// KP1/K + k1 - Jm wf^2/K); the difference then moves smoothly with the filter's own dynamics
+  /// (critically damped at omega_f: ~1.2x after 3 ms, < 1 % after 50 ms at omega_f = 200 rad/s).
+  /// Not possible in pure_pd mode (z_f unused): plain reset there.
+  CompensatorStatus reset(const Measurement<T>& m, const ReferenceSample<T>& ref, T U_now) noexcept {
+    const CompensatorStatus st = reset(m, ref);
+    if (st != CompensatorStatus::ok || !std::isfinite(U_now) || p_.law.mode == ControllerMode::pure_pd) return st;
+    ControllerOutput<T> o0, o1;
+    State dx{};
+    State x1 = x_;
+    law_.evaluate(x_, in_reset_, ref, o0, dx);
+    x1[ControllerIndex::z_f] += T(1);
+    law_.evaluate(x1, in_reset_, ref, o1, dx);
+    const T slope = o1.U - o0.U;
+    if (std::isfinite(slope) && std::fabs(slope) > T(1e-6)) {
+      const T U_target = U_now > p_.U_max ? p_.U_max : (U_now < -p_.U_max ? -p_.U_max : U_now);
+      x_[ControllerIndex::z_f] += (U_target - o0.U) / slope;
+    }
+    U_last_ = U_now;
+    return st;
+  }
+
+  /// One control period. If reset() has not succeeded yet, the first usable measurement resets.
+  Command<T> step(const Measurement<T>& m, const ReferenceSample<T>& ref) noexcept {
+    Command<T> c;
+    if (!configured_) {
+      c.U = T(0);
+      c.status = CompensatorStatus::not_configured;
+      return c;
+    }
+    std::uint16_t faults = 0;
+    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) {
+      faults |= fault::reference_nonfinite;
+      if (initialised_) { motor_.skip(); load_.skip(); }
+      return safe(c, CompensatorStatus::invalid_reference, faults, p_.on_invalid);
+    }
+    if (!initialised_) {  // first usable sample: bumpless start
+      const CompensatorStatus rs = reset(m, ref);
+      if (rs != CompensatorStatus::ok) {
+        check(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, faults, fault::motor_flag, fault::motor_nonfinite,
+              fault::motor_jump);
+        check(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, faults, fault::load_flag, fault::load_nonfinite,
+              fault::load_jump);
+        return safe(c, rs, faults, SafeCommand::zero);
+      }
+    }
+    const bool e_ok = check(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, faults, fault::motor_flag,
+                            fault::motor_nonfinite, fault::motor_jump);
+    const bool s_ok = check(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, faults, fault::load_flag,
+                            fault::load_nonfinite, fault::load_jump);
+    if (!e_ok) {
+      motor_.skip();
+      load_.skip();
+      return safe(c, CompensatorStatus::invalid_measurement, faults, p_.on_invalid);
+    }
+    // Filter updates are made on copies and committed only with the rest of the state.
+    detail::PositionDifferentiator<T> mf = motor_, lf = load_;
+    if (mf.resyncs_next()) faults |= fault::motor_resync;
+    mf.update(m.theta_e);
+    if (s_ok) {
+      if (lf.resyncs_next()) faults |= fault::load_resync;
+      lf.update(m.theta_s);
+    }
+
+    const NominalModel<T>& nm = p_.law.model;
+    const bool use_meas_v = p_.velocity == SignalSource::measured;
+    T dth_e = mf.velocity();
+    if (use_meas_v && m.has_dtheta_e) {
+      if (std::isfinite(m.dtheta_e)) dth_e = m.dtheta_e; else faults |= fault::velocity_nonfinite;
+    }
+    ControllerInput<T> in;
+    in.th_e = m.theta_e;
+    in.dth_e = dth_e;
+    bool freeze_obs = false;
+    if (s_ok) {
+      in.th_s = m.theta_s;
+      in.dth_s = lf.velocity();
+      if (use_meas_v && m.has_dtheta_s) {
+        if (std::isfinite(m.dtheta_s)) in.dth_s = m.dtheta_s; else faults |= fault::velocity_nonfinite;
+      }
+      in.ddth_s = lf.acceleration();
+      if (p_.acceleration == SignalSource::measured && m.has_ddtheta_s) {
+        if (std::isfinite(m.ddtheta_s)) in.ddth_s = m.ddtheta_s; else faults |= fault::accel_nonfinite;
+      }
+    } else {
+      if (p_.on_load_lost != LoadLossPolicy::dead_reckoning) {
+        motor_ = mf;
+        load_.skip();
+        const SafeCommand sc = p_.on_load_lost == LoadLossPolicy::zero ? SafeCommand::zero : SafeCommand::hold;
+        return safe(c, CompensatorStatus::load_encoder_lost, faults, sc);
+      }
+      lf.skip();
+      in.th_s = lf.extrapolate();
+      in.dth_s = lf.velocity();
+      in.ddth_s = T(0);
+      freeze_obs = true;
+    }
+
+    ControllerOutput<T> out;
+    State dx{};
+    law_.evaluate(x_, in, ref, out, dx);
+    T U = out.U;
+    bool finite = std::isfinite(U);
+    for (std::size_t i = 0; i < dx.size(); ++i) finite = finite && std::isfinite(dx[i]);
+    if (!finite) {
+      faults |= fault::output_nonfinite;
+      motor_.skip();
+      load_.skip();
+      return safe(c, CompensatorStatus::numerical_fault, faults, p_.on_invalid);
+    }
+    int sat = 0;
+    if (U > p_.U_max) { U = p_.U_max; sat = 1; }
+    else if (U < -p_.U_max) { U = -p_.U_max; sat = -1; }
+
+    // Advance the controller state over Ts (see the header comment for the method).
+    const T Ts = p_.sample_period;
+    State xn = x_;
+    const T dth = in.th_e - nm.N0 * in.th_s;
+    const T sdth = dth > T(0) ? T(1) : (dth < T(0) ? T(-1) : T(0));
+    const T rate_mu = dx[ControllerIndex::mu_hat];
+    const T rate_j0 = dx[ControllerIndex::j0_hat];
+    const bool mu_frozen = freeze_obs || (sat != 0 && static_cast<T>(sat) * rate_mu > T(0));
+    const bool j0_frozen = freeze_obs || (sat != 0 && static_cast<T>(sat) * rate_j0 * sdth > T(0));
+    if (!mu_frozen) xn[ControllerIndex::mu_hat] += Ts * rate_mu;
+    if (!j0_frozen) xn[ControllerIndex::j0_hat] = law_.project_j0(xn[ControllerIndex::j0_hat] + Ts * rate_j0);
+    if (p_.law.mode != ControllerMode::pure_pd) {
+      const T x1 = x_[ControllerIndex::z_f], x2 = x_[ControllerIndex::dz_f];
+      xn[ControllerIndex::z_f] = Phi_[0] * x1 + Phi_[1] * x2 + Gamma_[0] * out.z_d;
+      xn[ControllerIndex::dz_f] = Phi_[2] * x1 + Phi_[3] * x2 + Gamma_[1] * out.z_d;
+    }
+    xn[ControllerIndex::accel] += Ts * dx[ControllerIndex::accel];
+    for (std::size_t i = 0; i < xn.size(); ++i) finite = finite && std::isfinite(xn[i]);
+    if (!finite) {
+      faults |= fault::output_nonfinite;
+      motor_.skip();
+      load_.skip();
+      return safe(c, CompensatorStatus::numerical_fault, faults, p_.on_invalid);
+    }
+    x_ = xn;
+    motor_ = mf;
+    load_ = lf;
+    U_last_ = U;
+    hold_count_ = 0;
+    ++sample_;
+
+    c.U = U;
+    c.saturated = sat != 0;
+    c.status = !s_ok ? CompensatorStatus::load_encoder_lost
+                     : (sat != 0 ? CompensatorStatus::saturated : CompensatorStatus::ok);
+    fill(c.diag, out, in, faults, mu_frozen, j0_frozen);
+    return c;
+  }
+
+  bool configured() const noexcept { return configured_; }
+  bool initialised() const noexcept { return initialised_; }
+  const Params& params() const noexcept { return p_; }
+  const Law& law() const noexcept { return law_; }
+  /// Controller state [mu_hat, j0_hat, z_f, dz_f, accel] (ControllerIndex order).
+  const State& state() const noexcept { return x_; }
+  /// Last torque actually commanded (what `hold` repeats).
+  T last_command() const noexcept { return U_last_; }
+  /// The ZOH matrices of the z_d filter (for tests and documentation).
+  const std::array<T, 4>& zd_filter_phi() const noexcept { return Phi_; }
+  const std::array<T, 2>& zd_filter_gamma() const noexcept { return Gamma_; }
+
+ private:
+  static bool check(T theta, bool valid, const detail::PositionDifferentiator<T>& f, T max_jump,
+                    std::uint16_t& faults, std::uint16_t b_flag, std::uint16_t b_nonfinite,
+                    std::uint16_t b_jump) noexcept {
+    if (!valid) { faults = static_cast<std::uint16_t>(faults | b_flag); return false; }
+    if (!std::isfinite(theta)) { faults = static_cast<std::uint16_t>(faults | b_nonfinite); return false; }
+    if (!f.plausible(theta, max_jump)) { faults = static_cast<std::uint16_t>(faults | b_jump); return false; }
+    return true;
+  }
+
+  /// Safe command: hold the last command (at most max_hold_samples in a row, then zero) or zero.
+  /// No state is advanced.
+  Command<T>& safe(Command<T>& c, CompensatorStatus st, std::uint16_t faults, SafeCommand sc) noexcept {
+    T U = T(0);
+    if (sc == SafeCommand::hold) {
+      if (hold_count_ >= p_.max_hold_samples) {
+        faults = static_cast<std::uint16_t>(faults | fault::hold_expired);
+      } else {
+        U = U_last_;
+      }
+    }
+    if (hold_count_ < 0xFFFFFFF0u) ++hold_count_;
+    U_last_ = U;
+    c.U = U;
+    c.status = st;
+    c.saturated = false;
+    c.diag = Diagnostics<T>{};
+    c.diag.law.mu_hat = x_[ControllerIndex::mu_hat];
+    c.diag.law.j0_hat = x_[ControllerIndex::j0_hat];
+    c.diag.law.z_f = x_[ControllerIndex::z_f];
+    c.diag.law.dz_f = x_[ControllerIndex::dz_f];
+    c.diag.law.U = U;
+    c.diag.dtheta_e_est = motor_.velocity();
+    c.diag.dtheta_s_est = load_.velocity();
+    c.diag.faults = faults;
+    c.diag.mu_frozen = c.diag.j0_frozen = true;
+    c.diag.sample = sample_;
+    return c;
+  }
+
+  void fill(Diagnostics<T>& d, const ControllerOutput<T>& out, const ControllerInput<T>& in,
+            std::uint16_t faults, bool mu_frozen, bool j0_frozen) const noexcept {
+    d.law = out;
+    d.theta_s = in.th_s;
+    d.dtheta_e = in.dth_e;
+    d.dtheta_s = in.dth_s;
+    d.ddtheta_s = in.ddth_s;
+    d.dtheta_e_est = motor_.velocity();
+    d.dtheta_s_est = load_.velocity();
+    d.faults = faults;
+    d.mu_frozen = mu_frozen;
+    d.j0_frozen = j0_frozen;
+    d.sample = sample_;
+  }
+
+  Params p_{};
+  Law law_{};
+  detail::PositionDifferentiator<T> motor_{}, load_{};
+  std::array<T, 4> Phi_{};
+  std::array<T, 2> Gamma_{};
+  State x_{};
+  ControllerInput<T> in_reset_{};
+  T U_last_ = T(0);
+  std::uint32_t hold_count_ = 0;
+  std::uint32_t sample_ = 0;
+  bool configured_ = false;
+  bool initialised_ = false;
+};
+
+}  // namespace lash

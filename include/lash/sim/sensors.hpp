@@ -1,0 +1,131 @@
+#pragma once
+// Sensor and actuator realism for the simulator's sampled mode (issue 4, point 2; docs/realtime.md).
+//
+// At each controller sample k the bench "reads" the two encoders:
+//   theta_meas = q floor((theta + n) / q),   q = 2 pi / counts_per_rev,   n ~ N(0, noise_std^2)
+// (an incremental encoder counts whole increments: floor, so the reading is up to one count *below*
+// the true angle; counts_per_rev = 0 means no quantisation, noise_std = 0 no noise). The noise is drawn
+// from one std::mt19937_64 seeded with `seed` (motor then load at every sample): runs are reproducible,
+// no wall clock is involved. The reading the controller gets at sample k is the one taken at sample
+// k - delay_samples (a ring buffer of delay_samples + 1 readings, allocated once at construction and
+// filled with the first reading). The actuator clips the commanded torque: |U| <= torque_limit.
+//
+// When SensorParams::active() (any non-ideal setting, a finite torque_limit, or realtime = true) and the
+// controller is sampled (simulation.sample_rate > 0), the simulator runs the RealtimeCompensator on
+// these readings (positions only: velocities and acceleration from its filters, whose bandwidths are
+// set here) instead of evaluating the continuous law on the true plant state.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "lash/control/realtime_compensator.hpp"
+#include "lash/model/param_error.hpp"
+
+namespace lash::sim {
+
+struct EncoderParams {
+  double counts_per_rev = 0.0;  ///< counts per revolution of this shaft; 0 = ideal (no quantisation)
+  double noise_std = 0.0;       ///< Gaussian noise on the angle before quantisation [rad]
+  /// `counts_key`/`noise_key`: the field names to report (e.g. "motor_counts_per_rev").
+  ParamError validate(const char* counts_key, const char* noise_key) const noexcept {
+    if (!(counts_per_rev >= 0.0) || !std::isfinite(counts_per_rev))
+      return {counts_key, "must be finite and >= 0 (0 = ideal)", counts_per_rev};
+    if (counts_per_rev > 0.0 && counts_per_rev < 4.0) return {counts_key, "must be >= 4 (or 0 = ideal)", counts_per_rev};
+    LASH_RETURN_IF_INVALID(detail::require_nonnegative(noise_key, noise_std));
+    return {};
+  }
+  bool ideal() const noexcept { return counts_per_rev == 0.0 && noise_std == 0.0; }
+  double quantum() const noexcept { return counts_per_rev > 0.0 ? 2.0 * 3.14159265358979323846 / counts_per_rev : 0.0; }
+};
+
+struct SensorParams {
+  EncoderParams motor{};   ///< encoder on theta_e (reducer input / motor shaft)
+  EncoderParams load{};    ///< encoder on theta_s (load)
+  int delay_samples = 0;   ///< whole controller samples between reading and use
+  int seed = 1;            ///< noise generator seed (>= 0; an int so that TOML/JSON carry it exactly)
+  double torque_limit = std::numeric_limits<double>::infinity();  ///< actuator |U| limit [N m]
+  bool realtime = false;   ///< run the RealtimeCompensator even with ideal sensors
+  // RealtimeCompensator estimator settings used by the simulator (lash/control/realtime_compensator.hpp).
+  double motor_filter_bandwidth = 300.0;  ///< tracking-loop bandwidth on theta_e [rad/s]
+  double load_filter_bandwidth = 300.0;   ///< tracking-loop bandwidth on theta_s [rad/s]
+
+  /// Any effect at all (otherwise the simulator keeps its ideal sampled path).
+  bool active() const noexcept {
+    return realtime || !motor.ideal() || !load.ideal() || delay_samples != 0 || std::isfinite(torque_limit);
+  }
+  ParamError validate() const noexcept {
+    LASH_RETURN_IF_INVALID(motor.validate("motor.counts_per_rev", "motor.noise_std"));
+    LASH_RETURN_IF_INVALID(load.validate("load.counts_per_rev", "load.noise_std"));
+    if (seed < 0) return {"seed", "must be >= 0", static_cast<double>(seed)};
+    if (delay_samples < 0 || delay_samples > 10000)
+      return {"delay_samples", "must be in [0, 10000]", static_cast<double>(delay_samples)};
+    if (!(torque_limit > 0.0)) return {"torque_limit", "must be > 0 (inf = no limit)", torque_limit};
+    LASH_RETURN_IF_INVALID(detail::require_positive("motor_filter_bandwidth", motor_filter_bandwidth));
+    LASH_RETURN_IF_INVALID(detail::require_positive("load_filter_bandwidth", load_filter_bandwidth));
+    return {};
+  }
+
+  /// The compensator parameters the simulator uses with law `law` at sample period Ts.
+  RealtimeParams<double> compensator(const ControllerParams<double>& law, double Ts) const noexcept {
+    RealtimeParams<double> p;
+    p.law = law;
+    p.sample_period = Ts;
+    p.motor_filter.bandwidth = motor_filter_bandwidth;
+    p.load_filter.bandwidth = load_filter_bandwidth;
+    p.velocity = SignalSource::estimated;
+    p.acceleration = SignalSource::estimated;
+    p.U_max = torque_limit;
+    return p;
+  }
+
+};
+
+/// Actuator saturation.
+inline double saturate(double U, double limit) noexcept {
+  if (U > limit) return limit;
+  if (U < -limit) return -limit;
+  return U;
+}
+
+/// The two encoders of the simulated bench (not real-time code: it lives on the simulator side).
+class SensorModel {
+ public:
+  explicit SensorModel(const SensorParams& p)
+      : p_(p), rng_(static_cast<std::uint64_t>(p.seed)), ring_(static_cast<std::size_t>(p.delay_samples) + 1u) {}
+
+  /// Read both encoders at one controller sample (true angles in) and return the reading the
+  /// controller receives now (delayed by delay_samples).
+  Measurement<double> sample(double theta_e, double theta_s) {
+    Measurement<double> m;
+    m.theta_e = read(p_.motor, theta_e);
+    m.theta_s = read(p_.load, theta_s);
+    if (!primed_) {
+      for (auto& r : ring_) r = m;
+      primed_ = true;
+    }
+    ring_[head_] = m;
+    head_ = (head_ + 1u) % ring_.size();
+    return ring_[head_];  // the oldest entry: written delay_samples samples ago
+  }
+  const SensorParams& params() const noexcept { return p_; }
+
+ private:
+  double read(const EncoderParams& e, double theta) {
+    double v = theta;
+    if (e.noise_std > 0.0) v += e.noise_std * normal_(rng_);
+    const double q = e.quantum();
+    if (q > 0.0) v = q * std::floor(v / q);
+    return v;
+  }
+
+  SensorParams p_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::vector<Measurement<double>> ring_;
+  std::size_t head_ = 0;
+  bool primed_ = false;
+};
+
+}  // namespace lash::sim

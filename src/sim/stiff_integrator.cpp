@@ -1,0 +1,119 @@
+// simulate() with Integrator::rosenbrock4: adaptive RODAS4 steps over the stacked closed-loop ODE,
+// rows recorded on the same time grid as the fixed-step integrators through the dense output.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "lash/sim/closed_loop_jacobian.hpp"
+#include "lash/sim/stiff_integrator.hpp"
+#include "stiff_run.hpp"
+
+namespace lash::sim::detail {
+
+SimulationResult run_rosenbrock4(const Scenario& sc, const RunHooks& hooks) {
+  const SimulationParams& sp = sc.simulation;
+  const Plant<double> plant(sc.plant);
+  const CompensatingController<double> ctrl(sc.controller);
+  const ClosedLoopSystem sys(plant, ctrl, sc.reference);
+
+  Plant<double>::State xp0{};
+  xp0[PlantIndex::th_s] = sc.initial.theta_s;
+  xp0[PlantIndex::dth_s] = sc.initial.dtheta_s;
+  xp0[PlantIndex::th_e] = sc.initial.theta_e.value_or(sc.plant.N0 * sc.initial.theta_s);
+  xp0[PlantIndex::dth_e] = sc.initial.dtheta_e;
+  xp0[PlantIndex::mu] = sc.initial.mu;
+  ClosedLoopState x = sys.initial_state(xp0, 0.0);
+
+  const auto n_steps = static_cast<std::size_t>(std::llround(sp.duration / sp.dt));
+  const auto dec = static_cast<std::size_t>(sp.decimation);
+  const double t_final = static_cast<double>(n_steps) * sp.dt;
+
+  SimulationResult res;
+  res.trajectory.reserve(n_steps / dec + 2);
+
+  ClosedLoopState dx{};
+  auto record = [&](double t, const ClosedLoopState& xs) {
+    ClosedLoopEval e;
+    sys.evaluate(xs, dx, t, e);
+    const Trajectory::Row row = hooks.make_row(t, xs, e);
+    const int bad = hooks.first_nonfinite(row);
+    if (bad >= 0) {
+      res.status = RunStatus::diverged;
+      res.diverged_state = std::string(column_names()[static_cast<std::size_t>(bad)]);
+      res.diverged_value = row[static_cast<std::size_t>(bad)];
+      return false;
+    }
+    res.trajectory.push(row);
+    return true;
+  };
+
+  StiffSettings settings;
+  settings.rtol = sp.rtol;
+  settings.atol = sp.atol;
+  settings.h_initial = std::min(sp.dt, 1e-5);
+  Rosenbrock4<kClosedLoopStates> stepper(settings);
+  stepper.initialize(x, 0.0);
+  // Analytic Jacobian where it covers the configuration, finite differences otherwise.
+  const bool analytic = ClosedLoopJacobian::supported(sys);
+  const ClosedLoopJacobian analytic_jac(sys);
+  FiniteDifferenceJacobian fd_jac;
+  auto rhs = [&sys](const ClosedLoopState& xs, ClosedLoopState& d, double t) { sys(xs, d, t); };
+  auto step = [&]() {
+    return analytic ? stepper.step(rhs, analytic_jac, t_final) : stepper.step(rhs, fd_jac, t_final);
+  };
+
+  auto finish = [&]() -> SimulationResult {  // moves the result out (no copy of the trajectory)
+    res.steps = stepper.stats().accepted;
+    res.rhs_evaluations = stepper.stats().rhs_evaluations;
+    return std::move(res);
+  };
+
+  res.t_end = 0.0;
+  if (!record(0.0, x)) return finish();
+  std::size_t next = std::min(dec, n_steps);  // index k of the next row (t = k dt)
+  ClosedLoopState xr{};
+  while (next <= n_steps) {
+    if (!step()) {
+      stepper.current_state(x);
+      const int bad = hooks.first_bad_state(x, sp);
+      res.status = RunStatus::diverged;
+      res.diverged_state = bad >= 0 ? state_name(bad) : "step_size";
+      res.diverged_value = bad >= 0 ? x[static_cast<std::size_t>(bad)] : stepper.step_size();
+      res.t_end = stepper.time();
+      return finish();
+    }
+    stepper.current_state(x);
+    const int bad = hooks.first_bad_state(x, sp);
+    if (bad >= 0) {
+      res.status = RunStatus::diverged;
+      res.diverged_state = state_name(bad);
+      res.diverged_value = x[static_cast<std::size_t>(bad)];
+      res.t_end = stepper.time();
+      return finish();
+    }
+    const double t_now = stepper.time();
+    while (next <= n_steps) {
+      const double t_row = next == n_steps ? t_final : static_cast<double>(next) * sp.dt;
+      if (t_row > t_now) break;
+      if (t_row == t_now) {
+        xr = x;
+      } else {
+        stepper.dense_state(t_row, xr);
+      }
+      if (!record(t_row, xr)) {
+        res.t_end = t_row;
+        return finish();
+      }
+      if (next == n_steps) {
+        next = n_steps + 1;
+      } else {
+        next = std::min(next + dec, n_steps);
+      }
+    }
+  }
+  res.t_end = t_final;
+  return finish();
+}
+
+}  // namespace lash::sim::detail

@@ -1,0 +1,47 @@
+# Firmware-ready core (issue 4, point 5; docs/realtime.md). Included from tests/CMakeLists.txt.
+#   firmware.cxx17_strict_{host,freestanding}  the compensator headers in a C++17 TU, float and double
+#       instantiated, -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion -Wconversion
+#       -Wsign-conversion -Werror (firmware/compile_check.cpp), hosted and -ffreestanding; and with clang++
+#       (firmware.cxx17_strict_clang) when it is installed.
+#   firmware.host_harness      the float harness (firmware/harness.cpp) built for the host, run.
+#   firmware.cortex_m4f_build  cross-compiled with arm-none-eabi-g++ for Cortex-M4F; prints the step's
+#                              code size. SKIPPED (exit 77) when the toolchain is missing.
+#   firmware.cortex_m4f_qemu   run under qemu-system-arm -M mps2-an386 with semihosting; the float
+#                              checksum must match the host run. SKIPPED when qemu is missing.
+set(LASH_FW_STRICT -std=c++17 -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion
+    -Wconversion -Wsign-conversion -Wshadow -Werror -O2 -I${PROJECT_SOURCE_DIR}/include)
+add_test(NAME firmware.cxx17_strict_host
+         COMMAND ${CMAKE_CXX_COMPILER} ${LASH_FW_STRICT} -c ${PROJECT_SOURCE_DIR}/firmware/compile_check.cpp
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/fw_compile_check.o)
+add_test(NAME firmware.cxx17_strict_freestanding
+         COMMAND ${CMAKE_CXX_COMPILER} ${LASH_FW_STRICT} -ffreestanding -c
+                 ${PROJECT_SOURCE_DIR}/firmware/compile_check.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/fw_compile_check_fs.o)
+
+# The same with clang when it is installed (skipped otherwise).
+find_program(LASH_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
+if(LASH_CLANGXX)
+  add_test(NAME firmware.cxx17_strict_clang
+           COMMAND ${LASH_CLANGXX} ${LASH_FW_STRICT} -Wimplicit-float-conversion -ffreestanding -c
+                   ${PROJECT_SOURCE_DIR}/firmware/compile_check.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/fw_compile_check_clang.o)
+else()
+  add_test(NAME firmware.cxx17_strict_clang COMMAND sh -c "echo 'SKIP: clang++ not found'; exit 77")
+  set_tests_properties(firmware.cxx17_strict_clang PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# The harness on the host: same source, same flags as on the target (float, no FMA contraction).
+add_executable(lash_fw_harness_host ${PROJECT_SOURCE_DIR}/firmware/harness.cpp)
+set_target_properties(lash_fw_harness_host PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_include_directories(lash_fw_harness_host PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_options(lash_fw_harness_host PRIVATE -ffreestanding -fno-exceptions -fno-rtti -ffp-contract=off
+                       -Wall -Wextra -Wdouble-promotion -Wconversion -Werror)
+add_test(NAME firmware.host_harness COMMAND lash_fw_harness_host)
+set_tests_properties(firmware.host_harness PROPERTIES PASS_REGULAR_EXPRESSION "lash-fw steps=4000 .* other=0")
+
+set(LASH_FW_OUT ${CMAKE_CURRENT_BINARY_DIR}/firmware)
+add_test(NAME firmware.cortex_m4f_build
+         COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/run_firmware_test.sh cross ${PROJECT_SOURCE_DIR} ${LASH_FW_OUT})
+set_tests_properties(firmware.cortex_m4f_build PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_SETUP lash_fw_elf TIMEOUT 300)
+add_test(NAME firmware.cortex_m4f_qemu
+         COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/run_firmware_test.sh qemu ${PROJECT_SOURCE_DIR} ${LASH_FW_OUT}
+                 $<TARGET_FILE:lash_fw_harness_host>)
+set_tests_properties(firmware.cortex_m4f_qemu PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED lash_fw_elf TIMEOUT 300)

@@ -1,0 +1,307 @@
+// The adaptive stiff integrator (Integrator::rosenbrock4, lash/sim/stiff_integrator.hpp): accuracy on
+// problems with known solutions, dense output, and agreement with fixed-step RK4 at a small step on
+// both paper scenarios. Accuracy only: nothing here is timed (speed is in bench/, docs/performance.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "lash/io/config_error.hpp"
+#include "lash/sim/closed_loop_jacobian.hpp"
+#include "lash/sim/simulator.hpp"
+#include "lash/sim/stiff_integrator.hpp"
+#include "paper_cases.hpp"
+
+namespace {
+
+using lash::sim::Column;
+using lash::sim::FiniteDifferenceJacobian;
+using lash::sim::Integrator;
+using lash::sim::Rosenbrock4;
+using lash::sim::StiffSettings;
+
+// Prothero-Robinson problem y' = lambda (y - cos t) - sin t, y(0) = 1: exact y = cos t for every
+// lambda; with lambda = -1e6 an explicit method would need h < 3e-6.
+struct ProtheroRobinson {
+  double lambda;
+  void operator()(const std::array<double, 1>& y, std::array<double, 1>& dy, double t) const {
+    dy[0] = lambda * (y[0] - std::cos(t)) - std::sin(t);
+  }
+};
+
+template <int N, class Sys>
+double integrate_to(Rosenbrock4<N>& r, Sys& sys, double t_end) {
+  FiniteDifferenceJacobian fd;
+  while (r.time() < t_end)
+    if (!r.step(sys, fd, t_end)) return NAN;
+  return r.time();
+}
+
+TEST(Rosenbrock4, VeryStiffProtheroRobinsonWithFewSteps) {
+  ProtheroRobinson sys{-1e6};
+  StiffSettings s;
+  s.rtol = s.atol = 1e-8;
+  Rosenbrock4<1> r(s);
+  r.initialize({1.0}, 0.0);
+  ASSERT_DOUBLE_EQ(integrate_to(r, sys, 10.0), 10.0);
+  std::array<double, 1> y{};
+  r.current_state(y);
+  EXPECT_NEAR(y[0], std::cos(10.0), 1e-7);
+  // Step count follows the smooth solution, not the 1e-6 s stiffness time scale (10 s / 3e-6 s = 3e6).
+  EXPECT_LT(r.stats().accepted, 2000u);
+}
+
+// Linear oscillator with a fast decaying mode: x'' = -x plus an independent z' = -1e4 (z - sin t).
+struct StiffOscillator {
+  void operator()(const std::array<double, 3>& x, std::array<double, 3>& dx, double t) const {
+    dx[0] = x[1];
+    dx[1] = -x[0];
+    dx[2] = -1e4 * (x[2] - std::sin(t)) + std::cos(t);  // exact z = sin t (from z(0) = 0)
+  }
+};
+
+TEST(Rosenbrock4, ErrorFallsWithTolerance) {
+  StiffOscillator sys;
+  double prev = 1.0;
+  for (double tol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+    StiffSettings s;
+    s.rtol = s.atol = tol;
+    Rosenbrock4<3> r(s);
+    r.initialize({1.0, 0.0, 0.0}, 0.0);
+    ASSERT_DOUBLE_EQ(integrate_to(r, sys, 20.0), 20.0);
+    std::array<double, 3> x{};
+    r.current_state(x);
+    const double err = std::max({std::fabs(x[0] - std::cos(20.0)), std::fabs(x[1] + std::sin(20.0)),
+                                 std::fabs(x[2] - std::sin(20.0))});
+    EXPECT_LT(err, 200 * tol) << "tol " << tol;
+    EXPECT_LT(err, prev) << "tol " << tol;
+    prev = err;
+  }
+}
+
+TEST(Rosenbrock4, DenseOutputBetweenSteps) {
+  StiffOscillator sys;
+  StiffSettings s;
+  s.rtol = s.atol = 1e-9;
+  Rosenbrock4<3> r(s);
+  r.initialize({1.0, 0.0, 0.0}, 0.0);
+  FiniteDifferenceJacobian fd;
+  double worst = 0.0;
+  int checked = 0;
+  while (r.time() < 10.0) {
+    ASSERT_TRUE(r.step(sys, fd, 10.0));
+    for (double f : {0.25, 0.5, 0.75}) {
+      const double t = r.previous_time() + f * (r.time() - r.previous_time());
+      std::array<double, 3> x{};
+      r.dense_state(t, x);
+      worst = std::max({worst, std::fabs(x[0] - std::cos(t)), std::fabs(x[2] - std::sin(t))});
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 30);
+  EXPECT_LT(worst, 1e-6);  // 3rd-order interpolant inside steps taken for 1e-9 per step
+}
+
+// ---- the closed loop ------------------------------------------------------------------------------
+
+// Analytic Jacobian against central differences (Pinocchio-style check) on random states, for every
+// option it covers. Velocities are drawn both at the scale of the motion and inside the tanh(v/eps)
+// sign band, where the stiffness is.
+TEST(ClosedLoopJacobian, MatchesCentralDifferencesForEveryOption) {
+  using lash::sim::ClosedLoopState;
+  using lash::sim::ClosedLoopSystem;
+  using Mod = std::function<void(lash::sim::Scenario&)>;
+  const std::vector<std::pair<const char*, Mod>> cases = {
+      {"simulation defaults", [](auto&) {}},
+      {"experiment", [](auto& s) { s = lash::test::paper_experiment(1.0); }},
+      {"observers_off", [](auto& s) { s.controller.mode = lash::ControllerMode::observers_off; }},
+      {"pure_pd", [](auto& s) { s.controller.mode = lash::ControllerMode::pure_pd; }},
+      {"accel filter", [](auto& s) { s.controller.accel_source = lash::AccelSource::filter; }},
+      {"c_mode online", [](auto& s) { s.controller.backlash_observer.c_mode = lash::CMode::online; }},
+      {"c_mode oracle", [](auto& s) { s.controller.backlash_observer.c_mode = lash::CMode::oracle; }},
+      {"variant B", [](auto& s) { s.controller.backlash_observer.variant = lash::J0ObserverVariant::B; }},
+      {"projection", [](auto& s) { s.controller.backlash_observer.projection = true; }},
+      {"printed sign", [](auto& s) { s.controller.outer_loop_sign = 1.0; }},
+      {"tustin_excess", [](auto& s) { s.plant.friction.model = lash::FrictionModel::tustin_excess; }},
+      {"tustin_gauss", [](auto& s) { s.plant.friction.model = lash::FrictionModel::tustin_gauss; }},
+      {"paper_dynamic", [](auto& s) { s.plant.friction.model = lash::FrictionModel::paper_dynamic; }},
+      {"exact sign", [](auto& s) { s.plant.friction.eps = 0.0; s.controller.friction_observer.eps = 0.0; }},
+      {"deadzone 4 j0", [](auto& s) {
+         s.plant.backlash.model = lash::BacklashModel::deadzone;
+         s.plant.backlash.deadzone_halfwidth = lash::DeadzoneHalfwidth::four_j0;
+       }},
+      {"physical scaling", [](auto& s) {
+         s.plant.load_torque_scaling = lash::LoadTorqueScaling::physical;
+         s.controller.model.load_torque_scaling = lash::LoadTorqueScaling::physical;
+       }},
+  };
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const auto& [name, mod] : cases) {
+    lash::sim::Scenario sc = lash::test::paper_simulation(1.0);
+    mod(sc);
+    const lash::Plant<double> plant(sc.plant);
+    const lash::CompensatingController<double> ctrl(sc.controller);
+    const ClosedLoopSystem sys(plant, ctrl, sc.reference);
+    ASSERT_TRUE(lash::sim::ClosedLoopJacobian::supported(sys)) << name;
+    const lash::sim::ClosedLoopJacobian jac(sys);
+    for (int trial = 0; trial < 200; ++trial) {
+      ClosedLoopState x{};
+      const double th_s = u(rng);
+      x[0] = sc.plant.N0 * th_s + 2.0 * u(rng);
+      x[1] = 20.0 * u(rng);
+      x[2] = th_s;
+      x[3] = (trial % 2) ? 0.5 * u(rng) : 3e-3 * u(rng);  // inside the sign band every other trial
+      x[4] = 0.5 * u(rng);
+      x[5] = 0.5 * u(rng);
+      x[6] = (trial % 3 == 0) ? -0.1 : 0.05 + 0.4 * (u(rng) + 1.0);
+      x[7] = 5.0 * u(rng);
+      x[8] = 50.0 * u(rng);
+      x[9] = 0.5 * u(rng);
+      const double t = 10.0 * (u(rng) + 1.0);
+      lash::sim::ClosedLoopMatrix J{};
+      jac(x, t, J);
+      for (int j = 0; j < lash::sim::kClosedLoopStates; ++j) {
+        const auto jj = static_cast<std::size_t>(j);
+        const double h = (j == 3 ? 1e-8 : 1e-6) * std::max(1.0, std::fabs(x[jj]));
+        ClosedLoopState xp = x, xm = x, fp{}, fm{};
+        xp[jj] += h;
+        xm[jj] -= h;
+        sys(xp, fp, t);
+        sys(xm, fm, t);
+        for (int i = 0; i < lash::sim::kClosedLoopStates; ++i) {
+          const auto ii = static_cast<std::size_t>(i);
+          double row_scale = 1.0;
+          for (double v : J[ii]) row_scale = std::max(row_scale, std::fabs(v));
+          const double fd = (fp[ii] - fm[ii]) / (2.0 * h);
+          ASSERT_NEAR(J[ii][jj], fd, 1e-5 * row_scale)
+              << name << ": d f" << i << " / d x" << j << " at trial " << trial;
+        }
+      }
+    }
+  }
+}
+
+TEST(ClosedLoopJacobian, StickBandAndRegressorFallBackToFiniteDifferences) {
+  auto sc = lash::test::paper_experiment(2.0);
+  sc.plant.friction.stick_band = 1e-3;
+  {
+    const lash::Plant<double> plant(sc.plant);
+    const lash::CompensatingController<double> ctrl(sc.controller);
+    EXPECT_FALSE(lash::sim::ClosedLoopJacobian::supported(lash::sim::ClosedLoopSystem(plant, ctrl, sc.reference)));
+  }
+  sc.simulation.integrator = Integrator::rosenbrock4;
+  const auto r = lash::sim::simulate(sc);  // still runs, with the finite-difference Jacobian
+  EXPECT_TRUE(r.ok());
+  sc.plant.friction.stick_band = 0.0;
+  sc.controller.backlash_observer.regressor = true;
+  const lash::Plant<double> plant(sc.plant);
+  const lash::CompensatingController<double> ctrl(sc.controller);
+  EXPECT_FALSE(lash::sim::ClosedLoopJacobian::supported(lash::sim::ClosedLoopSystem(plant, ctrl, sc.reference)));
+}
+
+struct Final {
+  double th_s, th_e;
+};
+Final final_of(const lash::sim::SimulationResult& r) {
+  const std::size_t n = r.trajectory.size();
+  return {r.trajectory.at(n - 1, Column::theta_s), r.trajectory.at(n - 1, Column::theta_e)};
+}
+
+// Fixed-step RK4 at dt = 2e-5 s (5x below the SPEC step; its own error at the final state is
+// below 1e-10 rad on these runs) against rosenbrock4 at its defaults (rtol = atol = 1e-6).
+struct Comparison {
+  double final_s, final_e;   // |difference| at the end [rad]
+  double max_row_s;          // largest |difference| of theta_s over the common 1 ms rows [rad]
+  std::size_t ros_steps, rk4_steps;
+};
+
+Comparison compare(lash::sim::Scenario sc) {
+  sc.simulation.dt = 2e-5;
+  sc.simulation.decimation = 50;  // rows every 1 ms for both
+  sc.simulation.integrator = Integrator::rk4;
+  const auto ref = lash::sim::simulate(sc);
+  sc.simulation.integrator = Integrator::rosenbrock4;
+  const auto ros = lash::sim::simulate(sc);
+  EXPECT_TRUE(ref.ok());
+  EXPECT_TRUE(ros.ok()) << ros.diverged_state;
+  EXPECT_EQ(ros.trajectory.size(), ref.trajectory.size());
+  Comparison c{};
+  if (!ref.ok() || !ros.ok() || ros.trajectory.size() != ref.trajectory.size()) return c;
+  for (std::size_t i = 0; i < ref.trajectory.size(); ++i) {
+    EXPECT_DOUBLE_EQ(ros.trajectory.at(i, Column::t), ref.trajectory.at(i, Column::t));
+    c.max_row_s = std::max(c.max_row_s, std::fabs(ros.trajectory.at(i, Column::theta_s) - ref.trajectory.at(i, Column::theta_s)));
+  }
+  const Final a = final_of(ros), b = final_of(ref);
+  c.final_s = std::fabs(a.th_s - b.th_s);
+  c.final_e = std::fabs(a.th_e - b.th_e);
+  c.ros_steps = ros.steps;
+  c.rk4_steps = ref.steps;
+  return c;
+}
+
+TEST(Rosenbrock4, MatchesRk4OnPaperExperiment) {
+  const Comparison c = compare(lash::test::paper_experiment(20.0));
+  // Issue 4 target accuracy: final state within 1e-6 rad (both encoders' sides).
+  EXPECT_LT(c.final_s, 1e-7);
+  EXPECT_LT(c.final_e, 1e-6);
+  EXPECT_LT(c.max_row_s, 1e-7);  // every recorded row, through the dense output
+  EXPECT_LT(c.ros_steps, c.rk4_steps / 50);
+  // Measured (GCC 12, x86-64): final 2.3e-9 / 1.3e-7 rad, rows 7.6e-9 rad, 2 052 vs 1 000 000 steps.
+}
+
+TEST(Rosenbrock4, MatchesRk4OnPaperSimulation) {
+  // One period of the tracking run (10 s, two velocity reversals with sticking).
+  const Comparison c = compare(lash::test::paper_simulation(10.0));
+  EXPECT_LT(c.final_s, 1e-6);
+  EXPECT_LT(c.final_e, 1e-5);
+  EXPECT_LT(c.max_row_s, 1e-6);
+  EXPECT_LT(c.ros_steps, c.rk4_steps / 20);
+  // Measured: final 2.0e-8 / 2.0e-6 rad, rows 2.6e-8 rad, 2 571 vs 500 000 steps.
+}
+
+TEST(Rosenbrock4, RowsOnTheFixedStepGridAndCounters) {
+  auto sc = lash::test::paper_experiment(1.0);
+  sc.simulation.integrator = Integrator::rosenbrock4;
+  sc.simulation.dt = 1e-3;
+  sc.simulation.decimation = 7;  // 1 s / 7 ms is not whole: the last row is at the end anyway
+  const auto r = lash::sim::simulate(sc);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.trajectory.size(), 1000u / 7 + 2);
+  EXPECT_DOUBLE_EQ(r.trajectory.at(1, Column::t), 7e-3);
+  EXPECT_DOUBLE_EQ(r.trajectory.at(r.trajectory.size() - 1, Column::t), 1.0);
+  EXPECT_DOUBLE_EQ(r.t_end, 1.0);
+  EXPECT_GT(r.steps, 0u);
+  EXPECT_GT(r.rhs_evaluations, 6 * r.steps);  // 6 stages + df/dt (+ the Jacobian when not analytic)
+}
+
+TEST(Rosenbrock4, InvalidSettingsNameTheField) {
+  auto sc = lash::test::paper_experiment(1.0);
+  sc.simulation.integrator = Integrator::rosenbrock4;
+  sc.simulation.rtol = 0.0;
+  try {
+    (void)lash::sim::simulate(sc);
+    FAIL() << "expected ConfigError";
+  } catch (const lash::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.rtol"), std::string::npos) << e.what();
+  }
+  sc.simulation.rtol = 1e-6;
+  sc.simulation.atol = -1.0;
+  EXPECT_THROW((void)lash::sim::simulate(sc), lash::ConfigError);
+  sc.simulation.atol = 1e-6;
+  sc.simulation.sample_rate = 1000.0;  // sampled controllers keep the fixed-step integrators
+  try {
+    (void)lash::sim::simulate(sc);
+    FAIL() << "expected ConfigError";
+  } catch (const lash::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.integrator"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
