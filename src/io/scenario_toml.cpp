@@ -218,6 +218,26 @@ void describe(V& v, sim::SimulationParams& s) {
   v.number("max_state", s.max_state);
 }
 
+// [sensors]: encoders, delay, actuator limit and the realtime compensator's estimator bandwidths
+// (lash/sim/sensors.hpp, docs/realtime.md).
+template <class V>
+void describe(V& v, sim::EncoderParams& e) {
+  v.number("counts_per_rev", e.counts_per_rev);
+  v.number("noise_std", e.noise_std);
+}
+
+template <class V>
+void describe(V& v, sim::SensorParams& s) {
+  v.table("motor", s.motor);
+  v.table("load", s.load);
+  v.integer("delay_samples", s.delay_samples);
+  v.integer("seed", s.seed);
+  v.number("torque_limit", s.torque_limit);
+  v.boolean("realtime", s.realtime);
+  v.number("motor_filter_bandwidth", s.motor_filter_bandwidth);
+  v.number("load_filter_bandwidth", s.load_filter_bandwidth);
+}
+
 template <class V>
 void describe(V& v, RunPlan& r) {
   v.boolean("baseline", r.baseline);
@@ -236,6 +256,7 @@ void describe(V& v, sim::Scenario& s) {
   v.table("reference", s.reference);
   v.table("initial", s.initial);
   v.table("simulation", s.simulation);
+  v.table("sensors", s.sensors);
 }
 
 // Top-level keys that are not Scenario fields. `preset` is read before everything else (the preset

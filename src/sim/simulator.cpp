@@ -91,12 +91,7 @@ SimulationResult run(const Scenario& sc, int stages) {
   const CompensatingController<double> ctrl(sc.controller);
   const ClosedLoopSystem sys(plant, ctrl, sc.reference);
 
-  Plant<double>::State xp0{};
-  xp0[PlantIndex::th_s] = sc.initial.theta_s;
-  xp0[PlantIndex::dth_s] = sc.initial.dtheta_s;
-  xp0[PlantIndex::th_e] = sc.initial.theta_e.value_or(sc.plant.N0 * sc.initial.theta_s);
-  xp0[PlantIndex::dth_e] = sc.initial.dtheta_e;
-  xp0[PlantIndex::mu] = sc.initial.mu;
+  const Plant<double>::State xp0 = sc.initial_plant_state();
   ClosedLoopState x = sys.initial_state(xp0, 0.0);
 
   const auto n_steps = static_cast<std::size_t>(std::llround(sp.duration / sp.dt));

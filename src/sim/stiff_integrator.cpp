@@ -17,13 +17,7 @@ SimulationResult run_rosenbrock4(const Scenario& sc, const RunHooks& hooks) {
   const CompensatingController<double> ctrl(sc.controller);
   const ClosedLoopSystem sys(plant, ctrl, sc.reference);
 
-  Plant<double>::State xp0{};
-  xp0[PlantIndex::th_s] = sc.initial.theta_s;
-  xp0[PlantIndex::dth_s] = sc.initial.dtheta_s;
-  xp0[PlantIndex::th_e] = sc.initial.theta_e.value_or(sc.plant.N0 * sc.initial.theta_s);
-  xp0[PlantIndex::dth_e] = sc.initial.dtheta_e;
-  xp0[PlantIndex::mu] = sc.initial.mu;
-  ClosedLoopState x = sys.initial_state(xp0, 0.0);
+  ClosedLoopState x = sys.initial_state(sc.initial_plant_state(), 0.0);
 
   const auto n_steps = static_cast<std::size_t>(std::llround(sp.duration / sp.dt));
   const auto dec = static_cast<std::size_t>(sp.decimation);

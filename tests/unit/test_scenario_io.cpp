@@ -70,6 +70,10 @@ lash::sim::Scenario every_field_changed() {
   m.duration = 3.0; m.dt = 2e-4; m.sample_rate = 500; m.decimation = 5; m.integrator = lash::sim::Integrator::dopri5;
   m.rtol = 1e-7; m.atol = 1e-8;
   m.max_position = 1e3; m.max_velocity = 1e5; m.max_state = 1e8;
+  auto& se = s.sensors;  // [sensors] (lash/sim/sensors.hpp); bandwidths stable at 500 Hz
+  se.motor.counts_per_rev = 4096; se.motor.noise_std = 1e-4; se.load.counts_per_rev = 65536;
+  se.load.noise_std = 2e-5; se.delay_samples = 2; se.seed = 7; se.torque_limit = 90; se.realtime = true;
+  se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
   return s;
 }
 

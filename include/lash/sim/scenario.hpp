@@ -59,6 +59,16 @@ struct Scenario {
   void validate() const;
   /// Tracking (sine reference) or regulation (step).
   bool is_tracking() const noexcept { return reference.kind == ReferenceKind::sine; }
+  /// The plant state at t = 0 from `initial` (theta_e defaults to N0 theta_s: no link deflection).
+  Plant<double>::State initial_plant_state() const noexcept {
+    Plant<double>::State x{};
+    x[PlantIndex::th_s] = initial.theta_s;
+    x[PlantIndex::dth_s] = initial.dtheta_s;
+    x[PlantIndex::th_e] = initial.theta_e.value_or(plant.N0 * initial.theta_s);
+    x[PlantIndex::dth_e] = initial.dtheta_e;
+    x[PlantIndex::mu] = initial.mu;
+    return x;
+  }
 };
 
 }  // namespace lash::sim
