@@ -119,7 +119,7 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
   }
   {
     ClaimResult c;
-    c.name = "hysteresis width [rad]";
+    c.name = "hysteresis width, loop (theta_sd, theta_s) [rad]";
     c.paper = "narrower after (Fig. 10)";
     c.criterion = "loop (theta_sd, theta_s): compensated < baseline";
     c.baseline = value(trk.b, [](const Metrics& m) { return m.hysteresis_width_desired; });
