@@ -88,6 +88,16 @@ bool healthy(const RunSummary* r) {
 }
 bool both_completed(const Pair& p) { return healthy(p.b) && healthy(p.c); }
 
+/// Fill a claim's measured pair and run notes from one metric. Returns true when both runs are
+/// healthy and both values exist, so the caller only states its criterion.
+template <typename Get>
+bool measure(ClaimResult& c, const Pair& p, Get get) {
+  c.baseline = value(p.b, get);
+  c.compensated = value(p.c, get);
+  c.note = run_notes(p);
+  return both_completed(p) && c.baseline && c.compensated;
+}
+
 }  // namespace
 
 std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking) {
@@ -99,11 +109,8 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
     c.name = "regulation static error [rad]";
     c.paper = "~0.32 before, ~0 after";
     c.criterion = "baseline in [0.2, 0.45] and compensated < 0.05";
-    c.baseline = value(reg.b, [](const Metrics& m) { return m.static_error; });
-    c.compensated = value(reg.c, [](const Metrics& m) { return m.static_error; });
-    c.passed = both_completed(reg) && c.baseline && c.compensated && *c.baseline >= 0.2 && *c.baseline <= 0.45 &&
+    c.passed = measure(c, reg, [](const Metrics& m) { return m.static_error; }) && *c.baseline >= 0.2 && *c.baseline <= 0.45 &&
                *c.compensated < 0.05;
-    c.note = run_notes(reg);
     out.push_back(std::move(c));
   }
   {
@@ -111,10 +118,7 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
     c.name = "tracking max |e_s| [rad]";
     c.paper = "smaller after (Figs 6-7)";
     c.criterion = "compensated < 0.7 x baseline";
-    c.baseline = value(trk.b, [](const Metrics& m) { return std::optional<double>(m.max_abs_e_s); });
-    c.compensated = value(trk.c, [](const Metrics& m) { return std::optional<double>(m.max_abs_e_s); });
-    c.passed = both_completed(trk) && c.baseline && c.compensated && *c.compensated < 0.7 * *c.baseline;
-    c.note = run_notes(trk);
+    c.passed = measure(c, trk, [](const Metrics& m) { return std::optional<double>(m.max_abs_e_s); }) && *c.compensated < 0.7 * *c.baseline;
     out.push_back(std::move(c));
   }
   {
@@ -122,10 +126,7 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
     c.name = "hysteresis width, loop (theta_sd, theta_s) [rad]";
     c.paper = "narrower after (Fig. 10)";
     c.criterion = "loop (theta_sd, theta_s): compensated < baseline";
-    c.baseline = value(trk.b, [](const Metrics& m) { return m.hysteresis_width_desired; });
-    c.compensated = value(trk.c, [](const Metrics& m) { return m.hysteresis_width_desired; });
-    c.passed = both_completed(trk) && c.baseline && c.compensated && *c.compensated < *c.baseline;
-    c.note = run_notes(trk);
+    c.passed = measure(c, trk, [](const Metrics& m) { return m.hysteresis_width_desired; }) && *c.compensated < *c.baseline;
     // The (theta_e/N0, theta_s) loop is reported too: its width is set by the torque the compliant link
     // must pass against friction, whichever controller tracks (docs/paper.md, Fig. 10).
     const auto be = value(trk.b, [](const Metrics& m) { return m.hysteresis_width; });
@@ -141,10 +142,7 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
     c.name = "U total variation, final 2 s [N m/s]";
     c.paper = "control signal clearer after (Fig. 14)";
     c.criterion = "compensated < baseline (paper-experiment, steady state: final 2 s)";
-    c.baseline = value(reg.b, [](const Metrics& m) { return std::optional<double>(m.u_tv_per_s_window); });
-    c.compensated = value(reg.c, [](const Metrics& m) { return std::optional<double>(m.u_tv_per_s_window); });
-    c.passed = both_completed(reg) && c.baseline && c.compensated && *c.compensated < *c.baseline;
-    c.note = run_notes(reg);
+    c.passed = measure(c, reg, [](const Metrics& m) { return std::optional<double>(m.u_tv_per_s_window); }) && *c.compensated < *c.baseline;
     {
       // The paper's "clearer" refers to measurement noise on its bench; the ideal simulation has none,
       // so the whole-run figure (dominated by the start-up transient) is reported next to it.
