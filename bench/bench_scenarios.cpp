@@ -8,7 +8,7 @@
 //   rhs_evals, steps, rows            of one run
 //   err_theta_s, err_theta_e          |final state - reference| [rad]; reference = RK4 at dt = 1e-5 s
 //   halved_err_theta_s, _theta_e      |final state - same integrator at half the step| [rad]
-//                                     (rosenbrock4: tolerances / 16, the same factor for order 4)
+//                                     (rosenbrock4, auto: tolerances / 16, the same factor for order 4)
 // Target (issue 4): experiment with err <= 1e-6 rad in <= 1 ms.
 #include <cmath>
 #include <cstdio>
@@ -39,6 +39,7 @@ const char* integrator_name(Integrator i) {
     case Integrator::rk4: return "rk4";
     case Integrator::dopri5: return "dopri5";
     case Integrator::rosenbrock4: return "rosenbrock4";
+    case Integrator::auto_switch: return "auto";
   }
   return "?";
 }
@@ -49,7 +50,7 @@ Scenario make(const Setting& s, double dt_scale = 1.0, double tol_scale = 1.0) {
   auto& sp = sc.simulation;
   sp.integrator = s.integrator;
   sp.dt = s.dt * dt_scale;
-  if (s.integrator == Integrator::rosenbrock4) {
+  if (lash::sim::is_adaptive(s.integrator)) {
     sp.rtol = s.tol * tol_scale;
     sp.atol = s.tol * tol_scale;
   }
@@ -94,8 +95,8 @@ Accuracy accuracy(const Setting& s, const std::string& key) {
   }
   Accuracy a;
   const auto r = lash::sim::simulate(make(s));
-  const bool ros = s.integrator == Integrator::rosenbrock4;
-  const auto h = lash::sim::simulate(make(s, ros ? 1.0 : 0.5, ros ? 1.0 / 16 : 1.0));
+  const bool adaptive = lash::sim::is_adaptive(s.integrator);
+  const auto h = lash::sim::simulate(make(s, adaptive ? 1.0 : 0.5, adaptive ? 1.0 / 16 : 1.0));
   a.ok = r.ok() && h.ok();
   if (a.ok) {
     const Final f = final_state(r), fh = final_state(h), ref = reference(s.scenario);
@@ -133,9 +134,9 @@ void run_setting(benchmark::State& st, Setting s, std::string key) {
   st.counters["halved_err_theta_s"] = a.half_s;
   st.counters["halved_err_theta_e"] = a.half_e;
   char label[160];
-  if (s.integrator == Integrator::rosenbrock4)
-    std::snprintf(label, sizeof label, "integrator=rosenbrock4 rtol=atol=%g (adaptive) rows=%s", s.tol,
-                  s.rows_end ? "end" : "1ms");
+  if (lash::sim::is_adaptive(s.integrator))
+    std::snprintf(label, sizeof label, "integrator=%s rtol=atol=%g (adaptive) rows=%s", integrator_name(s.integrator),
+                  s.tol, s.rows_end ? "end" : "1ms");
   else
     std::snprintf(label, sizeof label, "integrator=%s dt=%g s (fixed) rows=%s", integrator_name(s.integrator), s.dt,
                   s.rows_end ? "end" : "1ms");
@@ -156,18 +157,24 @@ const bool registered = [] {
       {"experiment", Integrator::rosenbrock4, 1e-4, 1e-6, true},
       {"experiment", Integrator::rosenbrock4, 1e-4, 3e-6, true},
       {"experiment", Integrator::rosenbrock4, 1e-4, 1e-7, true},
+      {"experiment", Integrator::auto_switch, 1e-4, 1e-5, false},
+      {"experiment", Integrator::auto_switch, 1e-4, 1e-5, true},
+      {"experiment", Integrator::auto_switch, 1e-4, 3e-6, true},
+      {"experiment", Integrator::auto_switch, 1e-4, 1e-6, true},
       {"simulation", Integrator::rk4, 1e-4, 0.0, false},
       {"simulation", Integrator::rk4, 1e-4, 0.0, true},
       {"simulation", Integrator::rk4, 2e-4, 0.0, true},
       {"simulation", Integrator::rosenbrock4, 1e-4, 1e-6, false},
       {"simulation", Integrator::rosenbrock4, 1e-4, 1e-6, true},
       {"simulation", Integrator::rosenbrock4, 1e-4, 1e-7, true},
+      {"simulation", Integrator::auto_switch, 1e-4, 1e-6, true},
+      {"simulation", Integrator::auto_switch, 1e-4, 1e-7, true},
   };
   for (const Setting& s : settings) {
     char name[160];
-    if (s.integrator == Integrator::rosenbrock4)
-      std::snprintf(name, sizeof name, "scenario/%s/rosenbrock4/tol:%g/rows:%s", s.scenario, s.tol,
-                    s.rows_end ? "end" : "1ms");
+    if (lash::sim::is_adaptive(s.integrator))
+      std::snprintf(name, sizeof name, "scenario/%s/%s/tol:%g/rows:%s", s.scenario, integrator_name(s.integrator),
+                    s.tol, s.rows_end ? "end" : "1ms");
     else
       std::snprintf(name, sizeof name, "scenario/%s/%s/dt:%g/rows:%s", s.scenario, integrator_name(s.integrator),
                     s.dt, s.rows_end ? "end" : "1ms");

@@ -75,10 +75,11 @@ constexpr std::array<EnumName<CMode>, 3> kCModes{
     {{"fixed_initial", CMode::fixed_initial}, {"online", CMode::online}, {"true", CMode::oracle}}};
 constexpr std::array<EnumName<ReferenceKind>, 2> kReferenceKinds{
     {{"sine", ReferenceKind::sine}, {"step", ReferenceKind::step}}};
-constexpr std::array<EnumName<sim::Integrator>, 4> kIntegrators{{{"euler", sim::Integrator::euler},
+constexpr std::array<EnumName<sim::Integrator>, 5> kIntegrators{{{"euler", sim::Integrator::euler},
                                                                  {"rk4", sim::Integrator::rk4},
                                                                  {"dopri5", sim::Integrator::dopri5},
-                                                                 {"rosenbrock4", sim::Integrator::rosenbrock4}}};
+                                                                 {"rosenbrock4", sim::Integrator::rosenbrock4},
+                                                                 {"auto", sim::Integrator::auto_switch}}};
 
 template <typename E, std::size_t N>
 std::string_view name_of(const std::array<EnumName<E>, N>& names, E v) noexcept {

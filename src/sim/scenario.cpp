@@ -26,13 +26,14 @@ ParamError SimulationParams::validate() const noexcept {
       return {"sample_rate", "must make 1/(sample_rate*dt) a whole number of integration steps", sample_rate};
   }
   if (decimation < 1) return {"decimation", "must be >= 1", static_cast<double>(decimation)};
-  if (static_cast<int>(integrator) < 0 || static_cast<int>(integrator) > 3)
+  if (static_cast<int>(integrator) < 0 || static_cast<int>(integrator) > 4)
     return {"integrator", "unknown integrator", static_cast<double>(static_cast<int>(integrator))};
-  if (integrator == Integrator::rosenbrock4) {
+  if (is_adaptive(integrator)) {
     if (!(rtol > 0.0) || !(rtol < 1.0)) return {"rtol", "must be in (0, 1)", rtol};
     if (!(atol > 0.0) || !std::isfinite(atol)) return {"atol", "must be finite and > 0", atol};
     if (sample_rate > 0.0)
-      return {"integrator", "rosenbrock4 needs a continuous-time controller (sample_rate = 0)",
+      return {"integrator",
+              "rosenbrock4 and auto are adaptive and need a continuous-time controller (sample_rate = 0)",
               static_cast<double>(static_cast<int>(integrator))};
   }
   LASH_RETURN_IF_INVALID(detail::require_positive("max_position", max_position));
@@ -63,9 +64,9 @@ void Scenario::validate() const {
       throw ConfigError("simulation.sample_rate",
                         "must be > 0 when [sensors] are active (the realtime compensator is sampled)",
                         "got " + format_number(simulation.sample_rate));
-    if (simulation.integrator == Integrator::rosenbrock4)
+    if (is_adaptive(simulation.integrator))
       throw ConfigError("simulation.integrator", "must be a fixed-step integrator when [sensors] are active",
-                        "got rosenbrock4");
+                        simulation.integrator == Integrator::rosenbrock4 ? "got rosenbrock4" : "got auto");
     const double Ts = simulation.dt * simulation.steps_per_sample();
     const ConfigureResult r = RealtimeCompensator<double>().configure(sensors.compensator(controller, Ts));
     if (!r.ok()) {

@@ -8,7 +8,7 @@
 #include "lash/control/realtime_compensator.hpp"
 #include "lash/sim/closed_loop.hpp"
 #include "lash/sim/sensors.hpp"
-#include "stiff_run.hpp"
+#include "adaptive_run.hpp"
 
 namespace lash::sim {
 namespace {
@@ -194,8 +194,9 @@ SimulationResult simulate(const Scenario& scenario) {
       return run<EulerStepper>(scenario, 1);
     case Integrator::dopri5:
       return run<Dopri5Stepper>(scenario, 6);
-    case Integrator::rosenbrock4:  // adaptive stiff integrator, src/sim/stiff_integrator.cpp
-      return detail::run_rosenbrock4(scenario, {&make_row, &first_bad_state, &first_nonfinite});
+    case Integrator::rosenbrock4:  // adaptive integrators, src/sim/adaptive_run.cpp
+    case Integrator::auto_switch:
+      return detail::run_adaptive(scenario, {&make_row, &first_bad_state, &first_nonfinite});
     case Integrator::rk4:
     default:
       return run<Rk4Stepper>(scenario, 4);

@@ -17,7 +17,15 @@ namespace lash::sim {
 /// rosenbrock4: adaptive, L-stable RODAS4 Rosenbrock method for the stiff sticking phase
 /// (lash/sim/stiff_integrator.hpp): steps chosen by rtol/atol, rows still recorded every
 /// dt * decimation (dense output); continuous-time controller only (sample_rate = 0).
-enum class Integrator { euler = 0, rk4 = 1, dopri5 = 2, rosenbrock4 = 3 };
+/// auto_switch ("auto" in TOML): adaptive Dormand-Prince 5(4) while the closed loop is not stiff,
+/// RODAS4 while it is, switched on a spectral-radius test (lash/sim/auto_integrator.hpp); same
+/// tolerances, rows and restrictions as rosenbrock4.
+enum class Integrator { euler = 0, rk4 = 1, dopri5 = 2, rosenbrock4 = 3, auto_switch = 4 };
+
+/// Whether the integrator chooses its own steps (rtol/atol; rows from dense output).
+constexpr bool is_adaptive(Integrator i) noexcept {
+  return i == Integrator::rosenbrock4 || i == Integrator::auto_switch;
+}
 
 struct SimulationParams {
   double duration = 50.0;     ///< [s]
@@ -25,8 +33,8 @@ struct SimulationParams {
   double sample_rate = 0.0;   ///< controller rate [Hz]; 0 = continuous-time controller
   int decimation = 10;        ///< record every `decimation` integration steps
   Integrator integrator = Integrator::rk4;
-  double rtol = 1e-6;         ///< rosenbrock4: relative tolerance per step
-  double atol = 1e-6;         ///< rosenbrock4: absolute tolerance per step
+  double rtol = 1e-6;         ///< rosenbrock4 / auto: relative tolerance per step
+  double atol = 1e-6;         ///< rosenbrock4 / auto: absolute tolerance per step
   double max_position = 1e4;  ///< divergence bound on |theta_e|, |theta_s| [rad]
   double max_velocity = 1e6;  ///< divergence bound on |dtheta_e|, |dtheta_s| [rad/s]
   double max_state = 1e9;     ///< divergence bound on every other state

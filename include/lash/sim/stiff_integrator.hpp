@@ -8,7 +8,8 @@
 // d4 (see the coefficient table: Odeint 1.74 has it wrong). It is re-implemented
 // here on fixed-size Eigen matrices because Odeint's version is built on Boost.uBLAS, which does not
 // compile as C++20 in Boost 1.74 (std::allocator::construct was removed), and because fixed-size,
-// stack-allocated matrices avoid uBLAS's heap-allocated dynamic ones for 10 states.
+// stack-allocated matrices avoid uBLAS's heap-allocated dynamic ones for 10 states. The LU of the
+// iteration matrix is lash/sim/small_lu.hpp (compile-time loop bounds; see there why not Eigen's).
 //
 //   one step from (t, x) with step h, W = I/(gamma h) - J,  J = df/dx(t, x),  f_t = df/dt(t, x):
 //     W g_i = f(t + c_i h, x + sum_j a_ij g_j) + d_i h f_t + sum_j c_ij g_j / h,  i = 1..6
@@ -35,7 +36,8 @@
 #include <type_traits>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
+
+#include "lash/sim/small_lu.hpp"
 
 namespace lash::sim {
 
@@ -61,6 +63,43 @@ struct StiffStats {
 /// Forward-difference Jacobian of sys(x, dxdt, t) (N + 2 evaluations including f(x) itself).
 struct FiniteDifferenceJacobian {};
 
+/// Forward-difference d f / d x at (x, t) given f = f(x, t), column j from a step
+/// sqrt(eps) max(1e-3, |x_j|) in x_j; fills J (element access J(i, j)). Returns the evaluations used (N).
+template <int N, class System, class Matrix>
+std::size_t finite_difference_jacobian(System& sys, const std::array<double, static_cast<std::size_t>(N)>& x,
+                                       const std::array<double, static_cast<std::size_t>(N)>& f, double t,
+                                       Matrix& J) noexcept {
+  const double sq = std::sqrt(std::numeric_limits<double>::epsilon());
+  std::array<double, static_cast<std::size_t>(N)> xp = x, f1{};
+  for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) {
+    const double xj = x[j];
+    xp[j] = xj + sq * std::max(1e-3, std::fabs(xj));
+    const double hv = xp[j] - xj;  // the increment actually representable
+    sys(xp, f1, t);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i)
+      J(static_cast<int>(i), static_cast<int>(j)) = (f1[i] - f[i]) / hv;
+    xp[j] = xj;
+  }
+  return static_cast<std::size_t>(N);
+}
+
+/// d f / d x at (x, t), f = f(x, t): from `jac(x, t, Js)` (Js: std::array of rows) or, for
+/// FiniteDifferenceJacobian, by forward differences. Returns the right-hand-side evaluations used.
+template <int N, class System, class Jacobian, class Matrix>
+std::size_t system_jacobian(System& sys, Jacobian& jac, const std::array<double, static_cast<std::size_t>(N)>& x,
+                            const std::array<double, static_cast<std::size_t>(N)>& f, double t, Matrix& J) noexcept {
+  if constexpr (std::is_same_v<Jacobian, FiniteDifferenceJacobian>) {
+    return finite_difference_jacobian<N>(sys, x, f, t, J);
+  } else {
+    constexpr auto n = static_cast<std::size_t>(N);
+    std::array<std::array<double, n>, n> Js{};
+    jac(x, t, Js);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) J(static_cast<int>(i), static_cast<int>(j)) = Js[i][j];
+    return 0;
+  }
+}
+
 template <int N>
 class Rosenbrock4 {
  public:
@@ -73,13 +112,13 @@ class Rosenbrock4 {
   const StiffSettings& settings() const noexcept { return s_; }
   const StiffStats& stats() const noexcept { return stats_; }
 
-  /// Start at (t0, x0).
-  void initialize(const State& x0, double t0) noexcept {
+  /// Start at (t0, x0) with the first trial step settings().h_initial (or h0 when > 0); resets stats().
+  void initialize(const State& x0, double t0, double h0 = 0.0) noexcept {
     for (int i = 0; i < N; ++i) x_[i] = x0[static_cast<std::size_t>(i)];
     t_ = t0;
     t_old_ = t0;
     x_old_ = x_;
-    h_ = s_.h_initial;
+    h_ = h0 > 0.0 ? h0 : s_.h_initial;
     first_step_ = true;
     last_rejected_ = false;
     jac_valid_ = false;
@@ -170,6 +209,9 @@ class Rosenbrock4 {
     for (int i = 0; i < N; ++i) x[static_cast<std::size_t>(i)] = x_[i];
   }
 
+  /// d f / d x at the start of the last attempted step (valid after the first step()).
+  const Mat& jacobian_matrix() const noexcept { return J_; }
+
  private:
   template <class System>
   void rhs(System& sys, const Vec& x, Vec& dx, double t) noexcept {
@@ -183,34 +225,17 @@ class Rosenbrock4 {
   template <class System, class Jacobian>
   void jacobian(System& sys, Jacobian& jac, double t) noexcept {
     ++stats_.jacobians;
-    if constexpr (std::is_same_v<Jacobian, FiniteDifferenceJacobian>) {
-      const double sq = std::sqrt(std::numeric_limits<double>::epsilon());
-      Vec xp = x_, f1;
-      for (int j = 0; j < N; ++j) {
-        const double hj = sq * std::max(1e-3, std::fabs(x_[j]));
-        const double xj = x_[j];
-        xp[j] = xj + hj;
-        const double hv = xp[j] - xj;  // the increment actually representable
-        rhs(sys, xp, f1, t);
-        J_.col(j) = (f1 - dxdt_) / hv;
-        xp[j] = xj;
-      }
-      const double ht = sq * std::max(1.0, std::fabs(t));
-      rhs(sys, x_, f1, t + ht);
-      dfdt_ = (f1 - dxdt_) / ht;
-    } else {
-      State xs;
-      std::array<std::array<double, static_cast<std::size_t>(N)>, static_cast<std::size_t>(N)> Js{};
-      for (int i = 0; i < N; ++i) xs[static_cast<std::size_t>(i)] = x_[i];
-      jac(xs, t, Js);
-      for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) J_(i, j) = Js[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
-      // df/dt by one forward difference (the closed loop depends on t through the reference only).
-      const double ht = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::fabs(t));
-      Vec f1;
-      rhs(sys, x_, f1, t + ht);
-      dfdt_ = (f1 - dxdt_) / ht;
+    State xs, fs;
+    for (int i = 0; i < N; ++i) {
+      xs[static_cast<std::size_t>(i)] = x_[i];
+      fs[static_cast<std::size_t>(i)] = dxdt_[i];
     }
+    stats_.rhs_evaluations += system_jacobian<N>(sys, jac, xs, fs, t, J_);
+    // df/dt by one forward difference (the closed loop depends on t through the reference only).
+    const double ht = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::fabs(t));
+    Vec f1;
+    rhs(sys, x_, f1, t + ht);
+    dfdt_ = (f1 - dxdt_) / ht;
   }
 
   template <class System, class Jacobian>
@@ -224,26 +249,29 @@ class Rosenbrock4 {
     }
     W_ = -J_;
     W_.diagonal().array() += 1.0 / (gamma * h);
-    lu_.compute(W_);
+    lu_.factor(W_);
     ++stats_.lu_decompositions;
     Vec tmp, fnew;
-    tmp = dxdt_ + h * d1 * dfdt_;
-    g_[0] = lu_.solve(tmp);
+    auto solve = [this](Vec& v, const Vec& b) noexcept {
+      v = b;
+      lu_.solve_in_place(v);
+    };
+    solve(g_[0], dxdt_ + h * d1 * dfdt_);
     tmp = x_ + a21 * g_[0];
     rhs(sys, tmp, fnew, t_ + c2 * h);
-    g_[1] = lu_.solve(Vec(fnew + h * d2 * dfdt_ + (c21 / h) * g_[0]));
+    solve(g_[1], fnew + h * d2 * dfdt_ + (c21 / h) * g_[0]);
     tmp = x_ + a31 * g_[0] + a32 * g_[1];
     rhs(sys, tmp, fnew, t_ + c3 * h);
-    g_[2] = lu_.solve(Vec(fnew + h * d3 * dfdt_ + (c31 * g_[0] + c32 * g_[1]) / h));
+    solve(g_[2], fnew + h * d3 * dfdt_ + (c31 * g_[0] + c32 * g_[1]) / h);
     tmp = x_ + a41 * g_[0] + a42 * g_[1] + a43 * g_[2];
     rhs(sys, tmp, fnew, t_ + c4 * h);
-    g_[3] = lu_.solve(Vec(fnew + h * d4 * dfdt_ + (c41 * g_[0] + c42 * g_[1] + c43 * g_[2]) / h));
+    solve(g_[3], fnew + h * d4 * dfdt_ + (c41 * g_[0] + c42 * g_[1] + c43 * g_[2]) / h);
     tmp = x_ + a51 * g_[0] + a52 * g_[1] + a53 * g_[2] + a54 * g_[3];
     rhs(sys, tmp, fnew, t_ + h);
-    g_[4] = lu_.solve(Vec(fnew + (c51 * g_[0] + c52 * g_[1] + c53 * g_[2] + c54 * g_[3]) / h));
+    solve(g_[4], fnew + (c51 * g_[0] + c52 * g_[1] + c53 * g_[2] + c54 * g_[3]) / h);
     tmp += g_[4];
     rhs(sys, tmp, fnew, t_ + h);
-    err_ = lu_.solve(Vec(fnew + (c61 * g_[0] + c62 * g_[1] + c63 * g_[2] + c64 * g_[3] + c65 * g_[4]) / h));
+    solve(err_, fnew + (c61 * g_[0] + c62 * g_[1] + c63 * g_[2] + c64 * g_[3] + c65 * g_[4]) / h);
     x_new_ = tmp + err_;
   }
 
@@ -295,7 +323,7 @@ class Rosenbrock4 {
   std::array<Vec, 5> g_{};
   Vec w_ = Vec::Ones();
   Mat J_ = Mat::Zero(), W_ = Mat::Zero();
-  Eigen::PartialPivLU<Mat> lu_{N};
+  SmallLU<N> lu_{};
   double t_ = 0.0, t_old_ = 0.0, h_ = 1e-4, h_old_ = 0.0, err_old_ = 0.0, jac_t_ = 0.0;
   bool first_step_ = true, last_rejected_ = false, jac_valid_ = false;
 };

@@ -1,17 +1,28 @@
-// simulate() with Integrator::rosenbrock4: adaptive RODAS4 steps over the stacked closed-loop ODE,
-// rows recorded on the same time grid as the fixed-step integrators through the dense output.
+// simulate() with Integrator::rosenbrock4 or Integrator::auto_switch: adaptive steps over the stacked
+// closed-loop ODE, rows recorded on the same time grid as the fixed-step integrators through the
+// dense output.
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
 
 #include "lash/sim/closed_loop_jacobian.hpp"
+#include "lash/sim/auto_integrator.hpp"
 #include "lash/sim/stiff_integrator.hpp"
-#include "stiff_run.hpp"
+#include "adaptive_run.hpp"
 
 namespace lash::sim::detail {
 
-SimulationResult run_rosenbrock4(const Scenario& sc, const RunHooks& hooks) {
+namespace {
+
+/// Counters of either adaptive stepper.
+std::size_t accepted_steps(const Rosenbrock4<kClosedLoopStates>& s) { return s.stats().accepted; }
+std::size_t accepted_steps(const AutoSwitchIntegrator<kClosedLoopStates>& s) { return s.stats().accepted(); }
+std::size_t rhs_count(const Rosenbrock4<kClosedLoopStates>& s) { return s.stats().rhs_evaluations; }
+std::size_t rhs_count(const AutoSwitchIntegrator<kClosedLoopStates>& s) { return s.stats().rhs_evaluations; }
+
+template <class Stepper>
+SimulationResult run(const Scenario& sc, const RunHooks& hooks, Stepper& stepper) {
   const SimulationParams& sp = sc.simulation;
   const Plant<double> plant(sc.plant);
   const CompensatingController<double> ctrl(sc.controller);
@@ -42,11 +53,6 @@ SimulationResult run_rosenbrock4(const Scenario& sc, const RunHooks& hooks) {
     return true;
   };
 
-  StiffSettings settings;
-  settings.rtol = sp.rtol;
-  settings.atol = sp.atol;
-  settings.h_initial = std::min(sp.dt, 1e-5);
-  Rosenbrock4<kClosedLoopStates> stepper(settings);
   stepper.initialize(x, 0.0);
   // Analytic Jacobian where it covers the configuration, finite differences otherwise.
   const bool analytic = ClosedLoopJacobian::supported(sys);
@@ -58,8 +64,8 @@ SimulationResult run_rosenbrock4(const Scenario& sc, const RunHooks& hooks) {
   };
 
   auto finish = [&]() -> SimulationResult {  // moves the result out (no copy of the trajectory)
-    res.steps = stepper.stats().accepted;
-    res.rhs_evaluations = stepper.stats().rhs_evaluations;
+    res.steps = accepted_steps(stepper);
+    res.rhs_evaluations = rhs_count(stepper);
     return std::move(res);
   };
 
@@ -108,6 +114,24 @@ SimulationResult run_rosenbrock4(const Scenario& sc, const RunHooks& hooks) {
   }
   res.t_end = t_final;
   return finish();
+}
+
+}  // namespace
+
+SimulationResult run_adaptive(const Scenario& sc, const RunHooks& hooks) {
+  const SimulationParams& sp = sc.simulation;
+  StiffSettings tol;
+  tol.rtol = sp.rtol;
+  tol.atol = sp.atol;
+  tol.h_initial = std::min(sp.dt, 1e-5);
+  if (sp.integrator == Integrator::auto_switch) {
+    AutoSwitchSettings settings;
+    settings.tolerances = tol;
+    AutoSwitchIntegrator<kClosedLoopStates> stepper(settings);
+    return run(sc, hooks, stepper);
+  }
+  Rosenbrock4<kClosedLoopStates> stepper(tol);
+  return run(sc, hooks, stepper);
 }
 
 }  // namespace lash::sim::detail

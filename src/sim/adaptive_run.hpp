@@ -1,5 +1,6 @@
 #pragma once
-// Internal (not installed): the rosenbrock4 run of simulate(), implemented in stiff_integrator.cpp.
+// Internal (not installed): the adaptive runs of simulate() (rosenbrock4, auto), implemented in
+// adaptive_run.cpp.
 // The simulator passes its row builder and divergence checks so that rows and statuses are exactly
 // those of the fixed-step integrators.
 #include "lash/sim/closed_loop.hpp"
@@ -13,8 +14,10 @@ struct RunHooks {
   int (*first_nonfinite)(const Trajectory::Row& r);                              ///< -1 when all finite
 };
 
-/// Continuous-controller run with the adaptive RODAS4 integrator (lash/sim/stiff_integrator.hpp).
-/// Rows at t = k dt for k = 0, decimation, 2 decimation, ... and at the end, from the dense output.
-SimulationResult run_rosenbrock4(const Scenario& scenario, const RunHooks& hooks);
+/// Continuous-controller run with an adaptive integrator: RODAS4 (Integrator::rosenbrock4,
+/// lash/sim/stiff_integrator.hpp) or the Dormand-Prince / RODAS4 switch (Integrator::auto_switch,
+/// lash/sim/auto_integrator.hpp). Rows at t = k dt for k = 0, decimation, 2 decimation, ... and at the
+/// end, from the dense output.
+SimulationResult run_adaptive(const Scenario& scenario, const RunHooks& hooks);
 
 }  // namespace lash::sim::detail
