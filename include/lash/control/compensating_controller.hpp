@@ -19,13 +19,26 @@
 // Controller state xc = [mu_hat, j0_hat, x1 (= z_f), x2 (= z_f'), y (accel filter)].
 // Units: rad, rad/s, rad/s^2, N m. Immutable: the object holds parameters and derived constants only;
 // evaluate() is a pure, noexcept, allocation-free function of (xc, input, reference). C++17.
+// Numerics: tanh in sgn_eps and in (35) is lash::fast_tanh (lash/model/fast_tanh.hpp, <= 1.5 ulp, about
+// half the cost of glibc's tanh); sgn_eps(v) is evaluated as tanh(v * (1/eps)) and z_f/K as z_f * (1/K),
+// with the reciprocals and the other parameter products precomputed by the constructor. The tanh of
+// (35) is computed once per evaluation and reused by the regressor variant of (38).
 #include <array>
 #include <cmath>
 
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
+#include "lash/model/fast_tanh.hpp"
 #include "lash/model/sign.hpp"
 #include "lash/model/transmission.hpp"
+
+// evaluate() is always inlined (GCC/Clang): out of line, every input and output goes through memory
+// and RealtimeCompensator::step pays about 15 ns more per sample. #undef'd at the end.
+#if defined(__GNUC__) || defined(__clang__)
+#define LASH_CC_FORCE_INLINE __attribute__((always_inline)) inline
+#else
+#define LASH_CC_FORCE_INLINE inline
+#endif
 
 namespace lash {
 
@@ -70,6 +83,19 @@ class CompensatingController {
     const bool phys = p.model.load_torque_scaling == LoadTorqueScaling::physical;
     inv_scale_ = phys ? T(1) / p.model.N0 : T(1);
     observers_ = p.mode == ControllerMode::compensated;
+    pure_pd_ = p.mode == ControllerMode::pure_pd;
+    accel_filter_ = p.accel_source == AccelSource::filter;
+    const NominalModel<T>& m = p.model;
+    inv_K_ = T(1) / m.K;
+    Jm_K_ = m.Jm / m.K;
+    fm_K_ = m.fm / m.K;
+    ff_acc_ = m.Jm * m.N0 + m.Js * inv_scale_;
+    ff_vel_ = m.fm * m.N0;
+    wf2_ = p.filters.omega_f * p.filters.omega_f;
+    two_zeta_wf_ = T(2) * p.filters.zeta * p.filters.omega_f;
+    j_mu_c_ = j_ * mu_c_;
+    sign_smooth_ = p.friction_observer.eps > T(0);
+    inv_eps_ = sign_smooth_ ? T(1) / p.friction_observer.eps : T(0);
   }
 
   const Params& params() const noexcept { return p_; }
@@ -84,14 +110,14 @@ class CompensatingController {
     x[ControllerIndex::accel] = in.dth_s;
     ControllerOutput<T> o;
     x[ControllerIndex::z_f] = T(0);
-    compute_zd(x, in, ref, o);
+    (void)compute_zd(x, in, ref, o);
     x[ControllerIndex::z_f] = o.z_d;
     return x;
   }
 
   /// Evaluate the law: command and signals in `out`, controller-state derivative in `dx`.
-  void evaluate(const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref,
-                ControllerOutput<T>& out, State& dx) const noexcept {
+  LASH_CC_FORCE_INLINE void evaluate(const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref,
+                                     ControllerOutput<T>& out, State& dx) const noexcept {
     const Gains<T>& g = p_.gains;
     const NominalModel<T>& m = p_.model;
     const T s_out = p_.outer_loop_sign;
@@ -100,50 +126,49 @@ class CompensatingController {
     out.e_s = in.th_s - ref.th_sd;
     out.de_s = in.dth_s - ref.dth_sd;
     const T a_filt = p_.filters.omega_a * (in.dth_s - x[ControllerIndex::accel]);
-    out.ddth_s = (p_.accel_source == AccelSource::filter) ? a_filt : in.ddth_s;
+    out.ddth_s = accel_filter_ ? a_filt : in.ddth_s;
     out.dde_s = out.ddth_s - ref.ddth_sd;
 
-    // Observers and z_d (27).
-    compute_zd(x, in, ref, out);
+    // Observers and z_d (27); th = tanh(c_hat dth / 2) of (35).
+    const T th = compute_zd(x, in, ref, out);
 
     // z_d derivative filter.
-    const T wf = p_.filters.omega_f;
-    if (p_.mode == ControllerMode::pure_pd) {
+    if (pure_pd_) {
       out.z_f = out.dz_f = out.ddz_f = T(0);
       out.z_d = T(0);
     } else {
       out.z_f = x[ControllerIndex::z_f];
       out.dz_f = x[ControllerIndex::dz_f];
-      out.ddz_f = wf * wf * (out.z_d - out.z_f) - T(2) * p_.filters.zeta * wf * out.dz_f;
+      out.ddz_f = wf2_ * (out.z_d - out.z_f) - two_zeta_wf_ * out.dz_f;
     }
 
     // Outer loop (32) and motor-side reference (§5.4).
     out.th_ed = s_out * (g.KD2 * out.de_s + g.KP2 * out.e_s);
     out.dth_ed = s_out * (g.KD2 * out.dde_s + g.KP2 * out.de_s);
-    out.th_eref = m.N0 * ref.th_sd + out.z_f / m.K + out.th_ed;
-    out.dth_eref = m.N0 * ref.dth_sd + out.dz_f / m.K + out.dth_ed;
+    out.th_eref = m.N0 * ref.th_sd + out.z_f * inv_K_ + out.th_ed;
+    out.dth_eref = m.N0 * ref.dth_sd + out.dz_f * inv_K_ + out.dth_ed;
     out.z = m.K * (in.th_e - m.N0 * in.th_s);
     out.e_z = out.z - out.z_f;
 
     const T pd = -g.KP1 * (in.th_e - out.th_eref) - g.KD1 * (in.dth_e - out.dth_eref);
-    if (p_.mode == ControllerMode::pure_pd) {
+    if (pure_pd_) {
       out.U = pd;
     } else {
-      const T Js_eff = m.Js * inv_scale_;
-      out.U = m.Jm / m.K * out.ddz_f + m.fm / m.K * out.dz_f + (m.Jm * m.N0 + Js_eff) * ref.ddth_sd +
-              m.fm * m.N0 * ref.dth_sd + pd - g.k1 * out.e_z + out.F_hat * inv_scale_;
+      out.U = Jm_K_ * out.ddz_f + fm_K_ * out.dz_f + ff_acc_ * ref.ddth_sd + ff_vel_ * ref.dth_sd + pd -
+              g.k1 * out.e_z + out.F_hat * inv_scale_;
     }
 
     // State derivatives.
     if (observers_) {
-      dx[ControllerIndex::mu_hat] = -j_ * out.mu_hat + j_ * mu_c_ * sgn_eps(in.dth_s, p_.friction_observer.eps) -
-                                    p_.friction_observer.k0 * out.e_s;
-      dx[ControllerIndex::j0_hat] = j0_hat_rate(out, in);
+      const T sgn = sign_smooth_ ? fast_tanh(in.dth_s * inv_eps_)
+                                 : (in.dth_s > T(0) ? T(1) : (in.dth_s < T(0) ? T(-1) : T(0)));
+      dx[ControllerIndex::mu_hat] = -j_ * out.mu_hat + j_mu_c_ * sgn - p_.friction_observer.k0 * out.e_s;
+      dx[ControllerIndex::j0_hat] = j0_hat_rate(out, th);
     } else {
       dx[ControllerIndex::mu_hat] = T(0);
       dx[ControllerIndex::j0_hat] = T(0);
     }
-    if (p_.mode == ControllerMode::pure_pd) {
+    if (pure_pd_) {
       dx[ControllerIndex::z_f] = T(0);
       dx[ControllerIndex::dz_f] = T(0);
     } else {
@@ -180,31 +205,33 @@ class CompensatingController {
   T mu_c() const noexcept { return mu_c_; }
 
  private:
-  void compute_zd(const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref,
-                  ControllerOutput<T>& out) const noexcept {
+  /// F_hat, w_hat (35) and z_d (27) into `out`; returns tanh(c_hat dth / 2) (0 without observers).
+  T compute_zd(const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref,
+               ControllerOutput<T>& out) const noexcept {
     const NominalModel<T>& m = p_.model;
     out.mu_hat = x[ControllerIndex::mu_hat];
     out.j0_hat = x[ControllerIndex::j0_hat];
     out.c_hat = c_hat(out.j0_hat);
+    T th = T(0);
     if (observers_) {
       out.F_hat = m.G * out.mu_hat + m.a2 * in.dth_s;
       const T dth = in.th_e - m.N0 * in.th_s;
-      out.w_hat = sigmoid_disturbing_torque(m.K, out.j0_hat, out.c_hat, dth);
+      th = fast_tanh(out.c_hat * dth / T(2));
+      out.w_hat = -T(4) * m.K * out.j0_hat * th;  // sigmoid_disturbing_torque (lash/model/transmission.hpp)
     } else {
       out.F_hat = T(0);
       out.w_hat = T(0);
     }
     out.z_d = (m.Js * ref.ddth_sd + out.F_hat) * inv_scale_ - out.w_hat;
+    return th;
   }
 
-  T j0_hat_rate(const ControllerOutput<T>& out, const ControllerInput<T>& in) const noexcept {
+  /// (38), optionally times the regressor th = tanh(c_hat dth / 2), with the projection of SPEC §4.4.
+  T j0_hat_rate(const ControllerOutput<T>& out, T th) const noexcept {
     const BacklashObserverParams<T>& b = p_.backlash_observer;
     T r = (b.variant == J0ObserverVariant::A) ? -b.k2 * out.e_s - b.k3 * out.de_s
                                               : -b.k2 * out.de_s - b.k3 * out.e_s;
-    if (b.regressor) {
-      const T dth = in.th_e - p_.model.N0 * in.th_s;
-      r *= std::tanh(out.c_hat * dth / T(2));
-    }
+    if (b.regressor) r *= th;
     if (b.projection) {
       if (out.j0_hat <= T(0) && r < T(0)) r = T(0);
       if (out.j0_hat >= b.j0_max && r > T(0)) r = T(0);
@@ -214,7 +241,12 @@ class CompensatingController {
 
   Params p_{};
   T j_ = T(10), mu_c_ = T(0.5), c_fixed_ = T(10), c_true_ = T(5), inv_scale_ = T(1);
-  bool observers_ = true;
+  // Parameter products and reciprocals used by evaluate() (constructor).
+  T inv_K_ = T(1), Jm_K_ = T(0), fm_K_ = T(0), ff_acc_ = T(0), ff_vel_ = T(0), wf2_ = T(0), two_zeta_wf_ = T(0);
+  T j_mu_c_ = T(0), inv_eps_ = T(0);
+  bool observers_ = true, pure_pd_ = false, accel_filter_ = false, sign_smooth_ = true;
 };
 
 }  // namespace lash
+
+#undef LASH_CC_FORCE_INLINE

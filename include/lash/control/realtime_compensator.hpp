@@ -61,6 +61,13 @@
 // integrated when its rate has the sign of the saturation (dU/dmu_hat > 0), j0_hat not when its rate
 // times sgn(dth) has it (dU/dj0_hat has the sign of tanh(c_hat dth/2)).
 //
+// Subnormals: the encoder estimates (d, v, a) and the controller state are flushed to zero when their
+// magnitude drops below the smallest normal number (1.2e-38 float, 2.2e-308 double). A load at rest
+// with a constant reading otherwise drives the velocity estimate geometrically into the subnormal range,
+// where it stays (float: within ~500 samples) and every x86 operation on it is microcoded (step() took
+// 4x longer). Values that small carry no information for the law; the flush leaves NaN and inf alone.
+// The tanh of the law is lash::fast_tanh (lash/control/compensating_controller.hpp).
+//
 // C++17, header-only, no exceptions, no RTTI, no heap, no I/O in step(). T = float or double.
 #include <array>
 #include <cmath>
@@ -73,6 +80,17 @@
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
 #include "lash/model/param_error.hpp"
+
+// Branch hints and out-of-line fault paths (GCC/Clang; no-ops elsewhere). #undef'd at the end.
+#if defined(__GNUC__) || defined(__clang__)
+#define LASH_RT_LIKELY(x) __builtin_expect(!!(x), 1)
+#define LASH_RT_UNLIKELY(x) __builtin_expect(!!(x), 0)
+#define LASH_RT_COLD __attribute__((cold, noinline))
+#else
+#define LASH_RT_LIKELY(x) (x)
+#define LASH_RT_UNLIKELY(x) (x)
+#define LASH_RT_COLD
+#endif
 
 namespace lash {
 
@@ -250,6 +268,22 @@ inline bool all_finite(T a, T b, T c) noexcept {
   return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
 }
 
+/// x, or 0 when |x| is below the smallest normal number (NaN and inf pass). See "Subnormals" in the
+/// header comment.
+template <typename T>
+inline T flush_subnormal(T x) noexcept {
+  return std::fabs(x) < std::numeric_limits<T>::min() ? T(0) : x;
+}
+
+/// Sum of (v - v) over the controller state: 0 when every element is finite, NaN as soon as one is
+/// +-inf or NaN (inf - inf = NaN). Lets step() test eleven values with one comparison instead of
+/// eleven branches; summed as a tree (short dependency chain). Needs IEEE semantics (no
+/// -ffinite-math-only), as std::isfinite does.
+template <typename T>
+inline T nonfinite_probe(const std::array<T, 5>& v) noexcept {
+  return ((v[0] - v[0]) + (v[1] - v[1])) + ((v[2] - v[2]) + (v[3] - v[3])) + (v[4] - v[4]);
+}
+
 /// Exact ZOH discretisation of x1' = x2, x2' = w^2 (u - x1) - 2 zeta w x2 over Ts:
 /// x_k+1 = Phi x_k + Gamma u_k. Computed in normalised coordinates (x2 / w) by scaling and squaring
 /// of the augmented 3x3 matrix exponential (Taylor order 12). Non-real-time (configure) helper.
@@ -337,20 +371,42 @@ class PositionDifferentiator {
   /// feeding the whole dead-reckoning error into the loop as one innovation.
   static constexpr std::uint32_t kResyncGap = 4;
   bool resyncs_next() const noexcept { return gap_ > kResyncGap; }
-  void update(T theta) noexcept {
+  /// The estimates after accepting `theta` (position offset d, velocity, acceleration; base = theta).
+  struct Next {
+    T d, v, a;
+  };
+  Next next(T theta) const noexcept {
     if (gap_ > kResyncGap) {
       const T n = static_cast<T>(gap_ + 1u);
-      v_ = (theta - last_) / (n * Ts_);
-      a_ = T(0);
-      d_ = T(0);
-      base_ = theta;
-      pending_ = 0;
-    } else {
-      advance(theta);
+      return {T(0), (theta - last_) / (n * Ts_), T(0)};
     }
+    const std::uint32_t steps = pending_ + 1u;
+    const T n = pending_ == 0 ? T(1) : static_cast<T>(steps);  // no int->float conversion in the usual case
+    const T inc = theta - base_;  // exact for nearby floats
+    if (kind_ == VelocityFilterKind::tracking) {
+      // pred = base + d + n Ts v;  e = theta - pred;  p_new = pred + Ts kp e  =>  d_new = p_new - theta.
+      const T e = inc - d_ - n * Ts_ * v_;
+      return {flush_subnormal(-(T(1) - Ts_ * kp_) * e), flush_subnormal(v_ + Ts_ * ki_ * e),
+              flush_subnormal(ki_ * e)};
+    }
+    // p_new = theta + k (p_old - theta), k = (1 - w Ts)^steps; v = (p_new - p_old) / (n Ts).
+    T k = T(1);
+    for (std::uint32_t i = 0; i < steps && i < 64u; ++i) k *= (T(1) - alpha_);
+    const T d_new = k * (d_ - inc);
+    const T v_new = (inc + d_new - d_) / (n * Ts_);
+    return {flush_subnormal(d_new), flush_subnormal(v_new), flush_subnormal((v_new - v_) / (n * Ts_))};
+  }
+  /// Accept the reading `theta` with the estimates next(theta) computed for it.
+  void commit(const Next& x, T theta) noexcept {
+    base_ = theta;
+    d_ = x.d;
+    v_ = x.v;
+    a_ = x.a;
     last_ = theta;
     gap_ = 0;
+    pending_ = 0;
   }
+  void update(T theta) noexcept { commit(next(theta), theta); }
   /// No usable reading this sample: estimates kept (not poisoned), the gap grows.
   void skip() noexcept {
     bump(gap_);
@@ -366,30 +422,6 @@ class PositionDifferentiator {
   static void bump(std::uint32_t& c) noexcept {
     if (c < 0xFFFFFFF0u) ++c;
   }
-  void advance(T theta) noexcept {
-    const std::uint32_t steps = pending_ + 1u;
-    const T n = static_cast<T>(steps);
-    const T inc = theta - base_;  // exact for nearby floats
-    if (kind_ == VelocityFilterKind::tracking) {
-      // pred = base + d + n Ts v;  e = theta - pred;  p_new = pred + Ts kp e  =>  d_new = p_new - theta.
-      const T e = inc - d_ - n * Ts_ * v_;
-      d_ = -(T(1) - Ts_ * kp_) * e;
-      v_ += Ts_ * ki_ * e;
-      a_ = ki_ * e;
-    } else {
-      // p_new = theta + k (p_old - theta), k = (1 - w Ts)^steps; v = (p_new - p_old) / (n Ts).
-      T k = T(1);
-      for (std::uint32_t i = 0; i < steps && i < 64u; ++i) k *= (T(1) - alpha_);
-      const T d_new = k * (d_ - inc);
-      const T v_new = (inc + d_new - d_) / (n * Ts_);
-      a_ = (v_new - v_) / (n * Ts_);
-      v_ = v_new;
-      d_ = d_new;
-    }
-    base_ = theta;
-    pending_ = 0;
-  }
-
   VelocityFilterKind kind_ = VelocityFilterKind::tracking;
   T Ts_ = T(1e-3), kp_ = T(0), ki_ = T(0), alpha_ = T(0);
   T base_ = T(0), d_ = T(0), v_ = T(0), a_ = T(0), last_ = T(0);
@@ -482,74 +514,75 @@ class RealtimeCompensator {
   }
 
   /// One control period. If reset() has not succeeded yet, the first usable measurement resets.
+  /// Hot path: no copies of the filters or of the law's output (evaluate() writes straight into the
+  /// returned diagnostics), one finiteness test for the command, the law's derivative and the next
+  /// state; the fault paths are out of line (safe()).
   Command<T> step(const Measurement<T>& m, const ReferenceSample<T>& ref) noexcept {
-    Command<T> c;
-    if (!configured_) {
-      c.U = T(0);
-      c.status = CompensatorStatus::not_configured;
-      return c;
-    }
+    Command<T> c;  // U = 0, not_configured
+    if (LASH_RT_UNLIKELY(!configured_)) return c;
     std::uint16_t faults = 0;
-    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) {
+    if (LASH_RT_UNLIKELY(!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd))) {
       faults |= fault::reference_nonfinite;
       if (initialised_) { motor_.skip(); load_.skip(); }
-      return safe(c, CompensatorStatus::invalid_reference, faults, p_.on_invalid);
+      safe(c, CompensatorStatus::invalid_reference, faults, p_.on_invalid);
+      return c;
     }
-    if (!initialised_) {  // first usable sample: bumpless start
+    if (LASH_RT_UNLIKELY(!initialised_)) {  // first usable sample: bumpless start
       const CompensatorStatus rs = reset(m, ref);
       if (rs != CompensatorStatus::ok) {
         check(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, faults, fault::motor_flag, fault::motor_nonfinite,
               fault::motor_jump);
         check(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, faults, fault::load_flag, fault::load_nonfinite,
               fault::load_jump);
-        return safe(c, rs, faults, SafeCommand::zero);
+        safe(c, rs, faults, SafeCommand::zero);
+        return c;
       }
     }
     const bool e_ok = check(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, faults, fault::motor_flag,
                             fault::motor_nonfinite, fault::motor_jump);
     const bool s_ok = check(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, faults, fault::load_flag,
                             fault::load_nonfinite, fault::load_jump);
-    if (!e_ok) {
+    if (LASH_RT_UNLIKELY(!e_ok)) {
       motor_.skip();
       load_.skip();
-      return safe(c, CompensatorStatus::invalid_measurement, faults, p_.on_invalid);
+      safe(c, CompensatorStatus::invalid_measurement, faults, p_.on_invalid);
+      return c;
     }
-    // Filter updates are made on copies and committed only with the rest of the state.
-    detail::PositionDifferentiator<T> mf = motor_, lf = load_;
-    if (mf.resyncs_next()) faults |= fault::motor_resync;
-    mf.update(m.theta_e);
-    if (s_ok) {
-      if (lf.resyncs_next()) faults |= fault::load_resync;
-      lf.update(m.theta_s);
-    }
+    // Filter updates are computed here and committed only with the rest of the state.
+    using Diff = detail::PositionDifferentiator<T>;
+    if (motor_.resyncs_next()) faults |= fault::motor_resync;
+    const typename Diff::Next mn = motor_.next(m.theta_e);
+    typename Diff::Next ln{T(0), T(0), T(0)};
 
-    const NominalModel<T>& nm = p_.law.model;
     const bool use_meas_v = p_.velocity == SignalSource::measured;
-    T dth_e = mf.velocity();
-    if (use_meas_v && m.has_dtheta_e) {
-      if (std::isfinite(m.dtheta_e)) dth_e = m.dtheta_e; else faults |= fault::velocity_nonfinite;
-    }
     ControllerInput<T> in;
     in.th_e = m.theta_e;
-    in.dth_e = dth_e;
+    in.dth_e = mn.v;
+    if (use_meas_v && m.has_dtheta_e) {
+      if (std::isfinite(m.dtheta_e)) in.dth_e = m.dtheta_e; else faults |= fault::velocity_nonfinite;
+    }
     bool freeze_obs = false;
-    if (s_ok) {
+    if (LASH_RT_LIKELY(s_ok)) {
+      if (load_.resyncs_next()) faults |= fault::load_resync;
+      ln = load_.next(m.theta_s);
       in.th_s = m.theta_s;
-      in.dth_s = lf.velocity();
+      in.dth_s = ln.v;
       if (use_meas_v && m.has_dtheta_s) {
         if (std::isfinite(m.dtheta_s)) in.dth_s = m.dtheta_s; else faults |= fault::velocity_nonfinite;
       }
-      in.ddth_s = lf.acceleration();
+      in.ddth_s = ln.a;
       if (p_.acceleration == SignalSource::measured && m.has_ddtheta_s) {
         if (std::isfinite(m.ddtheta_s)) in.ddth_s = m.ddtheta_s; else faults |= fault::accel_nonfinite;
       }
     } else {
       if (p_.on_load_lost != LoadLossPolicy::dead_reckoning) {
-        motor_ = mf;
+        motor_.commit(mn, m.theta_e);
         load_.skip();
         const SafeCommand sc = p_.on_load_lost == LoadLossPolicy::zero ? SafeCommand::zero : SafeCommand::hold;
-        return safe(c, CompensatorStatus::load_encoder_lost, faults, sc);
+        safe(c, CompensatorStatus::load_encoder_lost, faults, sc);
+        return c;
       }
+      Diff lf = load_;
       lf.skip();
       in.th_s = lf.extrapolate();
       in.dth_s = lf.velocity();
@@ -557,18 +590,10 @@ class RealtimeCompensator {
       freeze_obs = true;
     }
 
-    ControllerOutput<T> out;
-    State dx{};
+    ControllerOutput<T>& out = c.diag.law;  // the law's signals go straight into the diagnostics
+    State dx;                               // every element written by evaluate()
     law_.evaluate(x_, in, ref, out, dx);
     T U = out.U;
-    bool finite = std::isfinite(U);
-    for (std::size_t i = 0; i < dx.size(); ++i) finite = finite && std::isfinite(dx[i]);
-    if (!finite) {
-      faults |= fault::output_nonfinite;
-      motor_.skip();
-      load_.skip();
-      return safe(c, CompensatorStatus::numerical_fault, faults, p_.on_invalid);
-    }
     int sat = 0;
     if (U > p_.U_max) { U = p_.U_max; sat = 1; }
     else if (U < -p_.U_max) { U = -p_.U_max; sat = -1; }
@@ -576,12 +601,16 @@ class RealtimeCompensator {
     // Advance the controller state over Ts (see the header comment for the method).
     const T Ts = p_.sample_period;
     State xn = x_;
-    const T dth = in.th_e - nm.N0 * in.th_s;
-    const T sdth = dth > T(0) ? T(1) : (dth < T(0) ? T(-1) : T(0));
     const T rate_mu = dx[ControllerIndex::mu_hat];
     const T rate_j0 = dx[ControllerIndex::j0_hat];
-    const bool mu_frozen = freeze_obs || (sat != 0 && static_cast<T>(sat) * rate_mu > T(0));
-    const bool j0_frozen = freeze_obs || (sat != 0 && static_cast<T>(sat) * rate_j0 * sdth > T(0));
+    bool mu_frozen = freeze_obs, j0_frozen = freeze_obs;
+    if (sat != 0) {  // conditional integration (anti-wind-up)
+      const T dth = in.th_e - p_.law.model.N0 * in.th_s;
+      const T sdth = dth > T(0) ? T(1) : (dth < T(0) ? T(-1) : T(0));
+      const T s = static_cast<T>(sat);
+      mu_frozen = mu_frozen || s * rate_mu > T(0);
+      j0_frozen = j0_frozen || s * rate_j0 * sdth > T(0);
+    }
     if (!mu_frozen) xn[ControllerIndex::mu_hat] += Ts * rate_mu;
     if (!j0_frozen) xn[ControllerIndex::j0_hat] = law_.project_j0(xn[ControllerIndex::j0_hat] + Ts * rate_j0);
     if (p_.law.mode != ControllerMode::pure_pd) {
@@ -590,16 +619,19 @@ class RealtimeCompensator {
       xn[ControllerIndex::dz_f] = Phi_[2] * x1 + Phi_[3] * x2 + Gamma_[1] * out.z_d;
     }
     xn[ControllerIndex::accel] += Ts * dx[ControllerIndex::accel];
-    for (std::size_t i = 0; i < xn.size(); ++i) finite = finite && std::isfinite(xn[i]);
-    if (!finite) {
+    // Law output (U, dx) and the next state all finite, or nothing is committed.
+    const T probe = ((out.U - out.U) + detail::nonfinite_probe(dx)) + detail::nonfinite_probe(xn);
+    for (std::size_t i = 0; i < xn.size(); ++i) xn[i] = detail::flush_subnormal(xn[i]);
+    if (LASH_RT_UNLIKELY(!(probe == T(0)))) {
       faults |= fault::output_nonfinite;
       motor_.skip();
       load_.skip();
-      return safe(c, CompensatorStatus::numerical_fault, faults, p_.on_invalid);
+      safe(c, CompensatorStatus::numerical_fault, faults, p_.on_invalid);
+      return c;
     }
     x_ = xn;
-    motor_ = mf;
-    load_ = lf;
+    motor_.commit(mn, m.theta_e);
+    if (s_ok) load_.commit(ln, m.theta_s); else load_.skip();
     U_last_ = U;
     hold_count_ = 0;
     ++sample_;
@@ -608,7 +640,7 @@ class RealtimeCompensator {
     c.saturated = sat != 0;
     c.status = !s_ok ? CompensatorStatus::load_encoder_lost
                      : (sat != 0 ? CompensatorStatus::saturated : CompensatorStatus::ok);
-    fill(c.diag, out, in, faults, mu_frozen, j0_frozen);
+    fill(c.diag, in, faults, mu_frozen, j0_frozen);
     return c;
   }
 
@@ -635,8 +667,8 @@ class RealtimeCompensator {
   }
 
   /// Safe command: hold the last command (at most max_hold_samples in a row, then zero) or zero.
-  /// No state is advanced.
-  Command<T>& safe(Command<T>& c, CompensatorStatus st, std::uint16_t faults, SafeCommand sc) noexcept {
+  /// No state is advanced. Out of line: the fault paths stay off step()'s hot path.
+  LASH_RT_COLD void safe(Command<T>& c, CompensatorStatus st, std::uint16_t faults, SafeCommand sc) noexcept {
     T U = T(0);
     if (sc == SafeCommand::hold) {
       if (hold_count_ >= p_.max_hold_samples) {
@@ -661,12 +693,11 @@ class RealtimeCompensator {
     c.diag.faults = faults;
     c.diag.mu_frozen = c.diag.j0_frozen = true;
     c.diag.sample = sample_;
-    return c;
   }
 
-  void fill(Diagnostics<T>& d, const ControllerOutput<T>& out, const ControllerInput<T>& in,
-            std::uint16_t faults, bool mu_frozen, bool j0_frozen) const noexcept {
-    d.law = out;
+  /// Everything in the diagnostics but `law` (which evaluate() wrote in place).
+  void fill(Diagnostics<T>& d, const ControllerInput<T>& in, std::uint16_t faults, bool mu_frozen,
+            bool j0_frozen) const noexcept {
     d.theta_s = in.th_s;
     d.dtheta_e = in.dth_e;
     d.dtheta_s = in.dth_s;
@@ -694,3 +725,7 @@ class RealtimeCompensator {
 };
 
 }  // namespace lash
+
+#undef LASH_RT_LIKELY
+#undef LASH_RT_UNLIKELY
+#undef LASH_RT_COLD

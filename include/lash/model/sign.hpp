@@ -2,14 +2,17 @@
 // Smoothed sign function used by the friction models and the friction observer (SPEC §0.1, §7.4):
 //   sgn_eps(v) = tanh(v / eps)   for eps > 0,
 //   sgn_eps(v) = sign(v)         for eps == 0 (sign(0) = 0).
-// Real-time safe, noexcept, C++17.
+// tanh is lash::fast_tanh (lash/model/fast_tanh.hpp: within 2 ulp of tanh, about half the cost of
+// glibc's). Real-time safe, noexcept, C++17.
 #include <cmath>
+
+#include "lash/model/fast_tanh.hpp"
 
 namespace lash {
 
 template <typename T>
 inline T sgn_eps(T v, T eps) noexcept {
-  if (eps > T(0)) return std::tanh(v / eps);
+  if (eps > T(0)) return fast_tanh(v / eps);
   return (v > T(0)) ? T(1) : ((v < T(0)) ? T(-1) : T(0));
 }
 
@@ -17,7 +20,7 @@ inline T sgn_eps(T v, T eps) noexcept {
 template <typename T>
 inline T sgn_eps_derivative(T v, T eps) noexcept {
   if (eps > T(0)) {
-    const T t = std::tanh(v / eps);
+    const T t = fast_tanh(v / eps);
     return (T(1) - t * t) / eps;
   }
   return T(0);

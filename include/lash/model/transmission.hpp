@@ -9,10 +9,12 @@
 //
 // The split of eq. (17)-(18): C = C0 + w with C0 = K dth and w = C - K dth (the "disturbing" torque).
 // dth = theta_e - N0 theta_s [rad]; K [N m/rad]; j0 [rad] (half-width of the dead zone).
+// tanh is lash::fast_tanh (lash/model/fast_tanh.hpp, within 2 ulp of tanh).
 //
 // Real-time safe, noexcept, C++17.
 #include <cmath>
 
+#include "lash/model/fast_tanh.hpp"
 #include "lash/model/param_error.hpp"
 
 namespace lash {
@@ -38,7 +40,7 @@ struct BacklashParams {
 /// The paper's sigmoid term: w = -4 K j0 tanh(c dth / 2), eq. (18) and (35) [N m].
 template <typename T>
 inline T sigmoid_disturbing_torque(T K, T j0, T c, T dth) noexcept {
-  return -T(4) * K * j0 * std::tanh(c * dth / T(2));
+  return -T(4) * K * j0 * fast_tanh(c * dth / T(2));
 }
 
 /// Exact dead zone DZ(dth) = dth - h sat(dth/h) [rad].

@@ -1,0 +1,145 @@
+// Numerics of RealtimeCompensator<T>::step added for the issue 4 latency target
+// (lash/control/realtime_compensator.hpp): subnormal flushing of the filter and controller states,
+// the one-comparison finiteness probe, and the split next()/commit() of the encoder differentiator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+
+#include "lash/control/realtime_compensator.hpp"
+
+namespace {
+
+using lash::CompensatorStatus;
+
+template <typename T>
+bool subnormal(T x) {
+  return std::fpclassify(x) == FP_SUBNORMAL;
+}
+
+template <typename T>
+class StepNumerics : public ::testing::Test {};
+using Types = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(StepNumerics, Types);
+
+TYPED_TEST(StepNumerics, FlushSubnormal) {
+  using T = TypeParam;
+  using L = std::numeric_limits<T>;
+  EXPECT_EQ(lash::detail::flush_subnormal(L::denorm_min()), T(0));
+  EXPECT_EQ(lash::detail::flush_subnormal(-L::min() / T(2)), T(0));
+  EXPECT_EQ(lash::detail::flush_subnormal(L::min()), L::min());
+  EXPECT_EQ(lash::detail::flush_subnormal(-L::min()), -L::min());
+  EXPECT_EQ(lash::detail::flush_subnormal(T(1e-30)), T(1e-30));
+  EXPECT_EQ(lash::detail::flush_subnormal(L::infinity()), L::infinity());
+  EXPECT_TRUE(std::isnan(lash::detail::flush_subnormal(L::quiet_NaN())));
+}
+
+TYPED_TEST(StepNumerics, NonfiniteProbe) {
+  using T = TypeParam;
+  std::array<T, 5> v{T(1), T(-2), std::numeric_limits<T>::max(), T(0), std::numeric_limits<T>::denorm_min()};
+  EXPECT_EQ(lash::detail::nonfinite_probe(v), T(0));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (T bad : {std::numeric_limits<T>::infinity(), -std::numeric_limits<T>::infinity(),
+                  std::numeric_limits<T>::quiet_NaN()}) {
+      auto w = v;
+      w[i] = bad;
+      EXPECT_TRUE(std::isnan(lash::detail::nonfinite_probe(w))) << i;
+    }
+  }
+}
+
+// A load at rest with a constant (quantised) position reading: the tracking loop's velocity estimate
+// decays geometrically. Before the flush it reached and stayed in the subnormal range (float: after
+// ~500 samples), where every x86 operation on it is microcoded (step() median 200 ns instead of 50).
+TYPED_TEST(StepNumerics, NoSubnormalsAtRest) {
+  using T = TypeParam;
+  lash::RealtimeParams<T> p;
+  lash::RealtimeCompensator<T> c;
+  ASSERT_TRUE(c.configure(p).ok());
+  lash::Measurement<T> m;
+  m.theta_s = T(0.25);
+  m.theta_e = p.law.model.N0 * m.theta_s + T(0.01);
+  m.has_dtheta_s = m.has_dtheta_e = true;
+  m.dtheta_s = T(1e-3);  // reset velocity only (velocity source: estimated)
+  m.dtheta_e = T(0.059);
+  ASSERT_EQ(c.reset(m, {}), CompensatorStatus::ok);
+  m.has_dtheta_s = m.has_dtheta_e = false;
+  int subnormal_samples = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const auto cmd = c.step(m, {});
+    ASSERT_TRUE(cmd.status == CompensatorStatus::ok) << k;
+    bool any = subnormal(cmd.diag.dtheta_s) || subnormal(cmd.diag.dtheta_e) || subnormal(cmd.diag.ddtheta_s) ||
+               subnormal(cmd.diag.law.de_s) || subnormal(cmd.diag.law.dde_s) || subnormal(cmd.U);
+    for (T x : c.state()) any = any || subnormal(x);
+    subnormal_samples += any ? 1 : 0;
+  }
+  EXPECT_EQ(subnormal_samples, 0);
+  // At rest the estimates are exactly zero, not merely tiny.
+  const auto cmd = c.step(m, {});
+  EXPECT_EQ(cmd.diag.dtheta_s_est, T(0));
+  EXPECT_EQ(cmd.diag.dtheta_e_est, T(0));
+  EXPECT_TRUE(std::isfinite(cmd.U));
+}
+
+// next() + commit() is update(): the same estimates, bit for bit, for both filter kinds, with gaps.
+TYPED_TEST(StepNumerics, NextCommitEqualsUpdate) {
+  using T = TypeParam;
+  for (auto kind : {lash::VelocityFilterKind::tracking, lash::VelocityFilterKind::dirty_derivative}) {
+    lash::VelocityFilterParams<T> fp;
+    fp.kind = kind;
+    lash::detail::PositionDifferentiator<T> a, b;
+    a.configure(fp, T(1e-3));
+    b.configure(fp, T(1e-3));
+    a.reset(T(1), T(0.5));
+    b.reset(T(1), T(0.5));
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+    T theta = T(1);
+    for (int k = 0; k < 2000; ++k) {
+      theta += T(5e-4) + static_cast<T>(u(rng));
+      if (k % 97 == 3) {  // gaps of 1 and 6 samples (the latter re-seeds)
+        const int n = (k % 2 == 0) ? 1 : 6;
+        for (int i = 0; i < n; ++i) { a.skip(); b.skip(); }
+      }
+      const auto nx = a.next(theta);
+      a.commit(nx, theta);
+      b.update(theta);
+      ASSERT_EQ(a.velocity(), b.velocity()) << k;
+      ASSERT_EQ(a.acceleration(), b.acceleration()) << k;
+      ASSERT_EQ(a.position(), b.position()) << k;
+      ASSERT_EQ(a.velocity(), nx.v);
+    }
+  }
+}
+
+// A non-finite measured acceleration is replaced by the estimate (flagged); an overflow inside the law
+// (a finite but absurd load reading) is a numerical_fault with nothing committed.
+TYPED_TEST(StepNumerics, NonfiniteAccelerationAndLawOverflow) {
+  using T = TypeParam;
+  lash::RealtimeParams<T> p;
+  p.acceleration = lash::SignalSource::measured;
+  lash::RealtimeCompensator<T> c;
+  ASSERT_TRUE(c.configure(p).ok());
+  lash::Measurement<T> m;
+  m.theta_s = T(0.1);
+  m.theta_e = p.law.model.N0 * m.theta_s;
+  ASSERT_EQ(c.reset(m, {}), CompensatorStatus::ok);
+  m.has_ddtheta_s = true;
+  m.ddtheta_s = std::numeric_limits<T>::quiet_NaN();
+  const auto cmd = c.step(m, {});  // non-finite measured acceleration: flagged, estimate used instead
+  EXPECT_TRUE(cmd.diag.faults & lash::fault::accel_nonfinite);
+  EXPECT_EQ(cmd.status, CompensatorStatus::ok);
+  EXPECT_TRUE(std::isfinite(cmd.U));
+  const auto state = c.state();
+  m.ddtheta_s = T(0);
+  m.theta_s = std::numeric_limits<T>::max() / T(4);
+  const auto cf = c.step(m, {});
+  EXPECT_EQ(cf.status, CompensatorStatus::numerical_fault);
+  EXPECT_TRUE(cf.diag.faults & lash::fault::output_nonfinite);
+  EXPECT_TRUE(std::isfinite(cf.U));
+  EXPECT_TRUE(c.state() == state);
+}
+
+}  // namespace
