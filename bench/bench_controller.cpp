@@ -1,4 +1,6 @@
 // Controller step latency (issue 4, point 6; target: median <= 50 ns, p99 <= 200 ns, 0 allocations).
+// RealtimeCompensator<T>::step is timed twice: step(m, ref, out) into a reused Command (the primary
+// figure, the hot-path API) and the by-value step(m, ref).
 //
 // Every benchmark iteration is ONE call, timed on its own with the invariant TSC (lfence-fenced rdtsc,
 // calibrated against steady_clock; the median cost of an empty timed region is subtracted). Durations
@@ -135,7 +137,9 @@ lash::ControllerParams<T> experiment_law() {
 }
 
 // ---- RealtimeCompensator<T>::step (1 kHz, positions only, estimated velocities) ----------------
-template <typename T>
+// OutParam = true: step(m, ref, out) into one caller-owned Command reused every call (the hot-path API
+// of a hardware loop); false: the by-value step(m, ref). Same inputs, same timing, same checks.
+template <typename T, bool OutParam>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
@@ -156,13 +160,22 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   lash::bench::LatencyRecorder rec(kCalls);
   std::size_t i = 0, c = 1, not_ok = 0;
   const std::size_t allocs0 = g_allocs.load();
+  lash::Command<T> out;  // the driver's Command (OutParam)
   for (auto _ : st) {
     const std::uint64_t t0 = lash::bench::ticks();
-    const lash::Command<T> cmd = comp.step(meas[c], ref);
-    benchmark::DoNotOptimize(cmd);
+    lash::CompensatorStatus status;
+    if constexpr (OutParam) {
+      comp.step(meas[c], ref, out);
+      benchmark::DoNotOptimize(out);
+      status = out.status;
+    } else {
+      const lash::Command<T> cmd = comp.step(meas[c], ref);
+      benchmark::DoNotOptimize(cmd);
+      status = cmd.status;
+    }
     const std::uint64_t t1 = lash::bench::ticks();
     rec.put(i++, t1 - t0);
-    not_ok += cmd.status == lash::CompensatorStatus::ok ? 0 : 1;
+    not_ok += status == lash::CompensatorStatus::ok ? 0 : 1;
     if (++c == meas.size()) {  // replay from the start (outside the measured call)
       c = 1;
       comp.reset(meas[0], ref);
@@ -171,7 +184,8 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   add_alloc_counter(st, allocs0, i);
   st.counters["not_ok_fraction"] = static_cast<double>(not_ok) / static_cast<double>(i == 0 ? 1 : i);
   rec.report(st, i);
-  st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, encoder positions only");
+  st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, encoder positions only" +
+              (OutParam ? ", into a reused Command" : ", Command returned by value"));
 }
 #endif
 
@@ -183,10 +197,16 @@ BENCHMARK(BM_CompensatingController_evaluate)
     ->Name("controller/CompensatingController<double>::evaluate")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #ifdef LASH_BENCH_HAVE_REALTIME
-BENCHMARK(BM_RealtimeCompensator_step<float>)
+BENCHMARK(BM_RealtimeCompensator_step<float, true>)
+    ->Name("controller/RealtimeCompensator<float>::step(m,ref,out)")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<float, false>)
     ->Name("controller/RealtimeCompensator<float>::step")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
-BENCHMARK(BM_RealtimeCompensator_step<double>)
+BENCHMARK(BM_RealtimeCompensator_step<double, false>)
     ->Name("controller/RealtimeCompensator<double>::step")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif

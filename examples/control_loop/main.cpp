@@ -151,11 +151,12 @@ int main(int argc, char** argv) {
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
   std::printf("%8s %10s %10s %8s %8s  %s\n", "t [s]", "theta_s", "U [N m]", "j0_hat", "mu_hat", "status");
+  lash::Command<float> cmd;  // owned by the loop, overwritten by every step()
   for (long k = 0; k < n; ++k) {
     const lash::ReferenceSample<float> ref{};  // theta_s^d = 0 (regulation)
     const double t0 = realtime ? now_s() : 0.0;
     const lash::Measurement<float> m = to_measurement(bench.read_encoders());
-    const lash::Command<float> cmd = comp.step(m, ref);
+    comp.step(m, ref, cmd);  // writes every field of the loop's one Command (no per-sample construction)
     bench.write_torque(static_cast<double>(cmd.U));
     if (realtime) worst_step = std::fmax(worst_step, now_s() - t0);
     finite = finite && std::isfinite(cmd.U);

@@ -909,4 +909,125 @@ TEST(RealtimeVsContinuous, TenKilohertzFromPositionsOnly) {
   EXPECT_LE(sf.max_err, 0.15 * sf.max_u) << "float";
 }
 
+// ---------------------------------------------------------------------------------------------------
+// step(m, ref, out): every field of the caller's Command is written on every path.
+static_assert(noexcept(std::declval<lash::RealtimeCompensator<float>&>().step(
+    std::declval<const lash::Measurement<float>&>(), std::declval<const lash::ReferenceSample<float>&>(),
+    std::declval<lash::Command<float>&>())));
+static_assert(noexcept(std::declval<lash::RealtimeCompensator<double>&>().step(
+    std::declval<const lash::Measurement<double>&>(), std::declval<const lash::ReferenceSample<double>&>(),
+    std::declval<lash::Command<double>&>())));
+
+/// Garbage in every field: NaN bits in the numbers, all-ones in the integers, true in the flags,
+/// a status no path returns first.
+template <typename T>
+void poison(lash::Command<T>& c, unsigned char byte) {
+  std::memset(static_cast<void*>(&c), byte, sizeof c);
+  c.status = CompensatorStatus::numerical_fault;
+  c.saturated = true;
+  c.diag.mu_frozen = true;
+  c.diag.j0_frozen = true;
+}
+
+template <typename T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+/// Field-by-field, bit for bit (NaN compares equal to the same NaN; padding is not compared).
+template <typename T>
+::testing::AssertionResult same_command(const lash::Command<T>& a, const lash::Command<T>& b) {
+  const auto& la = a.diag.law;
+  const auto& lb = b.diag.law;
+  const T lash::ControllerOutput<T>::*law_fields[] = {
+      &lash::ControllerOutput<T>::U,     &lash::ControllerOutput<T>::F_hat,  &lash::ControllerOutput<T>::w_hat,
+      &lash::ControllerOutput<T>::mu_hat, &lash::ControllerOutput<T>::j0_hat, &lash::ControllerOutput<T>::c_hat,
+      &lash::ControllerOutput<T>::z,     &lash::ControllerOutput<T>::z_d,    &lash::ControllerOutput<T>::z_f,
+      &lash::ControllerOutput<T>::dz_f,  &lash::ControllerOutput<T>::ddz_f,  &lash::ControllerOutput<T>::e_z,
+      &lash::ControllerOutput<T>::e_s,   &lash::ControllerOutput<T>::de_s,   &lash::ControllerOutput<T>::dde_s,
+      &lash::ControllerOutput<T>::ddth_s, &lash::ControllerOutput<T>::th_ed, &lash::ControllerOutput<T>::dth_ed,
+      &lash::ControllerOutput<T>::th_eref, &lash::ControllerOutput<T>::dth_eref};
+  static_assert(sizeof(lash::ControllerOutput<T>) == 20 * sizeof(T), "a ControllerOutput field is not compared");
+  for (std::size_t i = 0; i < sizeof law_fields / sizeof law_fields[0]; ++i)
+    if (!same_bits(la.*law_fields[i], lb.*law_fields[i]))
+      return ::testing::AssertionFailure() << "diag.law field #" << i << ": " << la.*law_fields[i] << " vs "
+                                           << lb.*law_fields[i];
+  const auto& da = a.diag;
+  const auto& db = b.diag;
+#define LASH_SAME(f)                                                                          \
+  if (!same_bits(a.f, b.f)) return ::testing::AssertionFailure() << #f << " differs";
+  LASH_SAME(U) LASH_SAME(status) LASH_SAME(saturated)
+#undef LASH_SAME
+#define LASH_SAME(f)                                                                          \
+  if (!same_bits(da.f, db.f)) return ::testing::AssertionFailure() << "diag." #f " differs";
+  LASH_SAME(theta_s) LASH_SAME(dtheta_e) LASH_SAME(dtheta_s) LASH_SAME(ddtheta_s) LASH_SAME(dtheta_e_est)
+  LASH_SAME(dtheta_s_est) LASH_SAME(faults) LASH_SAME(mu_frozen) LASH_SAME(j0_frozen) LASH_SAME(sample)
+#undef LASH_SAME
+  return ::testing::AssertionSuccess();
+}
+
+/// Two compensators in lockstep over a script that visits every status: one by value, one into a
+/// reused Command that is poisoned before each call (0xFF, 0x7F bytes) or left with the previous
+/// sample's values. The results must agree field by field.
+template <typename T>
+void check_out_parameter_writes_everything(const lash::RealtimeParams<T>& p, bool configure,
+                                           std::vector<int>& seen) {
+  lash::RealtimeCompensator<T> a, b;
+  if (configure) {
+    ASSERT_TRUE(a.configure(p).ok());
+    ASSERT_TRUE(b.configure(p).ok());
+  }
+  lash::Command<T> out;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  for (int k = 0; k < 400; ++k) {
+    const T t = T(1e-3) * static_cast<T>(k);
+    lash::Measurement<T> m;
+    m.theta_s = T(0.45) * std::sin(T(0.628) * t);
+    m.theta_e = T(59) * m.theta_s + T(0.2);
+    m.dtheta_s = T(0.45) * T(0.628) * std::cos(T(0.628) * t);
+    m.dtheta_e = T(59) * m.dtheta_s;
+    m.has_dtheta_e = m.has_dtheta_s = m.has_ddtheta_s = (k % 3 == 0);
+    lash::ReferenceSample<T> ref = sine_ref<T>(t);
+    if (k < 2) m.theta_e_valid = false;                 // start fails: invalid_measurement, zero
+    if (k == 2) m.theta_s_valid = false;                // start fails: load_encoder_lost
+    if (k >= 40 && k < 50) m.theta_e = nan;             // invalid_measurement, hold; then resync
+    if (k >= 60 && k < 75) m.theta_s_valid = false;     // load lost; then load resync
+    if (k == 80) ref.dth_sd = nan;                      // invalid_reference
+    if (k == 90) m.theta_e = std::numeric_limits<T>::max() / T(4);  // numerical_fault
+    if (k == 100) m.dtheta_e = nan;                     // velocity_nonfinite (measured velocities)
+    if (k == 103) m.ddtheta_s = nan;                    // accel_nonfinite (measured acceleration)
+    if (k >= 110 && k < 115) m.theta_s = m.theta_s + T(1);  // load jump (with a finite max_jump_s)
+    if (k >= 200 && k < 320) m.theta_e_valid = (k % 2 == 0);
+    const lash::Command<T> by_value = a.step(m, ref);
+    if (k % 3 == 0) poison(out, 0xFF);
+    else if (k % 3 == 1) poison(out, 0x7F);  // else: the previous sample's Command
+    b.step(m, ref, out);
+    ASSERT_TRUE(same_command(by_value, out)) << "sample " << k << ", status " << lash::to_string(by_value.status);
+    ASSERT_TRUE(std::isfinite(out.U));
+    ++seen[static_cast<std::size_t>(by_value.status)];
+  }
+}
+
+TYPED_TEST(RealtimeTyped, OutParameterStepWritesEveryFieldOnEveryPath) {
+  using T = TypeParam;
+  std::vector<int> seen(7, 0);
+  lash::RealtimeParams<T> p;
+  p.max_jump_s = T(0.1);
+  p.max_hold_samples = 3;  // also hold_expired
+  check_out_parameter_writes_everything<T>(p, true, seen);
+  lash::RealtimeParams<T> pm = p;  // measured velocities and acceleration, saturation, zero policies
+  pm.velocity = lash::SignalSource::measured;
+  pm.acceleration = lash::SignalSource::measured;
+  pm.U_max = T(5);
+  pm.on_invalid = lash::SafeCommand::zero;
+  pm.on_load_lost = lash::LoadLossPolicy::hold;
+  check_out_parameter_writes_everything<T>(pm, true, seen);
+  lash::RealtimeParams<T> pz = p;
+  pz.on_load_lost = lash::LoadLossPolicy::zero;
+  check_out_parameter_writes_everything<T>(pz, true, seen);
+  check_out_parameter_writes_everything<T>(p, false, seen);  // not_configured
+  for (std::size_t s = 0; s < seen.size(); ++s)
+    EXPECT_GT(seen[s], 0) << "status never reached: " << lash::to_string(static_cast<CompensatorStatus>(s));
+}
+
 }  // namespace

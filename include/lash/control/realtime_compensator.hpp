@@ -10,8 +10,12 @@
 //                                the steady command for that state.
 //   reset(measurement, ref, U)   bumpless transfer from another controller commanding U: the first
 //                                command is U, the difference fades with the z_d filter (~50 ms).
-//   step(measurement, ref)       noexcept, allocation-free, no I/O, bounded time: returns the torque,
-//                                a status and the observer diagnostics.
+//   step(measurement, ref, out)  noexcept, allocation-free, no I/O, bounded time: writes the torque, a
+//                                status and the observer diagnostics into the caller's Command `out`
+//                                (the hot-path form: a driver owns one Command and reuses it). Every
+//                                field of `out` is overwritten on every path, faults included.
+//   step(measurement, ref)       the same, returning the Command by value (delegates; ~10 ns more on
+//                                x86-64 for the value-initialisation of the 232-byte Command).
 //
 // The control law is NOT re-implemented here: every sample calls CompensatingController<T>::evaluate
 // (law (31)/(32), observers (11), (35), (38); lash/control/compensating_controller.hpp) on the
@@ -86,10 +90,12 @@
 #define LASH_RT_LIKELY(x) __builtin_expect(!!(x), 1)
 #define LASH_RT_UNLIKELY(x) __builtin_expect(!!(x), 0)
 #define LASH_RT_COLD __attribute__((cold, noinline))
+#define LASH_RT_RESTRICT __restrict__
 #else
 #define LASH_RT_LIKELY(x) (x)
 #define LASH_RT_UNLIKELY(x) (x)
 #define LASH_RT_COLD
+#define LASH_RT_RESTRICT
 #endif
 
 namespace lash {
@@ -513,74 +519,84 @@ class RealtimeCompensator {
     return st;
   }
 
-  /// One control period. If reset() has not succeeded yet, the first usable measurement resets.
-  /// Hot path: no copies of the filters or of the law's output (evaluate() writes straight into the
-  /// returned diagnostics), one finiteness test for the command, the law's derivative and the next
-  /// state; the fault paths are out of line (safe()).
+  /// One control period, returning the command by value (delegates to step(m, ref, out)). Same
+  /// result as the out-parameter overload; costs a little more per call, because the returned
+  /// Command is first value-initialised by its default member initialisers (docs/performance.md).
   Command<T> step(const Measurement<T>& m, const ReferenceSample<T>& ref) noexcept {
-    Command<T> c;  // U = 0, not_configured
-    if (LASH_RT_UNLIKELY(!configured_)) return c;
-    std::uint16_t faults = 0;
+    Command<T> c;
+    step(m, ref, c);
+    return c;
+  }
+
+  /// One control period, writing the command into a caller-owned Command (the hot-path API: a
+  /// driver keeps one Command and passes it every sample, docs/realtime.md). EVERY field of `c`
+  /// (U, status, saturated and all of c.diag, law signals included) is overwritten on every path
+  /// (ok, saturated, load_encoder_lost and every fault / safe-command status, not_configured), so
+  /// a reused Command never carries a value of an earlier sample; the result is field-by-field the
+  /// one the by-value step() returns. `c` must not be, or lie inside, `m`, `ref` or this object.
+  /// If reset() has not succeeded yet, the first usable measurement resets.
+  /// Hot path: no copies of the filters or of the law's output (evaluate() writes straight into
+  /// c.diag.law), one finiteness test for the command, the law's derivative and the next state;
+  /// the fault paths are out of line (safe()).
+  void step(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& LASH_RT_RESTRICT c) noexcept {
+    if (LASH_RT_UNLIKELY(!configured_)) { unconfigured(c); return; }
     if (LASH_RT_UNLIKELY(!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd))) {
-      faults |= fault::reference_nonfinite;
       if (initialised_) { motor_.skip(); load_.skip(); }
-      safe(c, CompensatorStatus::invalid_reference, faults, p_.on_invalid);
-      return c;
+      safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
+      return;
     }
-    if (LASH_RT_UNLIKELY(!initialised_)) {  // first usable sample: bumpless start
-      const CompensatorStatus rs = reset(m, ref);
-      if (rs != CompensatorStatus::ok) {
-        check(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, faults, fault::motor_flag, fault::motor_nonfinite,
-              fault::motor_jump);
-        check(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, faults, fault::load_flag, fault::load_nonfinite,
-              fault::load_jump);
-        safe(c, rs, faults, SafeCommand::zero);
-        return c;
-      }
-    }
-    const bool e_ok = check(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, faults, fault::motor_flag,
-                            fault::motor_nonfinite, fault::motor_jump);
-    const bool s_ok = check(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, faults, fault::load_flag,
-                            fault::load_nonfinite, fault::load_jump);
-    if (LASH_RT_UNLIKELY(!e_ok)) {
+    if (LASH_RT_UNLIKELY(!initialised_) && !start(m, ref, c)) return;  // first usable sample: bumpless start
+    // The fault word is assembled from a few flags at the end, not OR-ed in along the branches: with
+    // a dozen constant bit patterns flowing through the branches, GCC's PRE materialised every
+    // combination of them on the hot path (~130 instructions per call).
+    const std::uint16_t fe = check_bits(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, fault::motor_flag,
+                                        fault::motor_nonfinite, fault::motor_jump);
+    const std::uint16_t fs = check_bits(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, fault::load_flag,
+                                        fault::load_nonfinite, fault::load_jump);
+    if (LASH_RT_UNLIKELY(fe != 0)) {
       motor_.skip();
       load_.skip();
-      safe(c, CompensatorStatus::invalid_measurement, faults, p_.on_invalid);
-      return c;
+      safe(c, CompensatorStatus::invalid_measurement, static_cast<std::uint16_t>(fe | fs), p_.on_invalid);
+      return;
     }
+    const bool s_ok = fs == 0;
     // Filter updates are computed here and committed only with the rest of the state.
     using Diff = detail::PositionDifferentiator<T>;
-    if (motor_.resyncs_next()) faults |= fault::motor_resync;
+    const bool motor_resync = motor_.resyncs_next();
     const typename Diff::Next mn = motor_.next(m.theta_e);
     typename Diff::Next ln{T(0), T(0), T(0)};
 
     const bool use_meas_v = p_.velocity == SignalSource::measured;
+    bool load_resync = false, velocity_nonfinite = false, accel_nonfinite = false;
     ControllerInput<T> in;
     in.th_e = m.theta_e;
     in.dth_e = mn.v;
     if (use_meas_v && m.has_dtheta_e) {
-      if (std::isfinite(m.dtheta_e)) in.dth_e = m.dtheta_e; else faults |= fault::velocity_nonfinite;
+      if (std::isfinite(m.dtheta_e)) in.dth_e = m.dtheta_e; else velocity_nonfinite = true;
     }
     bool freeze_obs = false;
     if (LASH_RT_LIKELY(s_ok)) {
-      if (load_.resyncs_next()) faults |= fault::load_resync;
+      load_resync = load_.resyncs_next();
       ln = load_.next(m.theta_s);
       in.th_s = m.theta_s;
       in.dth_s = ln.v;
       if (use_meas_v && m.has_dtheta_s) {
-        if (std::isfinite(m.dtheta_s)) in.dth_s = m.dtheta_s; else faults |= fault::velocity_nonfinite;
+        if (std::isfinite(m.dtheta_s)) in.dth_s = m.dtheta_s; else velocity_nonfinite = true;
       }
       in.ddth_s = ln.a;
       if (p_.acceleration == SignalSource::measured && m.has_ddtheta_s) {
-        if (std::isfinite(m.ddtheta_s)) in.ddth_s = m.ddtheta_s; else faults |= fault::accel_nonfinite;
+        if (std::isfinite(m.ddtheta_s)) in.ddth_s = m.ddtheta_s; else accel_nonfinite = true;
       }
     } else {
       if (p_.on_load_lost != LoadLossPolicy::dead_reckoning) {
         motor_.commit(mn, m.theta_e);
         load_.skip();
         const SafeCommand sc = p_.on_load_lost == LoadLossPolicy::zero ? SafeCommand::zero : SafeCommand::hold;
-        safe(c, CompensatorStatus::load_encoder_lost, faults, sc);
-        return c;
+        safe(c, CompensatorStatus::load_encoder_lost,
+             static_cast<std::uint16_t>(fs | (motor_resync ? fault::motor_resync : 0u) |
+                                        (velocity_nonfinite ? fault::velocity_nonfinite : 0u)),
+             sc);
+        return;
       }
       Diff lf = load_;
       lf.skip();
@@ -589,6 +605,12 @@ class RealtimeCompensator {
       in.ddth_s = T(0);
       freeze_obs = true;
     }
+    std::uint16_t faults = static_cast<std::uint16_t>(
+        fs | (static_cast<unsigned>(motor_resync) << 11) | (static_cast<unsigned>(load_resync) << 12) |
+        (static_cast<unsigned>(velocity_nonfinite) << 6) | (static_cast<unsigned>(accel_nonfinite) << 7));
+    static_assert(fault::motor_resync == 1u << 11 && fault::load_resync == 1u << 12 &&
+                      fault::velocity_nonfinite == 1u << 6 && fault::accel_nonfinite == 1u << 7,
+                  "fault bit positions");
 
     ControllerOutput<T>& out = c.diag.law;  // the law's signals go straight into the diagnostics
     State dx;                               // every element written by evaluate()
@@ -627,7 +649,7 @@ class RealtimeCompensator {
       motor_.skip();
       load_.skip();
       safe(c, CompensatorStatus::numerical_fault, faults, p_.on_invalid);
-      return c;
+      return;
     }
     x_ = xn;
     motor_.commit(mn, m.theta_e);
@@ -641,7 +663,6 @@ class RealtimeCompensator {
     c.status = !s_ok ? CompensatorStatus::load_encoder_lost
                      : (sat != 0 ? CompensatorStatus::saturated : CompensatorStatus::ok);
     fill(c.diag, in, faults, mu_frozen, j0_frozen);
-    return c;
   }
 
   bool configured() const noexcept { return configured_; }
@@ -657,14 +678,30 @@ class RealtimeCompensator {
   const std::array<T, 2>& zd_filter_gamma() const noexcept { return Gamma_; }
 
  private:
-  static bool check(T theta, bool valid, const detail::PositionDifferentiator<T>& f, T max_jump,
-                    std::uint16_t& faults, std::uint16_t b_flag, std::uint16_t b_nonfinite,
-                    std::uint16_t b_jump) noexcept {
-    if (!valid) { faults = static_cast<std::uint16_t>(faults | b_flag); return false; }
-    if (!std::isfinite(theta)) { faults = static_cast<std::uint16_t>(faults | b_nonfinite); return false; }
-    if (!f.plausible(theta, max_jump)) { faults = static_cast<std::uint16_t>(faults | b_jump); return false; }
-    return true;
+  /// 0 when the reading is usable, else the one fault bit saying why.
+  static std::uint16_t check_bits(T theta, bool valid, const detail::PositionDifferentiator<T>& f, T max_jump,
+                                  std::uint16_t b_flag, std::uint16_t b_nonfinite, std::uint16_t b_jump) noexcept {
+    if (!valid) return b_flag;
+    if (!std::isfinite(theta)) return b_nonfinite;
+    if (!f.plausible(theta, max_jump)) return b_jump;
+    return 0;
   }
+  /// step() on the first sample after configure(): reset(m, ref); when that fails, the safe command
+  /// (zero) with the reasons, and false. Out of line (once per start).
+  LASH_RT_COLD bool start(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& c) noexcept {
+    const CompensatorStatus rs = reset(m, ref);
+    if (rs == CompensatorStatus::ok) return true;
+    const std::uint16_t faults = static_cast<std::uint16_t>(
+        check_bits(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, fault::motor_flag, fault::motor_nonfinite,
+                   fault::motor_jump) |
+        check_bits(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, fault::load_flag, fault::load_nonfinite,
+                   fault::load_jump));
+    safe(c, rs, faults, SafeCommand::zero);
+    return false;
+  }
+
+  /// step() before a successful configure(): U = 0, status not_configured, diagnostics zero.
+  LASH_RT_COLD static void unconfigured(Command<T>& c) noexcept { c = Command<T>{}; }
 
   /// Safe command: hold the last command (at most max_hold_samples in a row, then zero) or zero.
   /// No state is advanced. Out of line: the fault paths stay off step()'s hot path.
@@ -729,3 +766,4 @@ class RealtimeCompensator {
 #undef LASH_RT_LIKELY
 #undef LASH_RT_UNLIKELY
 #undef LASH_RT_COLD
+#undef LASH_RT_RESTRICT
