@@ -5,7 +5,8 @@
 //
 //   explicit: Dormand-Prince 5(4) (Boost.Odeint runge_kutta_dopri5 under controlled_runge_kutta: local
 //             extrapolation, FSAL, so 6 right-hand sides per step; error norm
-//             max_i |err_i| / (atol + rtol (|x_i| + h |f_i|)); 4th-order dense output). Costs no
+//             max_i |err_i| / (atol + rtol (|x_i| + h |f_i|)), Odeint's default_error_checker; PI step
+//             control, PIStepAdjuster below; 4th-order dense output). Costs no
 //             Jacobian and no linear algebra, but is stable only for h rho <= 3.3 (rho = spectral radius
 //             of J = df/dx; DOPRI5's stability boundary on the negative real axis).
 //   implicit: RODAS4 (L-stable, one Jacobian, one 10 x 10 LU and 6 right-hand sides per step).
@@ -44,6 +45,43 @@
 
 namespace lash::sim {
 
+/// Step-size controller of the explicit method, plugged into Odeint's controlled_runge_kutta in place
+/// of its default (which looks at the current error only): the PI ("stabilised") controller of
+/// Hairer, Norsett & Wanner, Solving ODEs I, §II.4, as in their DOPRI5 code:
+///   h_new = h / clamp(err^alpha / err_old^beta / 0.9, 1/5, 5),  beta = 0.04,  alpha = 1/5 - 0.75 beta,
+/// no increase right after a rejection, and h / min(5, err^alpha / 0.9) after a rejection. The err_old
+/// factor damps the accept/reject cycles of an explicit method whose step is held near its stability
+/// boundary (on the paper experiment: 40 instead of 166 rejected steps, 8 % fewer right-hand sides at
+/// a smaller final error; docs/performance.md).
+template <class Value, class Time>
+class PIStepAdjuster {
+ public:
+  using time_type = Time;
+  using value_type = Value;
+
+  time_type decrease_step(time_type dt, value_type error, int /*error_order*/) const {
+    rejected_ = true;
+    return dt / std::min(value_type(5), std::pow(error, alpha) / safe);
+  }
+  time_type increase_step(time_type dt, value_type error, int /*stepper_order*/) const {
+    const value_type e = std::max(error, value_type(1e-10));
+    value_type fac = std::pow(e, alpha) / std::pow(err_old_, beta) / safe;
+    fac = std::max(value_type(0.2), std::min(value_type(5), fac));
+    time_type h = dt / fac;
+    if (rejected_ && h > dt) h = dt;
+    rejected_ = false;
+    err_old_ = std::max(e, value_type(1e-4));
+    return h;
+  }
+  bool check_step_size_limit(time_type) const { return true; }  // no h_max here (AutoSwitch clips)
+  time_type get_max_dt() const { return time_type(0); }
+ private:
+  static constexpr value_type beta = value_type(0.04), alpha = value_type(0.2) - value_type(0.75) * beta,
+                              safe = value_type(0.9);
+  mutable value_type err_old_ = value_type(1e-4);  // Odeint calls the adjuster through const methods
+  mutable bool rejected_ = false;
+};
+
 /// Settings of the switching integrator (tolerances are those of StiffSettings, used by both methods).
 struct AutoSwitchSettings {
   StiffSettings tolerances{};   ///< rtol, atol, h_initial, h_max, h_min, max_steps (both methods)
@@ -74,14 +112,14 @@ class AutoSwitchIntegrator {
 
   explicit AutoSwitchIntegrator(const AutoSwitchSettings& s = {})
       : s_(s),
-        explicit_(boost::numeric::odeint::make_controlled(s.tolerances.atol, s.tolerances.rtol,
-                                                          boost::numeric::odeint::runge_kutta_dopri5<State>())),
+        explicit_(make_explicit()),
         implicit_(s.tolerances) {}
 
   const AutoSwitchSettings& settings() const noexcept { return s_; }
 
   /// Start at (t0, x0) in explicit mode.
   void initialize(const State& x0, double t0) noexcept {
+    explicit_ = make_explicit();  // fresh step-size controller memory
     x_ = x0;
     t_ = t_old_ = t0;
     x_old_ = x_;
@@ -139,8 +177,12 @@ class AutoSwitchIntegrator {
   }
 
  private:
-  using Explicit = typename boost::numeric::odeint::result_of::make_controlled<
-      boost::numeric::odeint::runge_kutta_dopri5<State>>::type;
+  using Dopri5 = boost::numeric::odeint::runge_kutta_dopri5<State>;
+  using Checker = boost::numeric::odeint::default_error_checker<double, typename Dopri5::algebra_type,
+                                                                typename Dopri5::operations_type>;
+  using Adjuster = PIStepAdjuster<double, double>;
+  using Explicit = boost::numeric::odeint::controlled_runge_kutta<Dopri5, Checker, Adjuster>;
+  Explicit make_explicit() const { return Explicit(Checker(s_.tolerances.atol, s_.tolerances.rtol, 1.0, 1.0), Adjuster()); }
 
   static void add(AutoSwitchStats& s, const StiffStats& r) noexcept {
     s.implicit_accepted += r.accepted;
@@ -258,6 +300,7 @@ class AutoSwitchIntegrator {
       stiff_ = false;
       need_f_ = true;
       since_check_ = 0;
+      explicit_ = make_explicit();  // the PI memory of the previous explicit phase is stale
       h_ = std::min(implicit_.step_size(), 0.9 * 3.3 / std::max(rho_, 1e-300));
     }
     return true;
