@@ -10,6 +10,12 @@
 #include "lash/control/reference.hpp"
 #include "lash/model/plant.hpp"
 
+#if defined(__GNUC__) || defined(__clang__)
+#define LASH_CLOSED_LOOP_INLINE __attribute__((always_inline)) inline
+#else
+#define LASH_CLOSED_LOOP_INLINE inline
+#endif
+
 namespace lash::sim {
 
 constexpr int kPlantStates = PlantIndex::size;
@@ -52,8 +58,10 @@ class ClosedLoopSystem {
     return in;
   }
 
-  /// Full evaluation at (x, t): fills `e` and the stacked derivative.
-  void evaluate(const ClosedLoopState& x, ClosedLoopState& dxdt, double t, ClosedLoopEval& e) const noexcept {
+  /// Full evaluation at (x, t): fills `e` and the stacked derivative. Always inlined (GCC/Clang): the
+  /// integrators call it through operator(), and inlined the stores to the signals they never read
+  /// are dropped (about 5 % of an adaptive run of the paper experiment).
+  LASH_CLOSED_LOOP_INLINE void evaluate(const ClosedLoopState& x, ClosedLoopState& dxdt, double t, ClosedLoopEval& e) const noexcept {
     const auto xp = plant_part(x);
     const auto xc = controller_part(x);
     e.ref = sample_reference(ref_, t);
@@ -94,3 +102,5 @@ class ClosedLoopSystem {
 };
 
 }  // namespace lash::sim
+
+#undef LASH_CLOSED_LOOP_INLINE

@@ -163,13 +163,13 @@ class Rosenbrock4 {
         continue;
       }
       constexpr double safe = 0.9, fac1 = 5.0, fac2 = 1.0 / 6.0;
-      double fac = std::max(fac2, std::min(fac1, std::pow(err, 0.25) / safe));
+      double fac = std::max(fac2, std::min(fac1, std::sqrt(std::sqrt(err)) / safe));  // err^(1/4)
       double h_new = h / fac;
       if (err <= 1.0) {
         if (first_step_) {
           first_step_ = false;
         } else {
-          double fac_pred = (h_old_ / h) * std::pow(err * err / err_old_, 0.25) / safe;
+          double fac_pred = (h_old_ / h) * std::sqrt(std::sqrt(err * err / err_old_)) / safe;
           fac_pred = std::max(fac2, std::min(fac1, fac_pred));
           fac = std::max(fac, fac_pred);
           h_new = h / fac;
