@@ -13,15 +13,15 @@
 //
 // Stiffness test, on rho estimated by power iteration on J (warm-started with the previous dominant
 // direction, `power_iterations` matrix-vector products; in explicit mode J is evaluated every
-// `check_interval` accepted steps, in implicit mode RODAS4's own J of the step, every `check_interval`
-// steps after the first `min_dwell`):
+// `check_interval` accepted steps, in implicit mode RODAS4's own J of the step, at implicit step
+// min_dwell and then every `check_interval` steps):
 //   explicit -> implicit  when h rho >= to_implicit (the explicit step is pinned near its stability
 //                         boundary, so it follows the stiff mode, not the solution) on `confirm`
 //                         consecutive checks;
 //   implicit -> explicit  when, after at least `min_dwell` implicit steps, the implicit step satisfies
 //                         h rho < to_explicit: then the explicit method is stable at the same step and,
 //                         per step, about 3x cheaper here (docs/performance.md).
-// A switch that does not pay (back to explicit within min_dwell + 2 steps of entering implicit mode)
+// A switch that does not pay (back to explicit at the first check, after min_dwell implicit steps)
 // doubles `confirm` for the next time (up to 64), so the two methods cannot chatter at a boundary; a
 // switch that pays resets it.
 //
@@ -286,8 +286,8 @@ class AutoSwitchIntegrator {
     last_implicit_ = true;
     if (!implicit_.step(sys, jac, t_stop)) return false;
     ++implicit_steps_;
-    if (implicit_steps_ < s_.min_dwell || ++since_check_ < s_.check_interval) return true;
-    since_check_ = 0;
+    // Checks at implicit steps min_dwell, min_dwell + check_interval, ...
+    if (implicit_steps_ < s_.min_dwell || (implicit_steps_ - s_.min_dwell) % s_.check_interval != 0) return true;
     rho_ = spectral_radius_of(implicit_.jacobian_matrix());
     const double h = implicit_.time() - implicit_.previous_time();
     if (h * rho_ < s_.to_explicit && implicit_.time() < t_stop) {
@@ -296,7 +296,8 @@ class AutoSwitchIntegrator {
       t_ = implicit_.time();
       add(stats_, implicit_.stats());
       ++stats_.to_explicit;
-      confirm_ = implicit_steps_ <= s_.min_dwell + 2 ? std::min(64, 2 * confirm_) : std::max(1, s_.confirm);
+      // Back at the first check: the switch to implicit did not pay, so ask for more evidence next time.
+      confirm_ = implicit_steps_ == s_.min_dwell ? std::min(64, 2 * confirm_) : std::max(1, s_.confirm);
       stiff_ = false;
       need_f_ = true;
       since_check_ = 0;
