@@ -13,6 +13,7 @@
 #include "lash/sim/auto_integrator.hpp"
 #include "lash/sim/simulator.hpp"
 #include "paper_cases.hpp"
+#include "rk4_comparison.hpp"
 
 namespace {
 
@@ -116,37 +117,8 @@ TEST(AutoSwitch, NonFiniteRightHandSideFailsCleanly) {
 
 // ---- the closed loop through simulate() -----------------------------------------------------------
 
-struct Comparison {
-  double final_s = 0, final_e = 0, max_row_s = 0;
-  std::size_t steps = 0, rk4_steps = 0;
-};
-
-Comparison compare(lash::sim::Scenario sc) {
-  sc.simulation.dt = 2e-5;
-  sc.simulation.decimation = 50;  // rows every 1 ms for both
-  sc.simulation.integrator = Integrator::rk4;
-  const auto ref = lash::sim::simulate(sc);
-  sc.simulation.integrator = Integrator::auto_switch;
-  const auto r = lash::sim::simulate(sc);
-  EXPECT_TRUE(ref.ok());
-  EXPECT_TRUE(r.ok()) << r.diverged_state;
-  EXPECT_EQ(r.trajectory.size(), ref.trajectory.size());
-  Comparison c;
-  if (!ref.ok() || !r.ok() || r.trajectory.size() != ref.trajectory.size()) return c;
-  for (std::size_t i = 0; i < ref.trajectory.size(); ++i) {
-    EXPECT_DOUBLE_EQ(r.trajectory.at(i, Column::t), ref.trajectory.at(i, Column::t));
-    c.max_row_s = std::max(c.max_row_s, std::fabs(r.trajectory.at(i, Column::theta_s) - ref.trajectory.at(i, Column::theta_s)));
-  }
-  const std::size_t n = r.trajectory.size() - 1;
-  c.final_s = std::fabs(r.trajectory.at(n, Column::theta_s) - ref.trajectory.at(n, Column::theta_s));
-  c.final_e = std::fabs(r.trajectory.at(n, Column::theta_e) - ref.trajectory.at(n, Column::theta_e));
-  c.steps = r.steps;
-  c.rk4_steps = ref.steps;
-  return c;
-}
-
 TEST(AutoSwitch, MatchesRk4OnPaperExperiment) {
-  const Comparison c = compare(lash::test::paper_experiment(20.0));
+  const auto c = lash::test::compare_with_rk4(lash::test::paper_experiment(20.0), Integrator::auto_switch);
   // Issue 4 target accuracy at the default tolerances (rtol = atol = 1e-6): final state within 1e-6 rad.
   EXPECT_LT(c.final_s, 1e-7);
   EXPECT_LT(c.final_e, 1e-6);
@@ -155,7 +127,7 @@ TEST(AutoSwitch, MatchesRk4OnPaperExperiment) {
 }
 
 TEST(AutoSwitch, MatchesRk4OnPaperSimulation) {
-  const Comparison c = compare(lash::test::paper_simulation(10.0));
+  const auto c = lash::test::compare_with_rk4(lash::test::paper_simulation(10.0), Integrator::auto_switch);
   EXPECT_LT(c.final_s, 1e-6);
   EXPECT_LT(c.final_e, 1e-5);
   EXPECT_LT(c.max_row_s, 1e-6);

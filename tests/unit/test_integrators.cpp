@@ -17,6 +17,7 @@
 #include "lash/sim/simulator.hpp"
 #include "lash/sim/stiff_integrator.hpp"
 #include "paper_cases.hpp"
+#include "rk4_comparison.hpp"
 
 namespace {
 
@@ -206,63 +207,25 @@ TEST(ClosedLoopJacobian, StickBandAndRegressorFallBackToFiniteDifferences) {
   EXPECT_FALSE(lash::sim::ClosedLoopJacobian::supported(lash::sim::ClosedLoopSystem(plant, ctrl, sc.reference)));
 }
 
-struct Final {
-  double th_s, th_e;
-};
-Final final_of(const lash::sim::SimulationResult& r) {
-  const std::size_t n = r.trajectory.size();
-  return {r.trajectory.at(n - 1, Column::theta_s), r.trajectory.at(n - 1, Column::theta_e)};
-}
-
-// Fixed-step RK4 at dt = 2e-5 s (5x below the SPEC step; its own error at the final state is
-// below 1e-10 rad on these runs) against rosenbrock4 at its defaults (rtol = atol = 1e-6).
-struct Comparison {
-  double final_s, final_e;   // |difference| at the end [rad]
-  double max_row_s;          // largest |difference| of theta_s over the common 1 ms rows [rad]
-  std::size_t ros_steps, rk4_steps;
-};
-
-Comparison compare(lash::sim::Scenario sc) {
-  sc.simulation.dt = 2e-5;
-  sc.simulation.decimation = 50;  // rows every 1 ms for both
-  sc.simulation.integrator = Integrator::rk4;
-  const auto ref = lash::sim::simulate(sc);
-  sc.simulation.integrator = Integrator::rosenbrock4;
-  const auto ros = lash::sim::simulate(sc);
-  EXPECT_TRUE(ref.ok());
-  EXPECT_TRUE(ros.ok()) << ros.diverged_state;
-  EXPECT_EQ(ros.trajectory.size(), ref.trajectory.size());
-  Comparison c{};
-  if (!ref.ok() || !ros.ok() || ros.trajectory.size() != ref.trajectory.size()) return c;
-  for (std::size_t i = 0; i < ref.trajectory.size(); ++i) {
-    EXPECT_DOUBLE_EQ(ros.trajectory.at(i, Column::t), ref.trajectory.at(i, Column::t));
-    c.max_row_s = std::max(c.max_row_s, std::fabs(ros.trajectory.at(i, Column::theta_s) - ref.trajectory.at(i, Column::theta_s)));
-  }
-  const Final a = final_of(ros), b = final_of(ref);
-  c.final_s = std::fabs(a.th_s - b.th_s);
-  c.final_e = std::fabs(a.th_e - b.th_e);
-  c.ros_steps = ros.steps;
-  c.rk4_steps = ref.steps;
-  return c;
-}
-
+// Against fixed-step RK4 at dt = 2e-5 s (rk4_comparison.hpp), rosenbrock4 at its defaults
+// (rtol = atol = 1e-6).
 TEST(Rosenbrock4, MatchesRk4OnPaperExperiment) {
-  const Comparison c = compare(lash::test::paper_experiment(20.0));
+  const auto c = lash::test::compare_with_rk4(lash::test::paper_experiment(20.0), Integrator::rosenbrock4);
   // Issue 4 target accuracy: final state within 1e-6 rad (both encoders' sides).
   EXPECT_LT(c.final_s, 1e-7);
   EXPECT_LT(c.final_e, 1e-6);
   EXPECT_LT(c.max_row_s, 1e-7);  // every recorded row, through the dense output
-  EXPECT_LT(c.ros_steps, c.rk4_steps / 50);
+  EXPECT_LT(c.steps, c.rk4_steps / 50);
   // Measured (GCC 12, x86-64): final 2.3e-9 / 1.3e-7 rad, rows 7.6e-9 rad, 2 052 vs 1 000 000 steps.
 }
 
 TEST(Rosenbrock4, MatchesRk4OnPaperSimulation) {
   // One period of the tracking run (10 s, two velocity reversals with sticking).
-  const Comparison c = compare(lash::test::paper_simulation(10.0));
+  const auto c = lash::test::compare_with_rk4(lash::test::paper_simulation(10.0), Integrator::rosenbrock4);
   EXPECT_LT(c.final_s, 1e-6);
   EXPECT_LT(c.final_e, 1e-5);
   EXPECT_LT(c.max_row_s, 1e-6);
-  EXPECT_LT(c.ros_steps, c.rk4_steps / 20);
+  EXPECT_LT(c.steps, c.rk4_steps / 20);
   // Measured: final 2.0e-8 / 2.0e-6 rad, rows 2.6e-8 rad, 2 571 vs 500 000 steps.
 }
 

@@ -237,12 +237,7 @@ class AutoSwitchIntegrator {
     for (;;) {
       if (stats_.accepted() + stats_.rejected() >= tol.max_steps) return false;
       double h = h_;
-      if (tol.h_max > 0.0 && h > tol.h_max) h = tol.h_max;
-      bool clipped = false;
-      if (t_ + h >= t_stop || t_stop - (t_ + h) < 1e-3 * h) {  // no sliver step left before t_stop
-        h = t_stop - t_;
-        clipped = true;
-      }
+      const bool clipped = clip_step(t_, t_stop, tol.h_max, h);
       if (!(h >= tol.h_min)) return false;
       const double h_tried = h;
       double t = t_;

@@ -63,6 +63,18 @@ struct StiffStats {
 /// Forward-difference Jacobian of sys(x, dxdt, t) (N + 2 evaluations including f(x) itself).
 struct FiniteDifferenceJacobian {};
 
+/// The next trial step of an adaptive integrator at t: h limited to h_max (when > 0) and stretched or
+/// cut to land exactly on t_stop when less than 1e-3 h would otherwise be left (no sliver step).
+/// Returns whether h was set to t_stop - t.
+inline bool clip_step(double t, double t_stop, double h_max, double& h) noexcept {
+  if (h_max > 0.0 && h > h_max) h = h_max;
+  if (t + h >= t_stop || t_stop - (t + h) < 1e-3 * h) {
+    h = t_stop - t;
+    return true;
+  }
+  return false;
+}
+
 /// Forward-difference d f / d x at (x, t) given f = f(x, t), column j from a step
 /// sqrt(eps) max(1e-3, |x_j|) in x_j; fills J (element access J(i, j)). Returns the evaluations used (N).
 template <int N, class System, class Matrix>
@@ -147,12 +159,7 @@ class Rosenbrock4 {
     for (;;) {
       if (stats_.accepted + stats_.rejected >= s_.max_steps) return false;
       double h = h_;
-      if (s_.h_max > 0.0 && h > s_.h_max) h = s_.h_max;
-      bool clipped = false;
-      if (t_ + h >= t_stop || t_stop - (t_ + h) < 1e-3 * h) {  // no sliver step left before t_stop
-        h = t_stop - t_;
-        clipped = true;
-      }
+      const bool clipped = clip_step(t_, t_stop, s_.h_max, h);
       if (!(h >= s_.h_min)) return false;
       attempt(sys, jac, h);
       const double err = error_norm();
