@@ -2,6 +2,7 @@
 // Acceptance tests 1 and 3 of SPEC §9.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -115,6 +116,59 @@ TEST_P(ClosedLoop33, ResidualVanishesAlongTrajectory) {
 
 INSTANTIATE_TEST_SUITE_P(BothSignsBothCases, ClosedLoop33,
                          ::testing::Combine(::testing::Values(+1.0, -1.0), ::testing::Values(0, 1)));
+
+// The constructor precomputes the negated gains (-j, -KP1, -4K, -k2) and the constant c_hat of the
+// fixed_initial / oracle modes: the observer signals and rates must still follow (11), (35), (38) and
+// SPEC §4.2 in every c_mode and variant.
+TEST(ControlLaw, ObserverSignalsFollowTheirFormulasInEveryCModeAndVariant) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto near = [](double a, double b) { return std::fabs(a - b) <= 1e-12 * (1.0 + std::fabs(b)); };
+  for (auto mode : {lash::CMode::fixed_initial, lash::CMode::online, lash::CMode::oracle}) {
+    for (auto variant : {lash::J0ObserverVariant::A, lash::J0ObserverVariant::B}) {
+      for (int trial = 0; trial < 200; ++trial) {
+        lash::ControllerParams<double> p;
+        p.gains = {1.0, 0.01, 10.0, 5.0, 1.0};
+        p.backlash_observer.c_mode = mode;
+        p.backlash_observer.variant = variant;
+        p.backlash_observer.projection = false;
+        p.backlash_observer.regressor = false;
+        p.backlash_observer.k2 = 0.02;
+        p.backlash_observer.k3 = 1.0;
+        ASSERT_TRUE(p.validate().ok());
+        const lash::CompensatingController<double> c(p);
+        lash::CompensatingController<double>::State x = {u(rng), 0.2 + 0.1 * u(rng), 10 * u(rng), 100 * u(rng), u(rng)};
+        if (trial == 0) x[lash::ControllerIndex::j0_hat] = 0.5 * p.backlash_observer.j0_min;  // online: clamped
+        lash::ControllerInput<double> in{59 * u(rng) + u(rng), 10 * u(rng), u(rng), u(rng), 3 * u(rng)};
+        lash::ReferenceSample<double> r{u(rng), u(rng), u(rng)};
+        lash::ControllerOutput<double> o;
+        lash::CompensatingController<double>::State dx{};
+        c.evaluate(x, in, r, o, dx);
+        const auto& m = p.model;
+        const double j0h = x[lash::ControllerIndex::j0_hat];
+        const double c_expected =
+            mode == lash::CMode::online   ? 1.0 / (2.0 * std::max(j0h, p.backlash_observer.j0_min))
+            : mode == lash::CMode::oracle ? 1.0 / (2.0 * m.j0)
+                                          : 1.0 / (2.0 * p.backlash_observer.j0_hat0);
+        EXPECT_TRUE(near(o.c_hat, c_expected)) << o.c_hat << " " << c_expected;
+        const double dth = in.th_e - m.N0 * in.th_s;
+        EXPECT_TRUE(near(o.w_hat, -4.0 * m.K * j0h * std::tanh(c_expected * dth / 2.0))) << o.w_hat;
+        const double e_s = in.th_s - r.th_sd, de_s = in.dth_s - r.dth_sd;
+        const double j = p.friction_pole(), mu_c = p.mu_c();
+        const double mu_rate = -j * x[lash::ControllerIndex::mu_hat] +
+                               j * mu_c * std::tanh(in.dth_s / p.friction_observer.eps) - p.friction_observer.k0 * e_s;
+        EXPECT_TRUE(near(dx[lash::ControllerIndex::mu_hat], mu_rate)) << dx[lash::ControllerIndex::mu_hat];
+        const auto& b = p.backlash_observer;
+        const double j0_rate = variant == lash::J0ObserverVariant::A ? -b.k2 * e_s - b.k3 * de_s : -b.k2 * de_s - b.k3 * e_s;
+        EXPECT_TRUE(near(dx[lash::ControllerIndex::j0_hat], j0_rate)) << dx[lash::ControllerIndex::j0_hat];
+        const double pd_part = -p.gains.KP1 * (in.th_e - o.th_eref) - p.gains.KD1 * (in.dth_e - o.dth_eref);
+        EXPECT_TRUE(near(o.U, m.Jm / m.K * o.ddz_f + m.fm / m.K * o.dz_f + (m.Jm * m.N0 + m.Js) * r.ddth_sd +
+                                  m.fm * m.N0 * r.dth_sd + pd_part - p.gains.k1 * o.e_z + o.F_hat))
+            << o.U;
+      }
+    }
+  }
+}
 
 TEST(ControlLaw, BaselinesDropTheObservers) {
   lash::ControllerParams<double> p;

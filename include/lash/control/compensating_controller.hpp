@@ -94,6 +94,12 @@ class CompensatingController {
     wf2_ = p.filters.omega_f * p.filters.omega_f;
     two_zeta_wf_ = T(2) * p.filters.zeta * p.filters.omega_f;
     j_mu_c_ = j_ * mu_c_;
+    neg_j_ = -j_;
+    neg_KP1_ = -p.gains.KP1;
+    neg_4K_ = -T(4) * m.K;
+    neg_k2_ = -p.backlash_observer.k2;
+    c_online_ = p.backlash_observer.c_mode == CMode::online;
+    c_const_ = p.backlash_observer.c_mode == CMode::oracle ? c_true_ : c_fixed_;
     sign_smooth_ = p.friction_observer.eps > T(0);
     inv_eps_ = sign_smooth_ ? T(1) / p.friction_observer.eps : T(0);
   }
@@ -150,7 +156,7 @@ class CompensatingController {
     out.z = m.K * (in.th_e - m.N0 * in.th_s);
     out.e_z = out.z - out.z_f;
 
-    const T pd = -g.KP1 * (in.th_e - out.th_eref) - g.KD1 * (in.dth_e - out.dth_eref);
+    const T pd = neg_KP1_ * (in.th_e - out.th_eref) - g.KD1 * (in.dth_e - out.dth_eref);
     if (pure_pd_) {
       out.U = pd;
     } else {
@@ -162,7 +168,7 @@ class CompensatingController {
     if (observers_) {
       const T sgn = sign_smooth_ ? fast_tanh(in.dth_s * inv_eps_)
                                  : (in.dth_s > T(0) ? T(1) : (in.dth_s < T(0) ? T(-1) : T(0)));
-      dx[ControllerIndex::mu_hat] = -j_ * out.mu_hat + j_mu_c_ * sgn - p_.friction_observer.k0 * out.e_s;
+      dx[ControllerIndex::mu_hat] = neg_j_ * out.mu_hat + j_mu_c_ * sgn - p_.friction_observer.k0 * out.e_s;
       dx[ControllerIndex::j0_hat] = j0_hat_rate(out, th);
     } else {
       dx[ControllerIndex::mu_hat] = T(0);
@@ -180,17 +186,11 @@ class CompensatingController {
 
   /// Sigmoid steepness c_hat used by the disturbing-torque observer (SPEC §4.2).
   T c_hat(T j0_hat) const noexcept {
-    switch (p_.backlash_observer.c_mode) {
-      case CMode::online: {
-        const T jm = p_.backlash_observer.j0_min;
-        return T(1) / (T(2) * (j0_hat > jm ? j0_hat : jm));
-      }
-      case CMode::oracle:
-        return c_true_;
-      case CMode::fixed_initial:
-      default:
-        return c_fixed_;
+    if (c_online_) {
+      const T jm = p_.backlash_observer.j0_min;
+      return T(1) / (T(2) * (j0_hat > jm ? j0_hat : jm));
     }
+    return c_const_;  // oracle: c_true_, fixed_initial (and any other value): c_fixed_
   }
 
   /// Keep j0_hat inside [0, j0_max] when projection is on (used by sampled updates).
@@ -217,7 +217,7 @@ class CompensatingController {
       out.F_hat = m.G * out.mu_hat + m.a2 * in.dth_s;
       const T dth = in.th_e - m.N0 * in.th_s;
       th = fast_tanh(out.c_hat * dth / T(2));
-      out.w_hat = -T(4) * m.K * out.j0_hat * th;  // sigmoid_disturbing_torque (lash/model/transmission.hpp)
+      out.w_hat = neg_4K_ * out.j0_hat * th;  // sigmoid_disturbing_torque (lash/model/transmission.hpp)
     } else {
       out.F_hat = T(0);
       out.w_hat = T(0);
@@ -229,8 +229,8 @@ class CompensatingController {
   /// (38), optionally times the regressor th = tanh(c_hat dth / 2), with the projection of SPEC §4.4.
   T j0_hat_rate(const ControllerOutput<T>& out, T th) const noexcept {
     const BacklashObserverParams<T>& b = p_.backlash_observer;
-    T r = (b.variant == J0ObserverVariant::A) ? -b.k2 * out.e_s - b.k3 * out.de_s
-                                              : -b.k2 * out.de_s - b.k3 * out.e_s;
+    T r = (b.variant == J0ObserverVariant::A) ? neg_k2_ * out.e_s - b.k3 * out.de_s
+                                              : neg_k2_ * out.de_s - b.k3 * out.e_s;
     if (b.regressor) r *= th;
     if (b.projection) {
       if (out.j0_hat <= T(0) && r < T(0)) r = T(0);
@@ -244,7 +244,9 @@ class CompensatingController {
   // Parameter products and reciprocals used by evaluate() (constructor).
   T inv_K_ = T(1), Jm_K_ = T(0), fm_K_ = T(0), ff_acc_ = T(0), ff_vel_ = T(0), wf2_ = T(0), two_zeta_wf_ = T(0);
   T j_mu_c_ = T(0), inv_eps_ = T(0);
-  bool observers_ = true, pure_pd_ = false, accel_filter_ = false, sign_smooth_ = true;
+  // Negated gains (-j, -KP1, -4 K, -k2: the leading factors of their products) and the constant c_hat.
+  T neg_j_ = T(-10), neg_KP1_ = T(0), neg_4K_ = T(0), neg_k2_ = T(0), c_const_ = T(10);
+  bool observers_ = true, pure_pd_ = false, accel_filter_ = false, sign_smooth_ = true, c_online_ = false;
 };
 
 }  // namespace lash

@@ -338,10 +338,12 @@ inline void zoh_second_order(T w, T zeta, T Ts, std::array<T, 4>& Phi, std::arra
 
 /// Velocity (and acceleration) estimator from one encoder's positions (see the header comment).
 /// `last`/`gap`: the last accepted reading and the samples since (plausibility, dead reckoning).
-/// Numerics: the position estimate is stored as an offset d from the position it was last advanced on
-/// (p = base + d), and innovations are formed from the increment theta - base, which is exact in
-/// floating point for nearby values. A float filter on a 30 rad motor angle therefore resolves
-/// 1e-9 rad innovations instead of the 2e-6 rad spacing of floats near 30.
+/// Numerics: the position estimate is stored as an offset d from the last accepted reading, the
+/// position it was last advanced on (p = last + d), and innovations are formed from the increment
+/// theta - last, which is exact in floating point for nearby values. A float filter on a 30 rad motor
+/// angle therefore resolves 1e-9 rad innovations instead of the 2e-6 rad spacing of floats near 30.
+/// The loop constants -(1 - Ts kp), Ts ki and 1 - w Ts are products formed once by configure(), in
+/// the same order as the formulas above (same roundings).
 template <typename T>
 class PositionDifferentiator {
  public:
@@ -351,14 +353,16 @@ class PositionDifferentiator {
     kp_ = T(2) * p.zeta * p.bandwidth;
     ki_ = p.bandwidth * p.bandwidth;
     alpha_ = p.bandwidth * Ts;
+    neg_decay_ = -(T(1) - Ts_ * kp_);
+    Ts_ki_ = Ts_ * ki_;
+    lag_ = T(1) - alpha_;
   }
   void reset(T theta, T velocity) noexcept {
-    base_ = theta;
     d_ = T(0);
     v_ = velocity;
     a_ = T(0);
     last_ = theta;
-    gap_ = pending_ = 0;
+    gap_ = 0;
   }
   /// Plausibility of a finite reading: |theta - (last + n Ts v)| <= n max_jump, n = samples since the
   /// last accepted reading (a fast but smooth motion passes; the bound grows over a gap).
@@ -386,52 +390,50 @@ class PositionDifferentiator {
       const T n = static_cast<T>(gap_ + 1u);
       return {T(0), (theta - last_) / (n * Ts_), T(0)};
     }
-    const std::uint32_t steps = pending_ + 1u;
-    const T n = pending_ == 0 ? T(1) : static_cast<T>(steps);  // no int->float conversion in the usual case
-    const T inc = theta - base_;  // exact for nearby floats
+    const std::uint32_t steps = gap_ + 1u;
+    // n Ts, no int->float conversion (and n * Ts = Ts exactly) in the usual one-sample case.
+    const T nTs = gap_ == 0 ? Ts_ : static_cast<T>(steps) * Ts_;
+    const T inc = theta - last_;  // exact for nearby floats
     if (kind_ == VelocityFilterKind::tracking) {
-      // pred = base + d + n Ts v;  e = theta - pred;  p_new = pred + Ts kp e  =>  d_new = p_new - theta.
-      const T e = inc - d_ - n * Ts_ * v_;
-      return {flush_subnormal(-(T(1) - Ts_ * kp_) * e), flush_subnormal(v_ + Ts_ * ki_ * e),
-              flush_subnormal(ki_ * e)};
+      // pred = last + d + n Ts v;  e = theta - pred;  p_new = pred + Ts kp e  =>  d_new = p_new - theta.
+      const T e = inc - d_ - nTs * v_;
+      return {flush_subnormal(neg_decay_ * e), flush_subnormal(v_ + Ts_ki_ * e), flush_subnormal(ki_ * e)};
     }
     // p_new = theta + k (p_old - theta), k = (1 - w Ts)^steps; v = (p_new - p_old) / (n Ts).
     T k = T(1);
-    for (std::uint32_t i = 0; i < steps && i < 64u; ++i) k *= (T(1) - alpha_);
+    for (std::uint32_t i = 0; i < steps && i < 64u; ++i) k *= lag_;
     const T d_new = k * (d_ - inc);
-    const T v_new = (inc + d_new - d_) / (n * Ts_);
-    return {flush_subnormal(d_new), flush_subnormal(v_new), flush_subnormal((v_new - v_) / (n * Ts_))};
+    const T v_new = (inc + d_new - d_) / nTs;
+    return {flush_subnormal(d_new), flush_subnormal(v_new), flush_subnormal((v_new - v_) / nTs)};
   }
   /// Accept the reading `theta` with the estimates next(theta) computed for it.
   void commit(const Next& x, T theta) noexcept {
-    base_ = theta;
     d_ = x.d;
     v_ = x.v;
     a_ = x.a;
     last_ = theta;
     gap_ = 0;
-    pending_ = 0;
   }
   void update(T theta) noexcept { commit(next(theta), theta); }
   /// No usable reading this sample: estimates kept (not poisoned), the gap grows.
   void skip() noexcept {
-    bump(gap_);
-    bump(pending_);
+    if (gap_ < 0xFFFFFFF0u) ++gap_;
   }
   T velocity() const noexcept { return v_; }
   T acceleration() const noexcept { return a_; }
-  T position() const noexcept { return base_ + d_; }
+  T position() const noexcept { return last_ + d_; }
   T last() const noexcept { return last_; }
   std::uint32_t gap() const noexcept { return gap_; }
 
  private:
-  static void bump(std::uint32_t& c) noexcept {
-    if (c < 0xFFFFFFF0u) ++c;
-  }
   VelocityFilterKind kind_ = VelocityFilterKind::tracking;
   T Ts_ = T(1e-3), kp_ = T(0), ki_ = T(0), alpha_ = T(0);
-  T base_ = T(0), d_ = T(0), v_ = T(0), a_ = T(0), last_ = T(0);
-  std::uint32_t gap_ = 0, pending_ = 0;
+  T neg_decay_ = T(-1), Ts_ki_ = T(0), lag_ = T(1);  // -(1 - Ts kp), Ts ki, 1 - w Ts (configure)
+  // Estimates: position offset from last_, velocity, acceleration; the last accepted reading. The
+  // estimator is advanced exactly when a reading is accepted, so one counter (gap_) serves both the
+  // plausibility bound and the n of the next update.
+  T d_ = T(0), v_ = T(0), a_ = T(0), last_ = T(0);
+  std::uint32_t gap_ = 0;
 };
 
 }  // namespace detail
@@ -622,9 +624,10 @@ class RealtimeCompensator {
 
     // Advance the controller state over Ts (see the header comment for the method).
     const T Ts = p_.sample_period;
-    State xn = x_;
-    const T rate_mu = dx[ControllerIndex::mu_hat];
-    const T rate_j0 = dx[ControllerIndex::j0_hat];
+    // The next state as scalars (an array copy of x_ would live on the stack).
+    using I = ControllerIndex;
+    const T rate_mu = dx[I::mu_hat];
+    const T rate_j0 = dx[I::j0_hat];
     bool mu_frozen = freeze_obs, j0_frozen = freeze_obs;
     if (sat != 0) {  // conditional integration (anti-wind-up)
       const T dth = in.th_e - p_.law.model.N0 * in.th_s;
@@ -633,17 +636,18 @@ class RealtimeCompensator {
       mu_frozen = mu_frozen || s * rate_mu > T(0);
       j0_frozen = j0_frozen || s * rate_j0 * sdth > T(0);
     }
-    if (!mu_frozen) xn[ControllerIndex::mu_hat] += Ts * rate_mu;
-    if (!j0_frozen) xn[ControllerIndex::j0_hat] = law_.project_j0(xn[ControllerIndex::j0_hat] + Ts * rate_j0);
+    T mu = x_[I::mu_hat], j0 = x_[I::j0_hat], zf = x_[I::z_f], dzf = x_[I::dz_f];
+    if (!mu_frozen) mu += Ts * rate_mu;
+    if (!j0_frozen) j0 = law_.project_j0(j0 + Ts * rate_j0);
     if (p_.law.mode != ControllerMode::pure_pd) {
-      const T x1 = x_[ControllerIndex::z_f], x2 = x_[ControllerIndex::dz_f];
-      xn[ControllerIndex::z_f] = Phi_[0] * x1 + Phi_[1] * x2 + Gamma_[0] * out.z_d;
-      xn[ControllerIndex::dz_f] = Phi_[2] * x1 + Phi_[3] * x2 + Gamma_[1] * out.z_d;
+      const T x1 = zf, x2 = dzf;
+      zf = Phi_[0] * x1 + Phi_[1] * x2 + Gamma_[0] * out.z_d;
+      dzf = Phi_[2] * x1 + Phi_[3] * x2 + Gamma_[1] * out.z_d;
     }
-    xn[ControllerIndex::accel] += Ts * dx[ControllerIndex::accel];
+    const T acc = x_[I::accel] + Ts * dx[I::accel];
     // Law output (U, dx) and the next state all finite, or nothing is committed.
-    const T probe = ((out.U - out.U) + detail::nonfinite_probe(dx)) + detail::nonfinite_probe(xn);
-    for (std::size_t i = 0; i < xn.size(); ++i) xn[i] = detail::flush_subnormal(xn[i]);
+    const T probe = ((out.U - out.U) + detail::nonfinite_probe(dx)) +
+                    (((mu - mu) + (j0 - j0)) + ((zf - zf) + (dzf - dzf)) + (acc - acc));
     if (LASH_RT_UNLIKELY(!(probe == T(0)))) {
       faults |= fault::output_nonfinite;
       motor_.skip();
@@ -651,7 +655,11 @@ class RealtimeCompensator {
       safe(c, CompensatorStatus::numerical_fault, faults, p_.on_invalid);
       return;
     }
-    x_ = xn;
+    x_[I::mu_hat] = detail::flush_subnormal(mu);
+    x_[I::j0_hat] = detail::flush_subnormal(j0);
+    x_[I::z_f] = detail::flush_subnormal(zf);
+    x_[I::dz_f] = detail::flush_subnormal(dzf);
+    x_[I::accel] = detail::flush_subnormal(acc);
     motor_.commit(mn, m.theta_e);
     if (s_ok) load_.commit(ln, m.theta_s); else load_.skip();
     U_last_ = U;
