@@ -727,6 +727,7 @@ TYPED_TEST(RealtimeTyped, NoAllocationInConfigureResetStep) {
   long n_alloc = 0;
   T sum = T(0);
   int statuses[7] = {};
+  lash::Command<T> out;
   {
     CountingScope scope;
     const auto r = c.configure(p);
@@ -741,9 +742,16 @@ TYPED_TEST(RealtimeTyped, NoAllocationInConfigureResetStep) {
       if (k % 997 == 0) m.theta_e = std::numeric_limits<T>::quiet_NaN();
       if (k % 1009 == 0) m.theta_s_valid = false;
       if (k % 1013 == 0) m.theta_s += T(1);
-      const auto cmd = c.step(m, sine_ref<T>(t));
-      sum += cmd.U;
-      ++statuses[static_cast<int>(cmd.status)];
+      // Both forms: by value on even samples, into the reused `out` on odd ones.
+      if (k % 2 == 0) {
+        const auto cmd = c.step(m, sine_ref<T>(t));
+        sum += cmd.U;
+        ++statuses[static_cast<int>(cmd.status)];
+      } else {
+        c.step(m, sine_ref<T>(t), out);
+        sum += out.U;
+        ++statuses[static_cast<int>(out.status)];
+      }
     }
     n_alloc = scope.count();
   }
