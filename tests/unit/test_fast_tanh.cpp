@@ -52,15 +52,24 @@ class FastTanh : public ::testing::Test {};
 using Types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(FastTanh, Types);
 
-// Measured maxima: 1.49 ulp (double, near 0.554, the exp branch's worst point) and 1.48 ulp (float);
+// Measured maxima: 1.47 ulp (double, near 0.81) and 1.38 ulp (float, near 0.77), both in the exp
+// branch (inline exp, switch at 0.7);
 // glibc's own tanh / tanhf reach 2.2 ulp on the same grids.
 TYPED_TEST(FastTanh, DenseGridWithinTwoUlp) {
   using T = TypeParam;
   if (std::is_same<T, double>::value && std::numeric_limits<long double>::digits <= 53)
     GTEST_SKIP() << "no extended-precision reference on this platform";
-  EXPECT_LE(max_error_on<T>(T(0), T(0.7), 400000), 2.0);   // rational branch and the switch at 0.55
+  EXPECT_LE(max_error_on<T>(T(0), T(0.8), 400000), 2.0);   // rational branch and the switch at 0.7
   EXPECT_LE(max_error_on<T>(T(0.5), T(25), 400000), 2.0);  // exp branch and saturation
-  EXPECT_LE(max_error_on<T>(T(0.549), T(0.551), 20000), 2.0);
+  EXPECT_LE(max_error_on<T>(T(0.699), T(0.701), 20000), 2.0);
+  // The inline exp's range reduction: every k = round(2a / ln2) from 1 to 28 (float) / 57 (double),
+  // on both sides of each reduction boundary 2a = (k + 1/2) ln2, where |r| is largest.
+  const int kmax = std::is_same<T, float>::value ? 28 : 57;
+  for (int k = 1; k <= kmax; ++k) {
+    const double b = (k + 0.5) * 0.69314718055994530942 / 2.0;
+    if (b < 0.7) continue;
+    EXPECT_LE(max_error_on<T>(static_cast<T>(b * (1 - 1e-4)), static_cast<T>(b * (1 + 1e-4)), 2000), 2.0) << k;
+  }
 }
 
 TYPED_TEST(FastTanh, RelativeAccuracyTowardsZero) {
@@ -114,12 +123,12 @@ TYPED_TEST(FastTanh, SpecialValues) {
 
 TYPED_TEST(FastTanh, OddAndMonotone) {
   using T = TypeParam;
-  T prev = lash::fast_tanh(T(-12));
-  for (int i = -119999; i <= 120000; ++i) {
+  T prev = lash::fast_tanh(T(-21));
+  for (int i = -209999; i <= 210000; ++i) {  // through both saturation points (10 float, 20 double)
     const T x = static_cast<T>(i) * T(1e-4);
     const T y = lash::fast_tanh(x);
     ASSERT_EQ(y, -lash::fast_tanh(-x)) << x;
-    ASSERT_GE(y, prev) << x;  // non-decreasing across both branch switches (+-0.55)
+    ASSERT_GE(y, prev) << x;  // non-decreasing across both branch switches (+-0.7)
     ASSERT_LE(std::fabs(y), T(1));
     prev = y;
   }

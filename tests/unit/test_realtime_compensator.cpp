@@ -560,6 +560,60 @@ TYPED_TEST(RealtimeTyped, InvalidReferenceAndNumericalFault) {
   EXPECT_EQ(r.c.step(r.meas(), r.ref()).status, CompensatorStatus::ok);
 }
 
+// step() does not test the reference up front: a non-finite component makes U non-finite and the
+// final probe reports it. Every component, every non-finite value, every controller mode (also with
+// zero outer-loop gains, where inf * 0 = NaN), and the precedence over a rejected reading: always
+// invalid_reference with exactly fault::reference_nonfinite, the last command held, no state change,
+// both estimators skip the sample (the next good sample gives exactly what it gives after a skip).
+TYPED_TEST(RealtimeTyped, NonfiniteReferenceIsInvalidReferenceOnEveryPath) {
+  using T = TypeParam;
+  using L = std::numeric_limits<T>;
+  for (const lash::ControllerMode mode :
+       {lash::ControllerMode::compensated, lash::ControllerMode::observers_off, lash::ControllerMode::pure_pd}) {
+    for (const bool zero_outer : {false, true}) {
+      lash::RealtimeParams<T> p;
+      p.law.mode = mode;
+      if (zero_outer) p.law.gains.KP2 = p.law.gains.KD2 = T(0);
+      for (int comp = 0; comp < 3; ++comp) {
+        for (const T bad : {L::infinity(), -L::infinity(), L::quiet_NaN()}) {
+          // 0: good readings; 1: motor unusable; 2: load lost (hold); 3: load lost (dead reckoning).
+          for (int reading = 0; reading < 4; ++reading) {
+            lash::RealtimeParams<T> q = p;
+            if (reading == 2) q.on_load_lost = lash::LoadLossPolicy::hold;
+            Running<T> r(q), twin(q);
+            ASSERT_EQ(r.last.status, CompensatorStatus::ok);
+            auto ref = r.ref();
+            (comp == 0 ? ref.th_sd : comp == 1 ? ref.dth_sd : ref.ddth_sd) = bad;
+            auto m = r.meas();
+            if (reading == 1) m.theta_e_valid = false;
+            if (reading >= 2) m.theta_s_valid = false;
+            const auto state = r.c.state();
+            const auto cmd = r.c.step(m, ref);
+            const std::string where = "mode " + std::to_string(static_cast<int>(mode)) + " zero_outer " +
+                                      std::to_string(zero_outer) + " component " + std::to_string(comp) +
+                                      " reading " + std::to_string(reading);
+            EXPECT_EQ(cmd.status, CompensatorStatus::invalid_reference) << where;
+            EXPECT_EQ(cmd.diag.faults, lash::fault::reference_nonfinite) << where;
+            EXPECT_EQ(cmd.U, r.last.U) << where;
+            EXPECT_TRUE(r.c.state() == state) << where;
+            // Skipped by both estimators: the same as a sample with the motor reading missing.
+            auto m_missing = twin.meas();
+            m_missing.theta_e_valid = false;
+            (void)twin.c.step(m_missing, twin.ref());
+            r.t += T(1e-3);
+            twin.t += T(1e-3);
+            const auto next = r.c.step(r.meas(), r.ref());
+            const auto next_twin = twin.c.step(twin.meas(), twin.ref());
+            EXPECT_EQ(next.status, CompensatorStatus::ok) << where;
+            EXPECT_EQ(next.U, next_twin.U) << where;
+            EXPECT_TRUE(r.c.state() == twin.c.state()) << where;
+          }
+        }
+      }
+    }
+  }
+}
+
 // Regulation from -pi/2 (SPEC §7.2): the initial command is ~108 N m. With U_max = 20 N m the command
 // saturates; mu_hat' > 0 there (it would raise U further), so mu_hat must not integrate while
 // saturated, whereas without the limit it grows.

@@ -36,20 +36,6 @@ TYPED_TEST(StepNumerics, FlushSubnormal) {
   EXPECT_TRUE(std::isnan(lash::detail::flush_subnormal(L::quiet_NaN())));
 }
 
-TYPED_TEST(StepNumerics, NonfiniteProbe) {
-  using T = TypeParam;
-  std::array<T, 5> v{T(1), T(-2), std::numeric_limits<T>::max(), T(0), std::numeric_limits<T>::denorm_min()};
-  EXPECT_EQ(lash::detail::nonfinite_probe(v), T(0));
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    for (T bad : {std::numeric_limits<T>::infinity(), -std::numeric_limits<T>::infinity(),
-                  std::numeric_limits<T>::quiet_NaN()}) {
-      auto w = v;
-      w[i] = bad;
-      EXPECT_TRUE(std::isnan(lash::detail::nonfinite_probe(w))) << i;
-    }
-  }
-}
-
 // A load at rest with a constant (quantised) position reading: the tracking loop's velocity estimate
 // decays geometrically. Before the flush it reached and stayed in the subnormal range (float: after
 // ~500 samples), where every x86 operation on it is microcoded (step() median 200 ns instead of 50).

@@ -67,6 +67,28 @@ struct ControllerIndex {
   static constexpr int mu_hat = 0, j0_hat = 1, z_f = 2, dz_f = 3, accel = 4, size = 5;
 };
 
+/// The configuration switches of the law, read by evaluate() from the parameters at run time.
+struct LawSwitches {
+  bool observers = true;     ///< mode == compensated
+  bool pure_pd = false;      ///< mode == pure_pd
+  bool accel_filter = false; ///< accel_source == filter
+  bool sign_smooth = true;   ///< friction_observer.eps > 0
+  bool c_online = false;     ///< backlash_observer.c_mode == online
+  bool variant_a = true;     ///< backlash_observer.variant == A
+  bool regressor = false;    ///< backlash_observer.regressor
+  bool projection = false;   ///< backlash_observer.projection
+};
+
+/// The same switches fixed at compile time, for the default configuration of a sampled loop
+/// (compensated, acceleration from the law's own filter, smoothed sign, constant c_hat, variant A,
+/// no regressor, no projection). A caller that has checked CompensatingController::has_switches()
+/// passes it to the template members, and the compiler folds the configuration branches away; the
+/// arithmetic is the same expressions in the same order, so the results are bit-identical.
+struct DefaultSampledSwitches {
+  static constexpr bool observers = true, pure_pd = false, accel_filter = true, sign_smooth = true,
+                        c_online = false, variant_a = true, regressor = false, projection = false;
+};
+
 template <typename T>
 class CompensatingController {
  public:
@@ -82,9 +104,14 @@ class CompensatingController {
     c_true_ = T(1) / (T(2) * p.model.j0);
     const bool phys = p.model.load_torque_scaling == LoadTorqueScaling::physical;
     inv_scale_ = phys ? T(1) / p.model.N0 : T(1);
-    observers_ = p.mode == ControllerMode::compensated;
-    pure_pd_ = p.mode == ControllerMode::pure_pd;
-    accel_filter_ = p.accel_source == AccelSource::filter;
+    sw_.observers = p.mode == ControllerMode::compensated;
+    sw_.pure_pd = p.mode == ControllerMode::pure_pd;
+    sw_.accel_filter = p.accel_source == AccelSource::filter;
+    sw_.c_online = p.backlash_observer.c_mode == CMode::online;
+    sw_.sign_smooth = p.friction_observer.eps > T(0);
+    sw_.variant_a = p.backlash_observer.variant == J0ObserverVariant::A;
+    sw_.regressor = p.backlash_observer.regressor;
+    sw_.projection = p.backlash_observer.projection;
     const NominalModel<T>& m = p.model;
     inv_K_ = T(1) / m.K;
     Jm_K_ = m.Jm / m.K;
@@ -98,13 +125,21 @@ class CompensatingController {
     neg_KP1_ = -p.gains.KP1;
     neg_4K_ = -T(4) * m.K;
     neg_k2_ = -p.backlash_observer.k2;
-    c_online_ = p.backlash_observer.c_mode == CMode::online;
     c_const_ = p.backlash_observer.c_mode == CMode::oracle ? c_true_ : c_fixed_;
-    sign_smooth_ = p.friction_observer.eps > T(0);
-    inv_eps_ = sign_smooth_ ? T(1) / p.friction_observer.eps : T(0);
+    half_c_const_ = c_const_ / T(2);
+    inv_eps_ = sw_.sign_smooth ? T(1) / p.friction_observer.eps : T(0);
   }
 
   const Params& params() const noexcept { return p_; }
+  const LawSwitches& switches() const noexcept { return sw_; }
+  /// True when this law's switches are the compile-time ones of S (then S may be passed to the
+  /// template members in place of switches()).
+  template <typename S>
+  bool has_switches() const noexcept {
+    return sw_.observers == S::observers && sw_.pure_pd == S::pure_pd && sw_.accel_filter == S::accel_filter &&
+           sw_.sign_smooth == S::sign_smooth && sw_.c_online == S::c_online && sw_.variant_a == S::variant_a &&
+           sw_.regressor == S::regressor && sw_.projection == S::projection;
+  }
 
   /// Initial controller state for the first input/reference: observers at their initial values,
   /// the z_d filter at rest on z_d(0), the acceleration filter at the initial velocity.
@@ -116,14 +151,53 @@ class CompensatingController {
     x[ControllerIndex::accel] = in.dth_s;
     ControllerOutput<T> o;
     x[ControllerIndex::z_f] = T(0);
-    (void)compute_zd(x, in, ref, o);
+    compute_zd(sw_, x, in, ref, nonlinear_terms(sw_, x, in).th, o);
     x[ControllerIndex::z_f] = o.z_d;
     return x;
+  }
+
+  /// The two transcendental terms of the law, the longest dependency chains of an evaluation:
+  ///   th  = tanh(c_hat dth / 2), dth = th_e - N0 th_s     (35; also the regressor of (38))
+  ///   sgn = sgn_eps(th_s')                                (11)
+  /// Both are 0 when the observers are off. They depend only on xc[j0_hat] and the input, so a
+  /// sampled caller can start them before its other bookkeeping (RealtimeCompensator::step does).
+  struct Nonlinear {
+    T th = T(0);
+    T sgn = T(0);
+  };
+  LASH_CC_FORCE_INLINE Nonlinear nonlinear_terms(const State& x, const ControllerInput<T>& in) const noexcept {
+    return nonlinear_terms(sw_, x, in);
+  }
+  template <typename S>
+  LASH_CC_FORCE_INLINE Nonlinear nonlinear_terms(const S& sw, const State& x, const ControllerInput<T>& in) const
+      noexcept {
+    Nonlinear n;
+    if (sw.observers) {
+      // c_hat / 2 (exact: halving) is the factor of dth in (35).
+      n.th = fast_tanh(half_c_hat(sw, x[ControllerIndex::j0_hat]) * (in.th_e - p_.model.N0 * in.th_s));
+      n.sgn = sw.sign_smooth ? fast_tanh(in.dth_s * inv_eps_)
+                             : (in.dth_s > T(0) ? T(1) : (in.dth_s < T(0) ? T(-1) : T(0)));
+    }
+    return n;
   }
 
   /// Evaluate the law: command and signals in `out`, controller-state derivative in `dx`.
   LASH_CC_FORCE_INLINE void evaluate(const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref,
                                      ControllerOutput<T>& out, State& dx) const noexcept {
+    evaluate(sw_, x, in, ref, nonlinear_terms(sw_, x, in), out, dx);
+  }
+
+  /// The same with the transcendental terms given. Precondition: nl == nonlinear_terms(x, in).
+  LASH_CC_FORCE_INLINE void evaluate(const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref,
+                                     const Nonlinear& nl, ControllerOutput<T>& out, State& dx) const noexcept {
+    evaluate(sw_, x, in, ref, nl, out, dx);
+  }
+
+  /// The same with the switches given: switches(), or a compile-time S for which has_switches<S>().
+  template <typename S>
+  LASH_CC_FORCE_INLINE void evaluate(const S& sw, const State& x, const ControllerInput<T>& in,
+                                     const ReferenceSample<T>& ref, const Nonlinear& nl, ControllerOutput<T>& out,
+                                     State& dx) const noexcept {
     const Gains<T>& g = p_.gains;
     const NominalModel<T>& m = p_.model;
     const T s_out = p_.outer_loop_sign;
@@ -132,14 +206,14 @@ class CompensatingController {
     out.e_s = in.th_s - ref.th_sd;
     out.de_s = in.dth_s - ref.dth_sd;
     const T a_filt = p_.filters.omega_a * (in.dth_s - x[ControllerIndex::accel]);
-    out.ddth_s = accel_filter_ ? a_filt : in.ddth_s;
+    out.ddth_s = sw.accel_filter ? a_filt : in.ddth_s;
     out.dde_s = out.ddth_s - ref.ddth_sd;
 
-    // Observers and z_d (27); th = tanh(c_hat dth / 2) of (35).
-    const T th = compute_zd(x, in, ref, out);
+    // Observers and z_d (27).
+    compute_zd(sw, x, in, ref, nl.th, out);
 
     // z_d derivative filter.
-    if (pure_pd_) {
+    if (sw.pure_pd) {
       out.z_f = out.dz_f = out.ddz_f = T(0);
       out.z_d = T(0);
     } else {
@@ -157,24 +231,26 @@ class CompensatingController {
     out.e_z = out.z - out.z_f;
 
     const T pd = neg_KP1_ * (in.th_e - out.th_eref) - g.KD1 * (in.dth_e - out.dth_eref);
-    if (pure_pd_) {
+    if (sw.pure_pd) {
       out.U = pd;
     } else {
-      out.U = Jm_K_ * out.ddz_f + fm_K_ * out.dz_f + ff_acc_ * ref.ddth_sd + ff_vel_ * ref.dth_sd + pd -
-              g.k1 * out.e_z + out.F_hat * inv_scale_;
+      // Summed so that the term on the longest dependency chain (z_f'' <- z_d <- w_hat <- tanh) is
+      // added last: one multiply-add after it instead of seven additions (step() latency).
+      const T early = ((fm_K_ * out.dz_f + ff_acc_ * ref.ddth_sd) + (ff_vel_ * ref.dth_sd + pd)) +
+                      (out.F_hat * inv_scale_ - g.k1 * out.e_z);
+      out.U = early + Jm_K_ * out.ddz_f;
     }
 
     // State derivatives.
-    if (observers_) {
-      const T sgn = sign_smooth_ ? fast_tanh(in.dth_s * inv_eps_)
-                                 : (in.dth_s > T(0) ? T(1) : (in.dth_s < T(0) ? T(-1) : T(0)));
-      dx[ControllerIndex::mu_hat] = neg_j_ * out.mu_hat + j_mu_c_ * sgn - p_.friction_observer.k0 * out.e_s;
-      dx[ControllerIndex::j0_hat] = j0_hat_rate(out, th);
+    if (sw.observers) {
+      // The sgn_eps term (the late one) is added last.
+      dx[ControllerIndex::mu_hat] = (neg_j_ * out.mu_hat - p_.friction_observer.k0 * out.e_s) + j_mu_c_ * nl.sgn;
+      dx[ControllerIndex::j0_hat] = j0_hat_rate(sw, out, nl.th);
     } else {
       dx[ControllerIndex::mu_hat] = T(0);
       dx[ControllerIndex::j0_hat] = T(0);
     }
-    if (pure_pd_) {
+    if (sw.pure_pd) {
       dx[ControllerIndex::z_f] = T(0);
       dx[ControllerIndex::dz_f] = T(0);
     } else {
@@ -186,16 +262,28 @@ class CompensatingController {
 
   /// Sigmoid steepness c_hat used by the disturbing-torque observer (SPEC §4.2).
   T c_hat(T j0_hat) const noexcept {
-    if (c_online_) {
+    if (sw_.c_online) {
       const T jm = p_.backlash_observer.j0_min;
       return T(1) / (T(2) * (j0_hat > jm ? j0_hat : jm));
     }
     return c_const_;  // oracle: c_true_, fixed_initial (and any other value): c_fixed_
   }
 
+  /// c_hat / 2, the factor of dth in (35): 1 / (4 max(j0_hat, j0_min)) online, else the constant.
+  template <typename S>
+  T half_c_hat(const S& sw, T j0_hat) const noexcept {
+    if (sw.c_online) {
+      const T jm = p_.backlash_observer.j0_min;
+      return T(1) / (T(4) * (j0_hat > jm ? j0_hat : jm));
+    }
+    return half_c_const_;
+  }
+
   /// Keep j0_hat inside [0, j0_max] when projection is on (used by sampled updates).
-  T project_j0(T j0_hat) const noexcept {
-    if (!p_.backlash_observer.projection) return j0_hat;
+  T project_j0(T j0_hat) const noexcept { return project_j0(sw_, j0_hat); }
+  template <typename S>
+  T project_j0(const S& sw, T j0_hat) const noexcept {
+    if (!sw.projection) return j0_hat;
     if (j0_hat < T(0)) return T(0);
     if (j0_hat > p_.backlash_observer.j0_max) return p_.backlash_observer.j0_max;
     return j0_hat;
@@ -205,34 +293,31 @@ class CompensatingController {
   T mu_c() const noexcept { return mu_c_; }
 
  private:
-  /// F_hat, w_hat (35) and z_d (27) into `out`; returns tanh(c_hat dth / 2) (0 without observers).
-  T compute_zd(const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref,
-               ControllerOutput<T>& out) const noexcept {
+  /// F_hat, w_hat (35) and z_d (27) into `out`, with th = tanh(c_hat dth / 2) (nonlinear_terms()).
+  template <typename S>
+  void compute_zd(const S& sw, const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref, T th,
+                  ControllerOutput<T>& out) const noexcept {
     const NominalModel<T>& m = p_.model;
     out.mu_hat = x[ControllerIndex::mu_hat];
     out.j0_hat = x[ControllerIndex::j0_hat];
-    out.c_hat = c_hat(out.j0_hat);
-    T th = T(0);
-    if (observers_) {
+    out.c_hat = sw.c_online ? c_hat(out.j0_hat) : c_const_;
+    if (sw.observers) {
       out.F_hat = m.G * out.mu_hat + m.a2 * in.dth_s;
-      const T dth = in.th_e - m.N0 * in.th_s;
-      th = fast_tanh(out.c_hat * dth / T(2));
       out.w_hat = neg_4K_ * out.j0_hat * th;  // sigmoid_disturbing_torque (lash/model/transmission.hpp)
     } else {
       out.F_hat = T(0);
       out.w_hat = T(0);
     }
     out.z_d = (m.Js * ref.ddth_sd + out.F_hat) * inv_scale_ - out.w_hat;
-    return th;
   }
 
   /// (38), optionally times the regressor th = tanh(c_hat dth / 2), with the projection of SPEC §4.4.
-  T j0_hat_rate(const ControllerOutput<T>& out, T th) const noexcept {
+  template <typename S>
+  T j0_hat_rate(const S& sw, const ControllerOutput<T>& out, T th) const noexcept {
     const BacklashObserverParams<T>& b = p_.backlash_observer;
-    T r = (b.variant == J0ObserverVariant::A) ? neg_k2_ * out.e_s - b.k3 * out.de_s
-                                              : neg_k2_ * out.de_s - b.k3 * out.e_s;
-    if (b.regressor) r *= th;
-    if (b.projection) {
+    T r = sw.variant_a ? neg_k2_ * out.e_s - b.k3 * out.de_s : neg_k2_ * out.de_s - b.k3 * out.e_s;
+    if (sw.regressor) r *= th;
+    if (sw.projection) {
       if (out.j0_hat <= T(0) && r < T(0)) r = T(0);
       if (out.j0_hat >= b.j0_max && r > T(0)) r = T(0);
     }
@@ -245,8 +330,8 @@ class CompensatingController {
   T inv_K_ = T(1), Jm_K_ = T(0), fm_K_ = T(0), ff_acc_ = T(0), ff_vel_ = T(0), wf2_ = T(0), two_zeta_wf_ = T(0);
   T j_mu_c_ = T(0), inv_eps_ = T(0);
   // Negated gains (-j, -KP1, -4 K, -k2: the leading factors of their products) and the constant c_hat.
-  T neg_j_ = T(-10), neg_KP1_ = T(0), neg_4K_ = T(0), neg_k2_ = T(0), c_const_ = T(10);
-  bool observers_ = true, pure_pd_ = false, accel_filter_ = false, sign_smooth_ = true, c_online_ = false;
+  T neg_j_ = T(-10), neg_KP1_ = T(0), neg_4K_ = T(0), neg_k2_ = T(0), c_const_ = T(10), half_c_const_ = T(5);
+  LawSwitches sw_{};
 };
 
 }  // namespace lash

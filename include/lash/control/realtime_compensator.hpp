@@ -91,11 +91,15 @@
 #define LASH_RT_UNLIKELY(x) __builtin_expect(!!(x), 0)
 #define LASH_RT_COLD __attribute__((cold, noinline))
 #define LASH_RT_RESTRICT __restrict__
+#define LASH_RT_INLINE __attribute__((always_inline)) inline
+#define LASH_RT_NOINLINE __attribute__((noinline))
 #else
 #define LASH_RT_LIKELY(x) (x)
 #define LASH_RT_UNLIKELY(x) (x)
 #define LASH_RT_COLD
 #define LASH_RT_RESTRICT
+#define LASH_RT_INLINE inline
+#define LASH_RT_NOINLINE
 #endif
 
 namespace lash {
@@ -281,15 +285,6 @@ inline T flush_subnormal(T x) noexcept {
   return std::fabs(x) < std::numeric_limits<T>::min() ? T(0) : x;
 }
 
-/// Sum of (v - v) over the controller state: 0 when every element is finite, NaN as soon as one is
-/// +-inf or NaN (inf - inf = NaN). Lets step() test eleven values with one comparison instead of
-/// eleven branches; summed as a tree (short dependency chain). Needs IEEE semantics (no
-/// -ffinite-math-only), as std::isfinite does.
-template <typename T>
-inline T nonfinite_probe(const std::array<T, 5>& v) noexcept {
-  return ((v[0] - v[0]) + (v[1] - v[1])) + ((v[2] - v[2]) + (v[3] - v[3])) + (v[4] - v[4]);
-}
-
 /// Exact ZOH discretisation of x1' = x2, x2' = w^2 (u - x1) - 2 zeta w x2 over Ts:
 /// x_k+1 = Phi x_k + Gamma u_k. Computed in normalised coordinates (x2 / w) by scaling and squaring
 /// of the augmented 3x3 matrix exponential (Taylor order 12). Non-real-time (configure) helper.
@@ -347,7 +342,9 @@ inline void zoh_second_order(T w, T zeta, T Ts, std::array<T, 4>& Phi, std::arra
 template <typename T>
 class PositionDifferentiator {
  public:
-  void configure(const VelocityFilterParams<T>& p, T Ts) noexcept {
+  void configure(const VelocityFilterParams<T>& p, T Ts, T max_jump = std::numeric_limits<T>::infinity()) noexcept {
+    max_jump_ = max_jump;
+    jump_check_ = std::isfinite(max_jump);
     kind_ = p.kind;
     Ts_ = Ts;
     kp_ = T(2) * p.zeta * p.bandwidth;
@@ -369,10 +366,11 @@ class PositionDifferentiator {
   /// After more than kLockoutGap samples without an accepted reading any finite reading is accepted
   /// (and re-seeds the estimator): a wrong prediction cannot lock an encoder out for good.
   static constexpr std::uint32_t kLockoutGap = 8;
-  bool plausible(T theta, T max_jump) const noexcept {
-    if (!std::isfinite(max_jump) || gap_ > kLockoutGap) return true;
+  /// The bound max_jump [rad per sample] (infinity: no check), set by configure().
+  bool plausible(T theta) const noexcept {
+    if (!jump_check_ || gap_ > kLockoutGap) return true;
     const T n = static_cast<T>(gap_ + 1u);
-    return std::fabs((theta - last_) - n * Ts_ * v_) <= max_jump * n;
+    return std::fabs((theta - last_) - n * Ts_ * v_) <= max_jump_ * n;
   }
   /// Dead-reckoned position now: last accepted reading advanced at the held velocity.
   T extrapolate() const noexcept { return last_ + static_cast<T>(gap_) * Ts_ * v_; }
@@ -385,7 +383,9 @@ class PositionDifferentiator {
   struct Next {
     T d, v, a;
   };
-  Next next(T theta) const noexcept {
+  Next next(T theta) const noexcept { return next(theta, kind_ == VelocityFilterKind::tracking); }
+  /// The same, with `tracking` == (kind is tracking) given: a constant folds the kind test away.
+  Next next(T theta, bool tracking) const noexcept {
     if (gap_ > kResyncGap) {
       const T n = static_cast<T>(gap_ + 1u);
       return {T(0), (theta - last_) / (n * Ts_), T(0)};
@@ -394,7 +394,7 @@ class PositionDifferentiator {
     // n Ts, no int->float conversion (and n * Ts = Ts exactly) in the usual one-sample case.
     const T nTs = gap_ == 0 ? Ts_ : static_cast<T>(steps) * Ts_;
     const T inc = theta - last_;  // exact for nearby floats
-    if (kind_ == VelocityFilterKind::tracking) {
+    if (tracking) {
       // pred = last + d + n Ts v;  e = theta - pred;  p_new = pred + Ts kp e  =>  d_new = p_new - theta.
       const T e = inc - d_ - nTs * v_;
       return {flush_subnormal(neg_decay_ * e), flush_subnormal(v_ + Ts_ki_ * e), flush_subnormal(ki_ * e)};
@@ -424,9 +424,12 @@ class PositionDifferentiator {
   T position() const noexcept { return last_ + d_; }
   T last() const noexcept { return last_; }
   std::uint32_t gap() const noexcept { return gap_; }
+  bool tracking() const noexcept { return kind_ == VelocityFilterKind::tracking; }
 
  private:
   VelocityFilterKind kind_ = VelocityFilterKind::tracking;
+  bool jump_check_ = false;
+  T max_jump_ = std::numeric_limits<T>::infinity();
   T Ts_ = T(1e-3), kp_ = T(0), ki_ = T(0), alpha_ = T(0);
   T neg_decay_ = T(-1), Ts_ki_ = T(0), lag_ = T(1);  // -(1 - Ts kp), Ts ki, 1 - w Ts (configure)
   // Estimates: position offset from last_, velocity, acceleration; the last accepted reading. The
@@ -464,9 +467,12 @@ class RealtimeCompensator {
     p_ = p;
     p_.law.accel_source = p.acceleration == SignalSource::measured ? AccelSource::oracle : AccelSource::filter;
     law_ = Law(p_.law);
-    motor_.configure(p.motor_filter, p.sample_period);
-    load_.configure(p.load_filter, p.sample_period);
+    motor_.configure(p.motor_filter, p.sample_period, p.max_jump_e);
+    load_.configure(p.load_filter, p.sample_period, p.max_jump_s);
     detail::zoh_second_order(p.law.filters.omega_f, p.law.filters.zeta, p.sample_period, Phi_, Gamma_);
+    default_profile_ = law_.template has_switches<DefaultSampledSwitches>() &&
+                       p.velocity == SignalSource::estimated && p.acceleration == SignalSource::estimated &&
+                       motor_.tracking() && load_.tracking();
     configured_ = true;
     return r;
   }
@@ -541,72 +547,107 @@ class RealtimeCompensator {
   /// c.diag.law), one finiteness test for the command, the law's derivative and the next state;
   /// the fault paths are out of line (safe()).
   void step(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& LASH_RT_RESTRICT c) noexcept {
-    if (LASH_RT_UNLIKELY(!configured_)) { unconfigured(c); return; }
-    if (LASH_RT_UNLIKELY(!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd))) {
-      if (initialised_) { motor_.skip(); load_.skip(); }
-      safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
-      return;
-    }
-    if (LASH_RT_UNLIKELY(!initialised_) && !start(m, ref, c)) return;  // first usable sample: bumpless start
-    // The fault word is assembled from a few flags at the end, not OR-ed in along the branches: with
-    // a dozen constant bit patterns flowing through the branches, GCC's PRE materialised every
-    // combination of them on the hot path (~130 instructions per call).
-    const std::uint16_t fe = check_bits(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, fault::motor_flag,
-                                        fault::motor_nonfinite, fault::motor_jump);
-    const std::uint16_t fs = check_bits(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, fault::load_flag,
-                                        fault::load_nonfinite, fault::load_jump);
-    if (LASH_RT_UNLIKELY(fe != 0)) {
-      motor_.skip();
-      load_.skip();
-      safe(c, CompensatorStatus::invalid_measurement, static_cast<std::uint16_t>(fe | fs), p_.on_invalid);
-      return;
-    }
-    const bool s_ok = fs == 0;
-    // Filter updates are computed here and committed only with the rest of the state.
-    using Diff = detail::PositionDifferentiator<T>;
-    const bool motor_resync = motor_.resyncs_next();
-    const typename Diff::Next mn = motor_.next(m.theta_e);
-    typename Diff::Next ln{T(0), T(0), T(0)};
+    if (LASH_RT_LIKELY(default_profile_)) step_as(DefaultProfile{}, m, ref, c);
+    else step_generic(m, ref, c);
+  }
 
-    const bool use_meas_v = p_.velocity == SignalSource::measured;
-    bool load_resync = false, velocity_nonfinite = false, accel_nonfinite = false;
+  bool configured() const noexcept { return configured_; }
+  bool initialised() const noexcept { return initialised_; }
+  const Params& params() const noexcept { return p_; }
+  const Law& law() const noexcept { return law_; }
+  /// Controller state [mu_hat, j0_hat, z_f, dz_f, accel] (ControllerIndex order).
+  const State& state() const noexcept { return x_; }
+  /// Last torque actually commanded (what `hold` repeats).
+  T last_command() const noexcept { return U_last_; }
+  /// The ZOH matrices of the z_d filter (for tests and documentation).
+  const std::array<T, 4>& zd_filter_phi() const noexcept { return Phi_; }
+  const std::array<T, 2>& zd_filter_gamma() const noexcept { return Gamma_; }
+
+ private:
+  /// Which configuration step_as() is compiled for: the default one (DefaultProfile: estimated
+  /// velocities and acceleration, tracking loops on both encoders, the law's DefaultSampledSwitches;
+  /// every configuration branch folded at compile time) or any (GenericProfile: the same code reading
+  /// the switches at run time). configure() chooses; the results are bit-identical.
+  struct DefaultProfile {
+    DefaultSampledSwitches law{};
+    static constexpr bool measured_velocity = false, measured_acceleration = false, tracking_known = true;
+  };
+  struct GenericProfile {
+    const LawSwitches& law;
+    bool measured_velocity, measured_acceleration;
+    static constexpr bool tracking_known = false;
+  };
+  /// step() for a configuration outside DefaultProfile. Out of line: one copy of the generic code.
+  LASH_RT_NOINLINE void step_generic(const Measurement<T>& m, const ReferenceSample<T>& ref,
+                                     Command<T>& LASH_RT_RESTRICT c) noexcept {
+    step_as(GenericProfile{law_.switches(), p_.velocity == SignalSource::measured,
+                           p_.acceleration == SignalSource::measured},
+            m, ref, c);
+  }
+
+  template <typename Profile>
+  LASH_RT_INLINE void step_as(const Profile& pf, const Measurement<T>& m, const ReferenceSample<T>& ref,
+                              Command<T>& LASH_RT_RESTRICT c) noexcept {
+    if (LASH_RT_UNLIKELY(!initialised_) && !begin(m, ref, c)) return;  // unconfigured, or the bumpless start
+    // Order (docs/performance.md, "Controller step"): the hot path's law inputs and the two tanh of the
+    // law are formed first, from the readings as they came, so the long dependency chains (the two
+    // divisions) start at the top of the call and overlap the checks below; a rejected reading is
+    // never committed, and with a lost load encoder the law inputs (and the terms) are recomputed.
+    using Diff = detail::PositionDifferentiator<T>;
+    const typename Diff::Next mn = motor_.next(m.theta_e, Profile::tracking_known || motor_.tracking());
+    const typename Diff::Next ln = load_.next(m.theta_s, Profile::tracking_known || load_.tracking());
+    const bool use_meas_v = pf.measured_velocity;
+    bool vnf_e = false, vnf_s = false, accel_nonfinite = false;
     ControllerInput<T> in;
     in.th_e = m.theta_e;
     in.dth_e = mn.v;
-    if (use_meas_v && m.has_dtheta_e) {
-      if (std::isfinite(m.dtheta_e)) in.dth_e = m.dtheta_e; else velocity_nonfinite = true;
+    in.th_s = m.theta_s;
+    in.dth_s = ln.v;
+    in.ddth_s = ln.a;
+    if (use_meas_v) {
+      if (m.has_dtheta_e) { if (std::isfinite(m.dtheta_e)) in.dth_e = m.dtheta_e; else vnf_e = true; }
+      if (m.has_dtheta_s) { if (std::isfinite(m.dtheta_s)) in.dth_s = m.dtheta_s; else vnf_s = true; }
     }
+    if (pf.measured_acceleration && m.has_ddtheta_s) {
+      if (std::isfinite(m.ddtheta_s)) in.ddth_s = m.ddtheta_s; else accel_nonfinite = true;
+    }
+    typename Law::Nonlinear nl = law_.nonlinear_terms(pf.law, x_, in);
+
+    // A non-finite reference is not tested here: it makes U non-finite, and the probe below sends it
+    // to nonfinite(), which reports invalid_reference; the fault paths before that test it first.
+    // The fault word is assembled from a few flags at the end, not OR-ed in along the branches: with
+    // a dozen constant bit patterns flowing through the branches, GCC's PRE materialised every
+    // combination of them on the hot path (~130 instructions per call).
+    const std::uint16_t fe = check_bits(m.theta_e, m.theta_e_valid, motor_, fault::motor_flag,
+                                        fault::motor_nonfinite, fault::motor_jump);
+    const std::uint16_t fs = check_bits(m.theta_s, m.theta_s_valid, load_, fault::load_flag,
+                                        fault::load_nonfinite, fault::load_jump);
+    if (LASH_RT_UNLIKELY(fe != 0)) {
+      rejected(c, ref, CompensatorStatus::invalid_measurement, static_cast<std::uint16_t>(fe | fs), p_.on_invalid,
+               nullptr, T(0));
+      return;
+    }
+    const bool s_ok = fs == 0;
+    const bool motor_resync = motor_.resyncs_next();
+    bool load_resync = false;
     bool freeze_obs = false;
     if (LASH_RT_LIKELY(s_ok)) {
       load_resync = load_.resyncs_next();
-      ln = load_.next(m.theta_s);
-      in.th_s = m.theta_s;
-      in.dth_s = ln.v;
-      if (use_meas_v && m.has_dtheta_s) {
-        if (std::isfinite(m.dtheta_s)) in.dth_s = m.dtheta_s; else velocity_nonfinite = true;
-      }
-      in.ddth_s = ln.a;
-      if (p_.acceleration == SignalSource::measured && m.has_ddtheta_s) {
-        if (std::isfinite(m.ddtheta_s)) in.ddth_s = m.ddtheta_s; else accel_nonfinite = true;
-      }
     } else {
       if (p_.on_load_lost != LoadLossPolicy::dead_reckoning) {
-        motor_.commit(mn, m.theta_e);
-        load_.skip();
         const SafeCommand sc = p_.on_load_lost == LoadLossPolicy::zero ? SafeCommand::zero : SafeCommand::hold;
-        safe(c, CompensatorStatus::load_encoder_lost,
-             static_cast<std::uint16_t>(fs | (motor_resync ? fault::motor_resync : 0u) |
-                                        (velocity_nonfinite ? fault::velocity_nonfinite : 0u)),
-             sc);
+        rejected(c, ref, CompensatorStatus::load_encoder_lost,
+                 static_cast<std::uint16_t>(fs | (motor_resync ? fault::motor_resync : 0u) |
+                                            (vnf_e ? fault::velocity_nonfinite : 0u)),
+                 sc, &mn, m.theta_e);
         return;
       }
-      Diff lf = load_;
-      lf.skip();
-      in.th_s = lf.extrapolate();
-      in.dth_s = lf.velocity();
-      in.ddth_s = T(0);
+      dead_reckon(in, nl);
+      vnf_s = false;  // the load's measured velocity is not used while its encoder is lost
+      accel_nonfinite = false;
       freeze_obs = true;
     }
+    const bool velocity_nonfinite = vnf_e || vnf_s;
     std::uint16_t faults = static_cast<std::uint16_t>(
         fs | (static_cast<unsigned>(motor_resync) << 11) | (static_cast<unsigned>(load_resync) << 12) |
         (static_cast<unsigned>(velocity_nonfinite) << 6) | (static_cast<unsigned>(accel_nonfinite) << 7));
@@ -616,7 +657,7 @@ class RealtimeCompensator {
 
     ControllerOutput<T>& out = c.diag.law;  // the law's signals go straight into the diagnostics
     State dx;                               // every element written by evaluate()
-    law_.evaluate(x_, in, ref, out, dx);
+    law_.evaluate(pf.law, x_, in, ref, nl, out, dx);
     T U = out.U;
     int sat = 0;
     if (U > p_.U_max) { U = p_.U_max; sat = 1; }
@@ -638,21 +679,22 @@ class RealtimeCompensator {
     }
     T mu = x_[I::mu_hat], j0 = x_[I::j0_hat], zf = x_[I::z_f], dzf = x_[I::dz_f];
     if (!mu_frozen) mu += Ts * rate_mu;
-    if (!j0_frozen) j0 = law_.project_j0(j0 + Ts * rate_j0);
-    if (p_.law.mode != ControllerMode::pure_pd) {
+    if (!j0_frozen) j0 = law_.project_j0(pf.law, j0 + Ts * rate_j0);
+    if (!pf.law.pure_pd) {
       const T x1 = zf, x2 = dzf;
       zf = Phi_[0] * x1 + Phi_[1] * x2 + Gamma_[0] * out.z_d;
       dzf = Phi_[2] * x1 + Phi_[3] * x2 + Gamma_[1] * out.z_d;
     }
     const T acc = x_[I::accel] + Ts * dx[I::accel];
-    // Law output (U, dx) and the next state all finite, or nothing is committed.
-    const T probe = ((out.U - out.U) + detail::nonfinite_probe(dx)) +
-                    (((mu - mu) + (j0 - j0)) + ((zf - zf) + (dzf - dzf)) + (acc - acc));
-    if (LASH_RT_UNLIKELY(!(probe == T(0)))) {
-      faults |= fault::output_nonfinite;
-      motor_.skip();
-      load_.skip();
-      safe(c, CompensatorStatus::numerical_fault, faults, p_.on_invalid);
+    // The law's command and the next state all finite, or nothing is committed. The derivatives dx
+    // need no test of their own: each one that is used enters the next state, and every input of the
+    // law (the reference included) reaches U through products with finite constants and sums, which
+    // keep a NaN or an infinity non-finite (IEEE arithmetic, as std::isfinite needs too). One test
+    // for the six values: their sum is finite iff each is, except that a sum of finite values beyond
+    // the largest number (entries above 1/6 of it: 3e307 double, 5.6e37 float) counts as a fault too.
+    const T sum = ((out.U + mu) + (j0 + zf)) + (dzf + acc);
+    if (LASH_RT_UNLIKELY(!(sum - sum == T(0)))) {
+      nonfinite(c, ref, faults);
       return;
     }
     x_[I::mu_hat] = detail::flush_subnormal(mu);
@@ -661,7 +703,7 @@ class RealtimeCompensator {
     x_[I::dz_f] = detail::flush_subnormal(dzf);
     x_[I::accel] = detail::flush_subnormal(acc);
     motor_.commit(mn, m.theta_e);
-    if (s_ok) load_.commit(ln, m.theta_s); else load_.skip();
+    if (LASH_RT_LIKELY(s_ok)) load_.commit(ln, m.theta_s); else load_.skip();
     U_last_ = U;
     hold_count_ = 0;
     ++sample_;
@@ -673,43 +715,76 @@ class RealtimeCompensator {
     fill(c.diag, in, faults, mu_frozen, j0_frozen);
   }
 
-  bool configured() const noexcept { return configured_; }
-  bool initialised() const noexcept { return initialised_; }
-  const Params& params() const noexcept { return p_; }
-  const Law& law() const noexcept { return law_; }
-  /// Controller state [mu_hat, j0_hat, z_f, dz_f, accel] (ControllerIndex order).
-  const State& state() const noexcept { return x_; }
-  /// Last torque actually commanded (what `hold` repeats).
-  T last_command() const noexcept { return U_last_; }
-  /// The ZOH matrices of the z_d filter (for tests and documentation).
-  const std::array<T, 4>& zd_filter_phi() const noexcept { return Phi_; }
-  const std::array<T, 2>& zd_filter_gamma() const noexcept { return Gamma_; }
-
- private:
   /// 0 when the reading is usable, else the one fault bit saying why.
-  static std::uint16_t check_bits(T theta, bool valid, const detail::PositionDifferentiator<T>& f, T max_jump,
+  static std::uint16_t check_bits(T theta, bool valid, const detail::PositionDifferentiator<T>& f,
                                   std::uint16_t b_flag, std::uint16_t b_nonfinite, std::uint16_t b_jump) noexcept {
     if (!valid) return b_flag;
     if (!std::isfinite(theta)) return b_nonfinite;
-    if (!f.plausible(theta, max_jump)) return b_jump;
+    if (!f.plausible(theta)) return b_jump;
     return 0;
   }
-  /// step() on the first sample after configure(): reset(m, ref); when that fails, the safe command
-  /// (zero) with the reasons, and false. Out of line (once per start).
-  LASH_RT_COLD bool start(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& c) noexcept {
+
+  /// A rejected sample (motor reading unusable, or the load's with the hold / zero policy): when the
+  /// reference is non-finite too, invalid_reference wins (as it would have had it been tested first).
+  /// Both estimators skip the sample, except that the motor's accepts its reading `theta_e` with the
+  /// estimates `*motor` when that is given (load lost, hold / zero). Out of line.
+  LASH_RT_COLD void rejected(Command<T>& c, const ReferenceSample<T>& ref, CompensatorStatus st,
+                             std::uint16_t faults, SafeCommand sc,
+                             const typename detail::PositionDifferentiator<T>::Next* motor, T theta_e) noexcept {
+    load_.skip();
+    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) {
+      motor_.skip();
+      safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
+      return;
+    }
+    if (motor != nullptr) motor_.commit(*motor, theta_e); else motor_.skip();
+    safe(c, st, faults, sc);
+  }
+
+  /// The law's command or next state is non-finite: invalid_reference when the reference is, else
+  /// numerical_fault with fault::output_nonfinite. Nothing is committed. Out of line.
+  LASH_RT_COLD void nonfinite(Command<T>& c, const ReferenceSample<T>& ref, std::uint16_t faults) noexcept {
+    motor_.skip();
+    load_.skip();
+    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) {
+      safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
+      return;
+    }
+    safe(c, CompensatorStatus::numerical_fault, static_cast<std::uint16_t>(faults | fault::output_nonfinite),
+         p_.on_invalid);
+  }
+  /// step() before the first successful reset(): not_configured, or invalid_reference, or the bumpless
+  /// start reset(m, ref) (true: go on with the step; when it fails, the safe command (zero) with the
+  /// reasons, and false). Out of line (once per start).
+  LASH_RT_COLD bool begin(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& c) noexcept {
+    if (!configured_) {
+      c = Command<T>{};
+      return false;
+    }
+    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) {
+      safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
+      return false;
+    }
     const CompensatorStatus rs = reset(m, ref);
     if (rs == CompensatorStatus::ok) return true;
     const std::uint16_t faults = static_cast<std::uint16_t>(
-        check_bits(m.theta_e, m.theta_e_valid, motor_, p_.max_jump_e, fault::motor_flag, fault::motor_nonfinite,
+        check_bits(m.theta_e, m.theta_e_valid, motor_, fault::motor_flag, fault::motor_nonfinite,
                    fault::motor_jump) |
-        check_bits(m.theta_s, m.theta_s_valid, load_, p_.max_jump_s, fault::load_flag, fault::load_nonfinite,
-                   fault::load_jump));
+        check_bits(m.theta_s, m.theta_s_valid, load_, fault::load_flag, fault::load_nonfinite, fault::load_jump));
     safe(c, rs, faults, SafeCommand::zero);
     return false;
   }
 
-  /// step() before a successful configure(): U = 0, status not_configured, diagnostics zero.
-  LASH_RT_COLD static void unconfigured(Command<T>& c) noexcept { c = Command<T>{}; }
+  /// Load encoder lost, dead_reckoning: the law runs on the dead-reckoned load position, the held
+  /// velocity and zero acceleration; its transcendental terms follow. Out of line.
+  LASH_RT_COLD void dead_reckon(ControllerInput<T>& in, typename Law::Nonlinear& nl) const noexcept {
+    detail::PositionDifferentiator<T> lf = load_;
+    lf.skip();
+    in.th_s = lf.extrapolate();
+    in.dth_s = lf.velocity();
+    in.ddth_s = T(0);
+    nl = law_.nonlinear_terms(x_, in);
+  }
 
   /// Safe command: hold the last command (at most max_hold_samples in a row, then zero) or zero.
   /// No state is advanced. Out of line: the fault paths stay off step()'s hot path.
@@ -767,6 +842,7 @@ class RealtimeCompensator {
   std::uint32_t sample_ = 0;
   bool configured_ = false;
   bool initialised_ = false;
+  bool default_profile_ = false;  ///< step() runs step_as(DefaultProfile) (configure())
 };
 
 }  // namespace lash
@@ -775,3 +851,5 @@ class RealtimeCompensator {
 #undef LASH_RT_UNLIKELY
 #undef LASH_RT_COLD
 #undef LASH_RT_RESTRICT
+#undef LASH_RT_INLINE
+#undef LASH_RT_NOINLINE

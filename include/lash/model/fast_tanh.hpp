@@ -3,29 +3,42 @@
 // largest single cost of RealtimeCompensator::step; glibc 2.36 builds tanh on expm1, which is slow).
 //
 // Method (own derivation, no third-party code or coefficients), on a = |x|, sign restored at the end:
-//   a < 0.55          tanh a = a + a y C(y) / B(y),  y = a^2, where a B(y) / (B(y) + y C(y)) is a
+//   a < 0.7           tanh a = a + a y C(y) / B(y),  y = a^2, where a B(y) / (B(y) + y C(y)) is a
 //                     convergent of Lambert's continued fraction
 //                       tanh a = a / (1 + a^2 / (3 + a^2 / (5 + a^2 / (7 + ...))))
 //                     (the [7/8] Pade approximant for double, [5/4] for float). Integer coefficients:
 //                       double: B = 2027025 + 945945 y + 51975 y^2 + 630 y^3 + y^4,
 //                               C = -(675675 + 45045 y + 594 y^2 + y^3)
 //                       float:  B = 945 + 420 y + 15 y^2,  C = -(315 + 14 y)
-//                     Truncation error at a = 0.55: 8e-19 (double), 2.2e-10 (float) relative, and it
-//                     falls like a^16 / a^10 towards 0. Writing the result as a + (small correction)
+//                     Truncation error at a = 0.7: 3.6e-17 (double), 2.2e-9 (float) relative (0.16 /
+//                     0.04 ulp), and it falls like a^16 / a^10 towards 0. Writing the result as a + (small correction)
 //                     keeps the rounding error of the rational part below 0.1 ulp of the result.
-//   0.55 <= a < a_sat tanh a = 1 - 2 / (exp(2a) + 1). With tanh a >= 0.5 here the cancellation in
-//                     1 - q costs at most about one ulp (q <= 0.5 has half the ulp of the result).
+//   0.7 <= a < a_sat  tanh a = 1 - 2 / (exp(2a) + 1), with exp evaluated inline (no libm call, which
+//                     would make the compiler spill every live register of the caller around it):
+//                       2a = k ln2 + r, k = nearest integer to 2a / ln2, |r| <= ln2 / 2, r formed with
+//                       ln2 split in two (Cody-Waite: k ln2_hi is exact for k < 2^9), and
+//                       exp(r) = P(r) / P(-r), the [6/6] Pade approximant for double, [3/3] for float:
+//                         double: P(r) = 665280 + 332640 r + 75600 r^2 + 10080 r^3 + 840 r^4 + 42 r^5 + r^6
+//                         float:  P(r) = 120 + 60 r + 12 r^2 + r^3
+//                       (relative error at |r| = ln2/2: 2e-19 / 6e-9), so that with E = 2^k P(r) / P(-r)
+//                         tanh a = 1 - 2 P(-r) / (2^k P(r) + P(-r)),   one division.
+//                     With tanh a >= 0.6 here the cancellation in 1 - q costs at most about one ulp
+//                     (q <= 0.4 has at most half the ulp of the result). The switch sits at 0.7, not
+//                     lower, because that cancellation is what dominates the error just above it. 2^k is built from the exponent bits.
 //   a >= a_sat        1 (a_sat = 20 for double, 10 for float: tanh rounds to 1 from 19.1 / 9.1 on).
-// NaN propagates (NaN fails both comparisons, so it goes through exp: NaN in, NaN out); +-inf -> +-1;
+// NaN propagates (NaN fails both comparisons and goes through the exp branch, whose arithmetic
+// carries it; the integer part only forms the scale factor, without a float-to-int conversion); +-inf -> +-1;
 // tanh(-0) = -0; subnormals return x.
 // Accuracy (tests/unit/test_fast_tanh.cpp, dense grids against long double / double references): max
-// error 1.49 ulp for double and 1.48 ulp for float (both just above the switch at 0.55), asserted
-// <= 2 ulp; glibc 2.36's tanh / tanhf reach 2.2 ulp on the same grids. Odd and monotone.
+// error 1.47 ulp for double (near 0.81) and 1.38 ulp for float (near 0.77), both in the exp branch,
+// asserted <= 2 ulp; glibc 2.36's tanh / tanhf reach 2.2 ulp on the same grids. Odd and monotone.
 // Other types T fall back to std::tanh.
 // Cost on x86-64 (glibc 2.36, -O3, dependent-chain latency): 15 ns for |x| < 0.5 and 4 ns when
 // saturated, against 32 ns and 9 ns for std::tanh; tanhf is about 3x slower than fast_tanh<float>.
 // Real-time safe: noexcept, no allocation, no errno, no table. C++17.
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 namespace lash {
@@ -35,7 +48,7 @@ inline T fast_tanh(T x) noexcept {
   if constexpr (std::is_same<T, double>::value) {
     const double a = std::fabs(x);
     double r;
-    if (a < 0.55) {
+    if (a < 0.7) {
       const double y = a * a;
       const double y2 = y * y;
       // Shallow (Estrin-like) evaluation: both polynomials have positive terms only (no cancellation).
@@ -45,13 +58,26 @@ inline T fast_tanh(T x) noexcept {
     } else if (a >= 20.0) {
       r = 1.0;
     } else {  // also NaN
-      r = 1.0 - 2.0 / (std::exp(2.0 * a) + 1.0);
+      const double t = 2.0 * a;
+      const double shifter = 0x1.8p52;  // adding it rounds t / ln2 to an integer in the low mantissa bits
+      const double kd = t * 1.4426950408889634 + shifter;
+      std::uint64_t kb;
+      std::memcpy(&kb, &kd, sizeof kb);
+      const double k = kd - shifter;
+      const double rr = (t - k * 0x1.62e42feep-1) - k * 0x1.a39ef35793c76p-33;  // ln2 = hi + lo
+      const double s2 = rr * rr;
+      const double even = 665280.0 + s2 * (75600.0 + s2 * (840.0 + s2));
+      const double odd = rr * (332640.0 + s2 * (10080.0 + s2 * 42.0));
+      const std::uint64_t sb = (kb + 1023u) << 52;  // 2^k (0 <= k <= 58; the shifter's low bits are 0)
+      double scale;
+      std::memcpy(&scale, &sb, sizeof scale);
+      r = 1.0 - 2.0 * (even - odd) / (scale * (even + odd) + (even - odd));
     }
     return std::copysign(r, x);
   } else if constexpr (std::is_same<T, float>::value) {
     const float a = std::fabs(x);
     float r;
-    if (a < 0.55f) {
+    if (a < 0.7f) {
       const float y = a * a;
       const float c = 315.0f + 14.0f * y;
       const float b = (945.0f + 420.0f * y) + 15.0f * (y * y);
@@ -59,7 +85,20 @@ inline T fast_tanh(T x) noexcept {
     } else if (a >= 10.0f) {
       r = 1.0f;
     } else {  // also NaN
-      r = 1.0f - 2.0f / (std::exp(2.0f * a) + 1.0f);
+      const float t = 2.0f * a;
+      const float shifter = 0x1.8p23f;
+      const float kd = t * 1.44269504f + shifter;
+      std::uint32_t kb;
+      std::memcpy(&kb, &kd, sizeof kb);
+      const float k = kd - shifter;
+      const float rr = (t - k * 0x1.62e4p-1f) - k * 0x1.7f7d1cp-20f;  // ln2 = hi + lo
+      const float s2 = rr * rr;
+      const float even = 120.0f + 12.0f * s2;
+      const float odd = rr * (60.0f + s2);
+      const std::uint32_t sb = (kb + 127u) << 23;  // 2^k (0 <= k <= 29)
+      float scale;
+      std::memcpy(&scale, &sb, sizeof scale);
+      r = 1.0f - 2.0f * (even - odd) / (scale * (even + odd) + (even - odd));
     }
     return std::copysign(r, x);
   } else {
