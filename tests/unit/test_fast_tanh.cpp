@@ -52,13 +52,15 @@ class FastTanh : public ::testing::Test {};
 using Types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(FastTanh, Types);
 
-// Measured maxima: 1.47 ulp (double, near 0.81) and 1.38 ulp (float, near 0.77), both in the exp
-// branch (inline exp, switch at 0.7);
+// Measured maxima: 1.52 ulp (double, near 0.87) and 1.42 ulp (float, near 0.71), both in the exp
+// branch (inline exp, switch at 0.7); 0.50 / 0.55 ulp in the Taylor branch below 1/16;
 // glibc's own tanh / tanhf reach 2.2 ulp on the same grids.
 TYPED_TEST(FastTanh, DenseGridWithinTwoUlp) {
   using T = TypeParam;
   if (std::is_same<T, double>::value && std::numeric_limits<long double>::digits <= 53)
     GTEST_SKIP() << "no extended-precision reference on this platform";
+  EXPECT_LE(max_error_on<T>(T(0), T(0.0625), 200000), 1.0);  // Taylor branch: measured 0.50 / 0.55 ulp
+  EXPECT_LE(max_error_on<T>(T(0.062), T(0.063), 20000), 2.0);  // the switch at 1/16
   EXPECT_LE(max_error_on<T>(T(0), T(0.8), 400000), 2.0);   // rational branch and the switch at 0.7
   EXPECT_LE(max_error_on<T>(T(0.5), T(25), 400000), 2.0);  // exp branch and saturation
   EXPECT_LE(max_error_on<T>(T(0.699), T(0.701), 20000), 2.0);
@@ -128,7 +130,7 @@ TYPED_TEST(FastTanh, OddAndMonotone) {
     const T x = static_cast<T>(i) * T(1e-4);
     const T y = lash::fast_tanh(x);
     ASSERT_EQ(y, -lash::fast_tanh(-x)) << x;
-    ASSERT_GE(y, prev) << x;  // non-decreasing across both branch switches (+-0.7)
+    ASSERT_GE(y, prev) << x;  // non-decreasing across the branch switches (+-1/16, +-0.7)
     ASSERT_LE(std::fabs(y), T(1));
     prev = y;
   }

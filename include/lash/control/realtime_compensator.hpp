@@ -692,7 +692,7 @@ class RealtimeCompensator {
     // keep a NaN or an infinity non-finite (IEEE arithmetic, as std::isfinite needs too). One test
     // for the six values: their sum is finite iff each is, except that a sum of finite values beyond
     // the largest number (entries above 1/6 of it: 3e307 double, 5.6e37 float) counts as a fault too.
-    const T sum = ((out.U + mu) + (j0 + zf)) + (dzf + acc);
+    const T sum = (out.U + mu) + ((j0 + zf) + (dzf + acc));  // the two late values last
     if (LASH_RT_UNLIKELY(!(sum - sum == T(0)))) {
       nonfinite(c, ref, faults);
       return;

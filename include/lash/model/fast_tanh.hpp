@@ -3,7 +3,13 @@
 // largest single cost of RealtimeCompensator::step; glibc 2.36 builds tanh on expm1, which is slow).
 //
 // Method (own derivation, no third-party code or coefficients), on a = |x|, sign restored at the end:
-//   a < 0.7           tanh a = a + a y C(y) / B(y),  y = a^2, where a B(y) / (B(y) + y C(y)) is a
+//   a < 1/16          the Taylor series tanh a = a - a^3/3 + 2a^5/15 - 17a^7/315 + 62a^9/2835
+//                     - 1382a^11/155925 + 21844a^13/6081075 - ... (Bernoulli numbers), through a^13
+//                     for double and a^5 for float, as a + a y p(y), y = a^2, p in Estrin form: no
+//                     division, so this branch has about 2/3 of the latency of the next (it is the
+//                     common one of the law: velocities while sticking, small link deflections).
+//                     Truncation error at a = 1/16: 2e-20 (double), 3.2e-9 (float) relative.
+//   1/16 <= a < 0.7   tanh a = a + a y C(y) / B(y),  y = a^2, where a B(y) / (B(y) + y C(y)) is a
 //                     convergent of Lambert's continued fraction
 //                       tanh a = a / (1 + a^2 / (3 + a^2 / (5 + a^2 / (7 + ...))))
 //                     (the [7/8] Pade approximant for double, [5/4] for float). Integer coefficients:
@@ -30,11 +36,12 @@
 // carries it; the integer part only forms the scale factor, without a float-to-int conversion); +-inf -> +-1;
 // tanh(-0) = -0; subnormals return x.
 // Accuracy (tests/unit/test_fast_tanh.cpp, dense grids against long double / double references): max
-// error 1.47 ulp for double (near 0.81) and 1.38 ulp for float (near 0.77), both in the exp branch,
-// asserted <= 2 ulp; glibc 2.36's tanh / tanhf reach 2.2 ulp on the same grids. Odd and monotone.
+// error 1.52 ulp for double (near 0.87) and 1.42 ulp for float (near 0.71), both in the exp branch,
+// asserted <= 2 ulp (0.50 / 0.55 ulp in the Taylor branch, asserted <= 1); glibc 2.36's tanh / tanhf reach 2.2 ulp on the same grids. Odd and monotone.
 // Other types T fall back to std::tanh.
-// Cost on x86-64 (glibc 2.36, -O3, dependent-chain latency): 15 ns for |x| < 0.5 and 4 ns when
-// saturated, against 32 ns and 9 ns for std::tanh; tanhf is about 3x slower than fast_tanh<float>.
+// Cost on x86-64 (the machine of docs/performance.md, GCC 12 -O2, glibc 2.36; dependent-chain latency,
+// double / float): 8 / 6 ns below 1/16, 13 / 10 ns below 0.7, 21 / 17 ns in the exp branch, 1.4 ns
+// saturated; std::tanh / tanhf: 22-37 / 26-41 ns in the same ranges.
 // Real-time safe: noexcept, no allocation, no errno, no table. C++17.
 #include <cmath>
 #include <cstdint>
@@ -48,7 +55,14 @@ inline T fast_tanh(T x) noexcept {
   if constexpr (std::is_same<T, double>::value) {
     const double a = std::fabs(x);
     double r;
-    if (a < 0.7) {
+    if (a < 0.0625) {
+      const double y = a * a;
+      const double y2 = y * y;
+      const double y4 = y2 * y2;
+      const double p = ((-1.0 / 3.0) + (2.0 / 15.0) * y) + y2 * ((-17.0 / 315.0) + (62.0 / 2835.0) * y) +
+                       y4 * ((-1382.0 / 155925.0) + (21844.0 / 6081075.0) * y);
+      r = a + (a * y) * p;
+    } else if (a < 0.7) {
       const double y = a * a;
       const double y2 = y * y;
       // Shallow (Estrin-like) evaluation: both polynomials have positive terms only (no cancellation).
@@ -77,7 +91,10 @@ inline T fast_tanh(T x) noexcept {
   } else if constexpr (std::is_same<T, float>::value) {
     const float a = std::fabs(x);
     float r;
-    if (a < 0.7f) {
+    if (a < 0.0625f) {
+      const float y = a * a;
+      r = a + (a * y) * ((-1.0f / 3.0f) + (2.0f / 15.0f) * y);
+    } else if (a < 0.7f) {
       const float y = a * a;
       const float c = 315.0f + 14.0f * y;
       const float b = (945.0f + 420.0f * y) + 15.0f * (y * y);
