@@ -73,6 +73,59 @@ inline double timer_overhead_ticks() {
   return v;
 }
 
+/// Sub-quantum median of a call's cost. The TSC of this kind of VM advances in steps of ~10 ns, so a
+/// single-call reading is quantised to 10 ns and its median jumps a whole step when the true cost
+/// crosses a step boundary. Here each timed block is kBlock consecutive calls, each one separated from
+/// the next by an lfence (so every call starts on an idle pipeline, as a single timed call does), and
+/// the per-call cost is (block - empty block) / kBlock: resolution ~1.25 ns. The median over blocks
+/// estimates the median call (the blocks average out the quantisation, not the tail: p99 and max stay
+/// single-call figures).
+class BlockMedian {
+ public:
+  static constexpr int kBlock = 8;
+  explicit BlockMedian(std::size_t blocks) : d_(blocks) {}
+  std::size_t capacity() const noexcept { return d_.size(); }
+  void put(std::size_t i, std::uint64_t dt) noexcept { d_[i] = dt; }
+  /// Median cost of an empty block (kBlock fenced no-ops) [ticks].
+  static double empty_block_ticks() {
+    static const double v = [] {
+      std::vector<std::uint64_t> d(20001);
+      for (auto& x : d) {
+        const std::uint64_t a = ticks();
+        for (int j = 0; j < kBlock; ++j) {
+          benchmark::ClobberMemory();
+#ifdef LASH_BENCH_TSC
+          _mm_lfence();
+#endif
+        }
+        x = ticks() - a;
+      }
+      std::nth_element(d.begin(), d.begin() + 10000, d.end());
+      return static_cast<double>(d[10000]);
+    }();
+    return v;
+  }
+  /// Counter `median_ns` (per call) over the first n blocks, and `block_calls`.
+  void report(benchmark::State& st, std::size_t n) {
+    n = std::min(n, d_.size());
+    if (n == 0) return;
+    std::vector<std::uint64_t> v(d_.begin(), d_.begin() + static_cast<std::ptrdiff_t>(n));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n / 2), v.end());
+    const double per_call = (static_cast<double>(v[n / 2]) - empty_block_ticks()) / kBlock;
+    st.counters["median_ns"] = std::max(0.0, per_call * ns_per_tick());
+    st.counters["block_calls"] = static_cast<double>(n * kBlock);
+  }
+  /// One lfence between the calls of a block.
+  static void fence() noexcept {
+#ifdef LASH_BENCH_TSC
+    _mm_lfence();
+#endif
+  }
+
+ private:
+  std::vector<std::uint64_t> d_;
+};
+
 /// Per-call durations of one benchmark repetition, preallocated before the timed loop.
 class LatencyRecorder {
  public:
@@ -80,7 +133,8 @@ class LatencyRecorder {
   std::size_t capacity() const noexcept { return d_.size(); }
   void put(std::size_t i, std::uint64_t dt) noexcept { d_[i] = dt; }
 
-  /// median_ns, p99_ns, p999_ns, max_ns over the first n samples, timer overhead removed.
+  /// median_1call_ns, p99_ns, p999_ns, max_ns over the first n samples, timer overhead removed (the
+  /// median of single calls is quantised to the TSC step; BlockMedian gives the resolved median_ns).
   void report(benchmark::State& st, std::size_t n) {
     n = std::min(n, d_.size());
     if (n == 0) return;
@@ -89,7 +143,7 @@ class LatencyRecorder {
     for (std::size_t i = 0; i < n; ++i) v[i] = std::max(0.0, (static_cast<double>(d_[i]) - over) * k);
     std::sort(v.begin(), v.end());
     auto q = [&](double p) { return v[std::min(n - 1, static_cast<std::size_t>(p * static_cast<double>(n - 1) + 0.5))]; };
-    st.counters["median_ns"] = q(0.5);
+    st.counters["median_1call_ns"] = q(0.5);
     st.counters["p99_ns"] = q(0.99);
     st.counters["p999_ns"] = q(0.999);
     st.counters["max_ns"] = v.back();

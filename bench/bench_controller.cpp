@@ -4,7 +4,10 @@
 //
 // Every benchmark iteration is ONE call, timed on its own with the invariant TSC (lfence-fenced rdtsc,
 // calibrated against steady_clock; the median cost of an empty timed region is subtracted). Durations
-// go into an array allocated before the loop; median / p99 / p99.9 / max are reported as counters.
+// go into an array allocated before the loop; p99 / p99.9 / max (and the single-call median,
+// median_1call_ns, quantised to the VM's ~10 ns TSC step) are reported as counters. median_ns is the
+// resolved median: after the timed loop, the same replay in blocks of 8 lfence-separated calls
+// (lash::bench::BlockMedian, bench_common.hpp).
 // Inputs replay the paper experiment (closed loop, RK4 at 1e-4 s, sampled every 1 ms) so branches and
 // values are those of a real run, not a constant input. allocs_per_call counts global operator new
 // calls inside the timed loop (must be 0).
@@ -50,6 +53,7 @@ namespace {
 using lash::sim::ClosedLoopState;
 using lash::sim::ClosedLoopSystem;
 constexpr std::size_t kCalls = std::size_t{1} << 18;  // timed calls per repetition
+constexpr std::size_t kBlocks = std::size_t{1} << 15;  // blocks of BlockMedian::kBlock calls per repetition
 
 /// The experiment's closed-loop state every 1 ms over 20 s (20 001 samples), computed once.
 const std::vector<ClosedLoopState>& experiment_states() {
@@ -117,6 +121,20 @@ void BM_CompensatingController_evaluate(benchmark::State& st) {
   }
   add_alloc_counter(st, allocs0, i);
   rec.report(st, i);
+  lash::bench::BlockMedian blocks(kBlocks);
+  for (std::size_t b = 0; b < blocks.capacity(); ++b) {
+    const std::uint64_t t0 = lash::bench::ticks();
+    for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) {
+      const Case& k = cases[c];
+      ctrl.evaluate(k.xc, k.in, k.ref, out, dx);
+      benchmark::DoNotOptimize(out);
+      benchmark::DoNotOptimize(dx);
+      lash::bench::BlockMedian::fence();
+      if (++c == cases.size()) c = 0;
+    }
+    blocks.put(b, lash::bench::ticks() - t0);
+  }
+  blocks.report(st, blocks.capacity());
   st.SetLabel("double, paper experiment inputs");
 }
 
@@ -184,6 +202,30 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   add_alloc_counter(st, allocs0, i);
   st.counters["not_ok_fraction"] = static_cast<double>(not_ok) / static_cast<double>(i == 0 ? 1 : i);
   rec.report(st, i);
+  // The same replay in fenced blocks (resolved median; allocations counted here too).
+  lash::bench::BlockMedian blocks(kBlocks);
+  const std::size_t allocs1 = g_allocs.load();
+  for (std::size_t b = 0; b < blocks.capacity(); ++b) {
+    const std::uint64_t t0 = lash::bench::ticks();
+    for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) {
+      if constexpr (OutParam) {
+        comp.step(meas[c], ref, out);
+        benchmark::DoNotOptimize(out);
+      } else {
+        const lash::Command<T> cmd = comp.step(meas[c], ref);
+        benchmark::DoNotOptimize(cmd);
+      }
+      lash::bench::BlockMedian::fence();
+      if (++c == meas.size()) {
+        c = 1;
+        comp.reset(meas[0], ref);
+      }
+    }
+    blocks.put(b, lash::bench::ticks() - t0);
+  }
+  const bool block_allocs = g_allocs.load() != allocs1;
+  blocks.report(st, blocks.capacity());
+  if (block_allocs) st.counters["allocs_per_call"] = -1.0;  // flags any allocation in the blocks
   st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, encoder positions only" +
               (OutParam ? ", into a reused Command" : ", Command returned by value"));
 }

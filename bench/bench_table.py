@@ -31,14 +31,16 @@ def main(path):
         name = b["run_name"]
         agg.setdefault(name, {})[b["aggregate_name"]] = b
 
-    print("| controller step | median [ns] | p99 [ns] | p99.9 [ns] | max [µs] | allocations/call | mean incl. timer [ns] |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    print("| controller step | median [ns] | single-call median [ns] | p99 [ns] | p99.9 [ns] | max [µs] | "
+          "allocations/call | mean incl. timer [ns] |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for name, a in agg.items():
         if not name.startswith("controller/"):
             continue
         m, mx = a["median"], a["max"]
-        print(f"| `{name.split('/')[1]}` ({m.get('label', '')}) | {m['median_ns']:.0f} | {m['p99_ns']:.0f} | "
-              f"{m['p999_ns']:.0f} | {mx['max_ns'] / 1e3:.0f} | {m['allocs_per_call']:.0f} | {m['cpu_time']:.0f} |")
+        print(f"| `{name.split('/')[1]}` ({m.get('label', '')}) | {m['median_ns']:.1f} | {m['median_1call_ns']:.0f} | "
+              f"{m['p99_ns']:.0f} | {m['p999_ns']:.0f} | {mx['max_ns'] / 1e3:.0f} | {m['allocs_per_call']:.0f} | "
+              f"{m['cpu_time']:.0f} |")
     print()
     print("| scenario | integrator | CPU [ms] | wall [ms] | steps | RHS evals | rows | err θs [rad] | err θe [rad] | "
           "vs halved step: θs / θe [rad] |")

@@ -689,11 +689,14 @@ class RealtimeCompensator {
     // The law's command and the next state all finite, or nothing is committed. The derivatives dx
     // need no test of their own: each one that is used enters the next state, and every input of the
     // law (the reference included) reaches U through products with finite constants and sums, which
-    // keep a NaN or an infinity non-finite (IEEE arithmetic, as std::isfinite needs too). One test
-    // for the six values: their sum is finite iff each is, except that a sum of finite values beyond
-    // the largest number (entries above 1/6 of it: 3e307 double, 5.6e37 float) counts as a fault too.
-    const T sum = (out.U + mu) + ((j0 + zf) + (dzf + acc));  // the two late values last
-    if (LASH_RT_UNLIKELY(!(sum - sum == T(0)))) {
+    // keep a NaN or an infinity non-finite (IEEE arithmetic, as std::isfinite needs too). The two
+    // late values (U, mu_hat: the ends of the two tanh chains) are tested on their own, |v| <= max
+    // (false for NaN), so the test adds two operations to those chains; the four others as one sum,
+    // which is finite iff each is, except that a sum of finite values beyond the largest number
+    // (entries above 1/4 of it) counts as a fault too.
+    constexpr T big = std::numeric_limits<T>::max();
+    const T rest = (j0 + zf) + (dzf + acc);
+    if (LASH_RT_UNLIKELY(!(std::fabs(out.U) <= big) || !(std::fabs(mu) <= big) || !(std::fabs(rest) <= big))) {
       nonfinite(c, ref, faults);
       return;
     }
