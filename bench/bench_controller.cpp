@@ -157,17 +157,26 @@ lash::ControllerParams<T> experiment_law() {
 // ---- RealtimeCompensator<T>::step (1 kHz, positions only, estimated velocities) ----------------
 // OutParam = true: step(m, ref, out) into one caller-owned Command reused every call (the hot-path API
 // of a hardware loop); false: the by-value step(m, ref). Same inputs, same timing, same checks.
-template <typename T, bool OutParam>
+// Tacho = true: the velocities come with the measurement (SignalSource::measured, a tachometer or
+// the simulator's oracle): a configuration outside the default one, so step() runs its generic copy
+// (configuration switches read at run time).
+template <typename T, bool OutParam, bool Tacho = false>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
   for (std::size_t i = 0; i < states.size(); ++i) {
     meas[i].theta_e = static_cast<T>(states[i][lash::PlantIndex::th_e]);
     meas[i].theta_s = static_cast<T>(states[i][lash::PlantIndex::th_s]);
+    if (Tacho) {
+      meas[i].dtheta_e = static_cast<T>(states[i][lash::PlantIndex::dth_e]);
+      meas[i].dtheta_s = static_cast<T>(states[i][lash::PlantIndex::dth_s]);
+      meas[i].has_dtheta_e = meas[i].has_dtheta_s = true;
+    }
   }
   lash::RealtimeParams<T> p;
   p.law = experiment_law<T>();
   p.sample_period = T(1e-3);
+  if (Tacho) p.velocity = lash::SignalSource::measured;
   lash::RealtimeCompensator<T> comp;
   if (!comp.configure(p).ok()) {
     st.SkipWithError("configure failed");
@@ -226,7 +235,8 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   const bool block_allocs = g_allocs.load() != allocs1;
   blocks.report(st, blocks.capacity());
   if (block_allocs) st.counters["allocs_per_call"] = -1.0;  // flags any allocation in the blocks
-  st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, encoder positions only" +
+  st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, " +
+              (Tacho ? "measured velocities (generic configuration)" : "encoder positions only") +
               (OutParam ? ", into a reused Command" : ", Command returned by value"));
 }
 #endif
@@ -250,5 +260,8 @@ BENCHMARK(BM_RealtimeCompensator_step<float, false>)
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_RealtimeCompensator_step<double, false>)
     ->Name("controller/RealtimeCompensator<double>::step")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, true>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/measured-velocities")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif
