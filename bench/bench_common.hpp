@@ -29,6 +29,17 @@ inline sim::Scenario paper_scenario(const std::string& name) {
 inline sim::Scenario paper_experiment() { return paper_scenario("paper-experiment"); }
 inline sim::Scenario paper_simulation() { return paper_scenario("paper-simulation"); }
 
+/// Reads every cache line of `x` (outside a timed region): a control loop steps on a measurement its
+/// driver has just written, so the input is in L1, not wherever the replay array put it.
+template <typename X>
+inline void touch(const X& x) noexcept {
+  const volatile unsigned char* p = reinterpret_cast<const volatile unsigned char*>(&x);
+  unsigned char sink = 0;
+  for (std::size_t o = 0; o < sizeof(X); o += 64) sink = static_cast<unsigned char>(sink ^ p[o]);
+  sink = static_cast<unsigned char>(sink ^ p[sizeof(X) - 1]);
+  benchmark::DoNotOptimize(sink);
+}
+
 /// Cycle counter (invariant TSC on x86, steady_clock elsewhere) and its calibration to ns.
 inline std::uint64_t ticks() noexcept {
 #ifdef LASH_BENCH_TSC

@@ -9,7 +9,8 @@
 // resolved median: after the timed loop, the same replay in blocks of 8 lfence-separated calls
 // (lash::bench::BlockMedian, bench_common.hpp).
 // Inputs replay the paper experiment (closed loop, RK4 at 1e-4 s, sampled every 1 ms) so branches and
-// values are those of a real run, not a constant input. allocs_per_call counts global operator new
+// values are those of a real run, not a constant input; each input is read into the cache before its
+// timed region (lash::bench::touch), as a driver's fresh measurement would be. allocs_per_call counts global operator new
 // calls inside the timed loop (must be 0).
 #include <array>
 #include <atomic>
@@ -79,6 +80,28 @@ const std::vector<ClosedLoopState>& experiment_states() {
   return v;
 }
 
+// The timed calls go through these out-of-line wrappers, so that both timing loops of a benchmark (one
+// call per region, blocks of calls) time the same machine code, the code a caller's out-of-line call
+// runs (inlined into each loop, the step was compiled differently per loop).
+template <typename T>
+__attribute__((noinline)) void call_step(lash::RealtimeCompensator<T>& c, const lash::Measurement<T>& m,
+                                         const lash::ReferenceSample<T>& r, lash::Command<T>& out) noexcept {
+  c.step(m, r, out);
+}
+template <typename T>
+__attribute__((noinline)) lash::Command<T> call_step_value(lash::RealtimeCompensator<T>& c,
+                                                           const lash::Measurement<T>& m,
+                                                           const lash::ReferenceSample<T>& r) noexcept {
+  return c.step(m, r);
+}
+__attribute__((noinline)) void call_evaluate(const lash::CompensatingController<double>& ctrl,
+                                             const lash::CompensatingController<double>::State& xc,
+                                             const lash::ControllerInput<double>& in,
+                                             const lash::ReferenceSample<double>& ref, lash::ControllerOutput<double>& out,
+                                             lash::CompensatingController<double>::State& dx) noexcept {
+  ctrl.evaluate(xc, in, ref, out, dx);
+}
+
 void add_alloc_counter(benchmark::State& st, std::size_t before, std::size_t calls) {
   st.counters["allocs_per_call"] =
       static_cast<double>(g_allocs.load(std::memory_order_relaxed) - before) / static_cast<double>(calls);
@@ -111,8 +134,9 @@ void BM_CompensatingController_evaluate(benchmark::State& st) {
   const std::size_t allocs0 = g_allocs.load();
   for (auto _ : st) {
     const Case& k = cases[c];
+    lash::bench::touch(k);
     const std::uint64_t t0 = lash::bench::ticks();
-    ctrl.evaluate(k.xc, k.in, k.ref, out, dx);
+    call_evaluate(ctrl, k.xc, k.in, k.ref, out, dx);
     benchmark::DoNotOptimize(out);
     benchmark::DoNotOptimize(dx);
     const std::uint64_t t1 = lash::bench::ticks();
@@ -123,10 +147,11 @@ void BM_CompensatingController_evaluate(benchmark::State& st) {
   rec.report(st, i);
   lash::bench::BlockMedian blocks(kBlocks);
   for (std::size_t b = 0; b < blocks.capacity(); ++b) {
+    for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) lash::bench::touch(cases[(c + j) % cases.size()]);
     const std::uint64_t t0 = lash::bench::ticks();
     for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) {
       const Case& k = cases[c];
-      ctrl.evaluate(k.xc, k.in, k.ref, out, dx);
+      call_evaluate(ctrl, k.xc, k.in, k.ref, out, dx);
       benchmark::DoNotOptimize(out);
       benchmark::DoNotOptimize(dx);
       lash::bench::BlockMedian::fence();
@@ -189,14 +214,15 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   const std::size_t allocs0 = g_allocs.load();
   lash::Command<T> out;  // the driver's Command (OutParam)
   for (auto _ : st) {
+    lash::bench::touch(meas[c]);
     const std::uint64_t t0 = lash::bench::ticks();
     lash::CompensatorStatus status;
     if constexpr (OutParam) {
-      comp.step(meas[c], ref, out);
+      call_step(comp, meas[c], ref, out);
       benchmark::DoNotOptimize(out);
       status = out.status;
     } else {
-      const lash::Command<T> cmd = comp.step(meas[c], ref);
+      const lash::Command<T> cmd = call_step_value(comp, meas[c], ref);
       benchmark::DoNotOptimize(cmd);
       status = cmd.status;
     }
@@ -215,13 +241,18 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   lash::bench::BlockMedian blocks(kBlocks);
   const std::size_t allocs1 = g_allocs.load();
   for (std::size_t b = 0; b < blocks.capacity(); ++b) {
+    for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) {
+      std::size_t cj = c + static_cast<std::size_t>(j);
+      if (cj >= meas.size()) cj = cj - meas.size() + 1;
+      lash::bench::touch(meas[cj]);
+    }
     const std::uint64_t t0 = lash::bench::ticks();
     for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) {
       if constexpr (OutParam) {
-        comp.step(meas[c], ref, out);
+        call_step(comp, meas[c], ref, out);
         benchmark::DoNotOptimize(out);
       } else {
-        const lash::Command<T> cmd = comp.step(meas[c], ref);
+        const lash::Command<T> cmd = call_step_value(comp, meas[c], ref);
         benchmark::DoNotOptimize(cmd);
       }
       lash::bench::BlockMedian::fence();

@@ -46,17 +46,41 @@ cross)
     done <<<"$nm_out"
     echo "$total"
   }
+  # step() holds the default-configuration copy of the step inline and calls step_generic() (the same
+  # code reading the configuration at run time) for any other configuration: both count.
   step=$(size_of "RealtimeCompensator<float>::step(")
   [[ "$step" -gt 0 ]] || step=$(size_of "lash_fw_step")  # fully inlined into the wrapper
+  generic=$(size_of "RealtimeCompensator<float>::step_generic(")
   wrap=$(size_of "lash_fw_step")
-  tanh=$(size_of " tanhf")
-  expm1=$(size_of " expm1f")
+  libm=0
+  for f in tanhf expm1f expf; do libm=$((libm + $(size_of " $f"))); done
   conf=$(size_of "RealtimeCompensator<float>::configure(")
   zoh=$(size_of "zoh_second_order<float>")
-  echo "$nm_out" | grep -E "RealtimeCompensator|lash_fw_step|zoh_second|tanhf|expm1f|validate" || true
-  echo "CODE SIZE (Cortex-M4F, -Os): step() ${step} B (+ wrapper ${wrap} B), libm it calls: tanhf ${tanh} B + expm1f ${expm1} B;" \
-       "step total $((step + tanh + expm1)) B; configure(): $([[ $conf -gt 0 ]] && echo "$conf B" || echo "inlined into its caller") + zoh_second_order ${zoh} B"
-  echo "$step $tanh $expm1" >"$out/step_size.txt"
+  echo "$nm_out" | grep -E "RealtimeCompensator|lash_fw_step|zoh_second|tanhf|expm1f|expf|validate" || true
+  # Everything step() can execute: the functions reachable from it by calls (bl / b.w to a symbol
+  # start), with their nm sizes: the helpers -Os keeps out of line (fast_tanh, next, ...), the
+  # cold fault paths and any libm function.
+  closure=$(arm-none-eabi-objdump -d -C "$out/harness.elf" | awk '
+    /^[0-9a-f]+ <.*>:$/ { fn = substr($0, index($0, "<") + 1); sub(/>:$/, "", fn); next }
+    fn != "" && /\t(bl|b\.w|b)\t/ && /<.*>$/ {
+      t = substr($0, index($0, "<") + 1); sub(/>$/, "", t)
+      if (t !~ /\+0x[0-9a-f]+$/) edge[fn] = edge[fn] "\n" t }
+    END {
+      n = 0
+      for (f in edge) if (index(f, "lash::RealtimeCompensator<float>::step(") == 1 || index(f, "lash::RealtimeCompensator<float>::step_generic(") == 1) { q[n++] = f; seen[f] = 1 }
+      for (i = 0; i < n; i++) { m = split(edge[q[i]], ts, "\n"); for (j = 1; j <= m; j++) if (ts[j] != "" && !(ts[j] in seen)) { seen[ts[j]] = 1; q[n++] = ts[j] } }
+      for (i = 0; i < n; i++) print q[i] }')
+  total=0
+  while IFS= read -r f; do
+    [[ -n "$f" ]] || continue
+    sz=$(awk -v f="$f" '{ line = $0; sub(/^[0-9a-f]+ [0-9a-f]+ [A-Za-z] /, "", line); if (line == f) { print $2; exit } }' <<<"$nm_out")
+    [[ -n "$sz" ]] && total=$((total + 16#$sz))
+  done <<<"$closure"
+  echo "functions reachable from step():"; sed 's/^/  /' <<<"$closure"
+  echo "CODE SIZE (Cortex-M4F, -Os): step() ${step} B + step_generic() ${generic} B (+ wrapper ${wrap} B)," \
+       "libm (tanhf, expm1f, expf): ${libm} B in the image; step total (all reachable functions) ${total} B;" \
+       "configure(): $([[ $conf -gt 0 ]] && echo "$conf B" || echo "inlined into its caller") + zoh_second_order ${zoh} B"
+  echo "$step $generic $total" >"$out/step_size.txt"
   ;;
 qemu)
   host=$4

@@ -531,9 +531,8 @@ class RealtimeCompensator {
   /// result as the out-parameter overload; costs a little more per call, because the returned
   /// Command is first value-initialised by its default member initialisers (docs/performance.md).
   Command<T> step(const Measurement<T>& m, const ReferenceSample<T>& ref) noexcept {
-    Command<T> c;
-    step(m, ref, c);
-    return c;
+    step(m, ref, out_);
+    return out_;
   }
 
   /// One control period, writing the command into a caller-owned Command (the hot-path API: a
@@ -846,6 +845,7 @@ class RealtimeCompensator {
   bool configured_ = false;
   bool initialised_ = false;
   bool default_profile_ = false;  ///< step() runs step_as(DefaultProfile) (configure())
+  Command<T> out_{};              ///< the by-value step()'s result, before it is copied out
 };
 
 }  // namespace lash
