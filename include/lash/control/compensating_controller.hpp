@@ -19,10 +19,14 @@
 // Controller state xc = [mu_hat, j0_hat, x1 (= z_f), x2 (= z_f'), y (accel filter)].
 // Units: rad, rad/s, rad/s^2, N m. Immutable: the object holds parameters and derived constants only;
 // evaluate() is a pure, noexcept, allocation-free function of (xc, input, reference). C++17.
-// Numerics: tanh in sgn_eps and in (35) is lash::fast_tanh (lash/model/fast_tanh.hpp, <= 1.5 ulp, about
-// half the cost of glibc's tanh); sgn_eps(v) is evaluated as tanh(v * (1/eps)) and z_f/K as z_f * (1/K),
-// with the reciprocals and the other parameter products precomputed by the constructor. The tanh of
-// (35) is computed once per evaluation and reused by the regressor variant of (38).
+// Numerics: tanh in sgn_eps and in (35) is lash::fast_tanh (lash/model/fast_tanh.hpp, <= 1.52 ulp, a
+// third to a half of the cost of glibc's tanh); sgn_eps(v) is evaluated as tanh(v * (1/eps)) and z_f/K
+// as z_f * (1/K), with the reciprocals and the other parameter products precomputed by the constructor.
+// The two tanh are nonlinear_terms(), computed once per evaluation (the tanh of (35) is reused by the
+// regressor variant of (38)); a sampled caller may compute them first and pass them in.
+// Configuration switches (mode, accel source, sign smoothing, c_mode, variant, regressor, projection)
+// are a LawSwitches value read at run time, or a compile-time type such as DefaultSampledSwitches that
+// folds them away (same expressions, bit-identical results).
 #include <array>
 #include <cmath>
 

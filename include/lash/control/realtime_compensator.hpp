@@ -14,8 +14,9 @@
 //                                status and the observer diagnostics into the caller's Command `out`
 //                                (the hot-path form: a driver owns one Command and reuses it). Every
 //                                field of `out` is overwritten on every path, faults included.
-//   step(measurement, ref)       the same, returning the Command by value (delegates; ~10 ns more on
-//                                x86-64 for the value-initialisation of the 232-byte Command).
+//   step(measurement, ref)       the same, returning the Command by value (delegates into a member
+//                                Command and copies it out: ~10 ns more on x86-64 for the 232-byte copy;
+//                                value-initialising a fresh one cost more, GCC zeroes it with rep stosq).
 //
 // The control law is NOT re-implemented here: every sample calls CompensatingController<T>::evaluate
 // (law (31)/(32), observers (11), (35), (38); lash/control/compensating_controller.hpp) on the
@@ -71,6 +72,17 @@
 // where it stays (float: within ~500 samples) and every x86 operation on it is microcoded (step() took
 // 4x longer). Values that small carry no information for the law; the flush leaves NaN and inf alone.
 // The tanh of the law is lash::fast_tanh (lash/control/compensating_controller.hpp).
+//
+// Hot path (docs/performance.md, "Controller step"): step() forms the law's inputs and its two tanh
+// (CompensatingController::nonlinear_terms) first, from the readings as they came, so that the two
+// longest dependency chains start at the top of the call; the reading checks follow, and nothing is
+// committed before the final finiteness test (a lost load encoder recomputes inputs and terms). The
+// reference is not tested up front: a non-finite reference makes U non-finite, and the fault path then
+// reports invalid_reference (also when a reading is rejected in the same sample, as before). The
+// default configuration (estimated velocities and acceleration, tracking loops, compensated law with
+// DefaultSampledSwitches) runs a copy of the step with every configuration branch folded at compile
+// time; any other configuration runs the same code reading the switches (step_generic). The results
+// are bit-identical.
 //
 // C++17, header-only, no exceptions, no RTTI, no heap, no I/O in step(). T = float or double.
 #include <array>

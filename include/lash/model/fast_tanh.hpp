@@ -1,6 +1,7 @@
 #pragma once
 // fast_tanh(x): tanh for the controller's hot path (issue 4: the glibc tanh/tanhf calls were the
 // largest single cost of RealtimeCompensator::step; glibc 2.36 builds tanh on expm1, which is slow).
+// Branch-per-range, no libm call, no table.
 //
 // Method (own derivation, no third-party code or coefficients), on a = |x|, sign restored at the end:
 //   a < 1/16          the Taylor series tanh a = a - a^3/3 + 2a^5/15 - 17a^7/315 + 62a^9/2835
@@ -37,7 +38,8 @@
 // tanh(-0) = -0; subnormals return x.
 // Accuracy (tests/unit/test_fast_tanh.cpp, dense grids against long double / double references): max
 // error 1.52 ulp for double (near 0.87) and 1.42 ulp for float (near 0.71), both in the exp branch,
-// asserted <= 2 ulp (0.50 / 0.55 ulp in the Taylor branch, asserted <= 1); glibc 2.36's tanh / tanhf reach 2.2 ulp on the same grids. Odd and monotone.
+// asserted <= 2 ulp (0.50 / 0.55 ulp in the Taylor branch, asserted <= 1); glibc 2.36's tanh / tanhf
+// reach 2.2 ulp on the same grids. Odd and monotone (tested through both saturation points).
 // Other types T fall back to std::tanh.
 // Cost on x86-64 (the machine of docs/performance.md, GCC 12 -O2, glibc 2.36; dependent-chain latency,
 // double / float): 8 / 6 ns below 1/16, 13 / 10 ns below 0.7, 21 / 17 ns in the exp branch, 1.4 ns

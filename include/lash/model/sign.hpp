@@ -2,7 +2,7 @@
 // Smoothed sign function used by the friction models and the friction observer (SPEC §0.1, §7.4):
 //   sgn_eps(v) = tanh(v / eps)   for eps > 0,
 //   sgn_eps(v) = sign(v)         for eps == 0 (sign(0) = 0).
-// tanh is lash::fast_tanh (lash/model/fast_tanh.hpp: within 2 ulp of tanh, about half the cost of
+// tanh is lash::fast_tanh (lash/model/fast_tanh.hpp: within 2 ulp of tanh, a third to half the cost of
 // glibc's). Real-time safe, noexcept, C++17.
 #include <cmath>
 
