@@ -14,9 +14,10 @@
 //                                status and the observer diagnostics into the caller's Command `out`
 //                                (the hot-path form: a driver owns one Command and reuses it). Every
 //                                field of `out` is overwritten on every path, faults included.
-//   step(measurement, ref)       the same, returning the Command by value (delegates into a member
-//                                Command and copies it out: ~10 ns more on x86-64 for the 232-byte copy;
-//                                value-initialising a fresh one cost more, GCC zeroes it with rep stosq).
+//   step(measurement, ref)       the same, returning the Command by value (delegates; the result starts
+//                                as a copy of a blank member Command: a few ns more on x86-64 for the
+//                                232-byte copy; value-initialising it cost more, GCC zeroes it with
+//                                rep stosq).
 //
 // The control law is NOT re-implemented here: every sample calls CompensatingController<T>::evaluate
 // (law (31)/(32), observers (11), (35), (38); lash/control/compensating_controller.hpp) on the
@@ -543,8 +544,9 @@ class RealtimeCompensator {
   /// result as the out-parameter overload; costs a little more per call, because the returned
   /// Command is first value-initialised by its default member initialisers (docs/performance.md).
   Command<T> step(const Measurement<T>& m, const ReferenceSample<T>& ref) noexcept {
-    step(m, ref, out_);
-    return out_;
+    Command<T> c = blank_;  // a copy, not a value-initialisation (see blank_)
+    step(m, ref, c);
+    return c;
   }
 
   /// One control period, writing the command into a caller-owned Command (the hot-path API: a
@@ -601,9 +603,9 @@ class RealtimeCompensator {
                               Command<T>& LASH_RT_RESTRICT c) noexcept {
     if (LASH_RT_UNLIKELY(!initialised_) && !begin(m, ref, c)) return;  // unconfigured, or the bumpless start
     // Order (docs/performance.md, "Controller step"): the hot path's law inputs and the two tanh of the
-    // law are formed first, from the readings as they came, so the long dependency chains (the two
-    // divisions) start at the top of the call and overlap the checks below; a rejected reading is
-    // never committed, and with a lost load encoder the law inputs (and the terms) are recomputed.
+    // law are formed first, from the readings as they came, so the two longest dependency chains (the
+    // tanh) start at the top of the call and overlap the checks below; a rejected reading is never
+    // committed, and with a lost load encoder the law inputs (and the terms) are recomputed.
     using Diff = detail::PositionDifferentiator<T>;
     const typename Diff::Next mn = motor_.next(m.theta_e, Profile::tracking_known || motor_.tracking());
     const typename Diff::Next ln = load_.next(m.theta_s, Profile::tracking_known || load_.tracking());
@@ -857,7 +859,10 @@ class RealtimeCompensator {
   bool configured_ = false;
   bool initialised_ = false;
   bool default_profile_ = false;  ///< step() runs step_as(DefaultProfile) (configure())
-  Command<T> out_{};              ///< the by-value step()'s result, before it is copied out
+  /// A default Command the by-value step() copies its result from before overwriting every field.
+  /// Value-initialising the result instead made GCC zero its 232 bytes with rep stosq (slower than
+  /// the copy); copying out of a Command step() had just written stalled on store forwarding.
+  Command<T> blank_{};
 };
 
 }  // namespace lash
