@@ -83,7 +83,8 @@
 // default configuration (estimated velocities and acceleration, tracking loops, compensated law with
 // DefaultSampledSwitches) runs a copy of the step with every configuration branch folded at compile
 // time; any other configuration runs the same code reading the switches (step_generic). The results
-// are bit-identical.
+// are bit-identical (test realtime.profile_identity). Define LASH_RT_GENERIC_ONLY to compile only the
+// generic copy (about 1.4 KB less at -Os on Cortex-M4F, slower on the default configuration).
 //
 // C++17, header-only, no exceptions, no RTTI, no heap, no I/O in step(). T = float or double.
 #include <array>
@@ -560,11 +561,18 @@ class RealtimeCompensator {
   /// c.diag.law), one finiteness test for the command, the law's derivative and the next state;
   /// the fault paths are out of line (safe()).
   void step(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& LASH_RT_RESTRICT c) noexcept {
+#if defined(LASH_RT_GENERIC_ONLY)  // one copy of the step (smaller code, e.g. for firmware)
+    step_generic(m, ref, c);
+#else
     if (LASH_RT_LIKELY(default_profile_)) step_as(DefaultProfile{}, m, ref, c);
     else step_generic(m, ref, c);
+#endif
   }
 
   bool configured() const noexcept { return configured_; }
+  /// The configuration is the default one, for which step() runs its copy with the configuration
+  /// branches folded (unless built with LASH_RT_GENERIC_ONLY); results are the same either way.
+  bool default_profile() const noexcept { return default_profile_; }
   bool initialised() const noexcept { return initialised_; }
   const Params& params() const noexcept { return p_; }
   const Law& law() const noexcept { return law_; }
