@@ -96,7 +96,6 @@ class BlockMedian {
   static constexpr int kBlock = 8;
   explicit BlockMedian(std::size_t blocks) : d_(blocks) {}
   std::size_t capacity() const noexcept { return d_.size(); }
-  void put(std::size_t i, std::uint64_t dt) noexcept { d_[i] = dt; }
   /// Median cost of an empty block (kBlock fenced no-ops) [ticks].
   static double empty_block_ticks() {
     static const double v = [] {
@@ -131,6 +130,20 @@ class BlockMedian {
 #ifdef LASH_BENCH_TSC
     _mm_lfence();
 #endif
+  }
+  /// Fills every block: prepare(j) before the block for its j-th call (e.g. touch its input, outside
+  /// the timed region), then kBlock fenced calls call().
+  template <typename Prepare, typename Call>
+  void measure(Prepare&& prepare, Call&& call) {
+    for (std::size_t b = 0; b < d_.size(); ++b) {
+      for (int j = 0; j < kBlock; ++j) prepare(j);
+      const std::uint64_t t0 = ticks();
+      for (int j = 0; j < kBlock; ++j) {
+        call();
+        fence();
+      }
+      d_[b] = ticks() - t0;
+    }
   }
 
  private:

@@ -146,19 +146,14 @@ void BM_CompensatingController_evaluate(benchmark::State& st) {
   add_alloc_counter(st, allocs0, i);
   rec.report(st, i);
   lash::bench::BlockMedian blocks(kBlocks);
-  for (std::size_t b = 0; b < blocks.capacity(); ++b) {
-    for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) lash::bench::touch(cases[(c + j) % cases.size()]);
-    const std::uint64_t t0 = lash::bench::ticks();
-    for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) {
-      const Case& k = cases[c];
-      call_evaluate(ctrl, k.xc, k.in, k.ref, out, dx);
-      benchmark::DoNotOptimize(out);
-      benchmark::DoNotOptimize(dx);
-      lash::bench::BlockMedian::fence();
-      if (++c == cases.size()) c = 0;
-    }
-    blocks.put(b, lash::bench::ticks() - t0);
-  }
+  blocks.measure([&](int j) { lash::bench::touch(cases[(c + static_cast<std::size_t>(j)) % cases.size()]); },
+                 [&] {
+                   const Case& k = cases[c];
+                   call_evaluate(ctrl, k.xc, k.in, k.ref, out, dx);
+                   benchmark::DoNotOptimize(out);
+                   benchmark::DoNotOptimize(dx);
+                   if (++c == cases.size()) c = 0;
+                 });
   blocks.report(st, blocks.capacity());
   st.SetLabel("double, paper experiment inputs");
 }
@@ -240,29 +235,25 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   // The same replay in fenced blocks (resolved median; allocations counted here too).
   lash::bench::BlockMedian blocks(kBlocks);
   const std::size_t allocs1 = g_allocs.load();
-  for (std::size_t b = 0; b < blocks.capacity(); ++b) {
-    for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) {
-      std::size_t cj = c + static_cast<std::size_t>(j);
-      if (cj >= meas.size()) cj = cj - meas.size() + 1;
-      lash::bench::touch(meas[cj]);
-    }
-    const std::uint64_t t0 = lash::bench::ticks();
-    for (int j = 0; j < lash::bench::BlockMedian::kBlock; ++j) {
-      if constexpr (OutParam) {
-        call_step(comp, meas[c], ref, out);
-        benchmark::DoNotOptimize(out);
-      } else {
-        const lash::Command<T> cmd = call_step_value(comp, meas[c], ref);
-        benchmark::DoNotOptimize(cmd);
-      }
-      lash::bench::BlockMedian::fence();
-      if (++c == meas.size()) {
-        c = 1;
-        comp.reset(meas[0], ref);
-      }
-    }
-    blocks.put(b, lash::bench::ticks() - t0);
-  }
+  blocks.measure(
+      [&](int j) {
+        std::size_t cj = c + static_cast<std::size_t>(j);
+        if (cj >= meas.size()) cj = cj - meas.size() + 1;
+        lash::bench::touch(meas[cj]);
+      },
+      [&] {
+        if constexpr (OutParam) {
+          call_step(comp, meas[c], ref, out);
+          benchmark::DoNotOptimize(out);
+        } else {
+          const lash::Command<T> cmd = call_step_value(comp, meas[c], ref);
+          benchmark::DoNotOptimize(cmd);
+        }
+        if (++c == meas.size()) {
+          c = 1;
+          comp.reset(meas[0], ref);
+        }
+      });
   const bool block_allocs = g_allocs.load() != allocs1;
   blocks.report(st, blocks.capacity());
   if (block_allocs) st.counters["allocs_per_call"] = -1.0;  // flags any allocation in the blocks

@@ -756,13 +756,20 @@ class RealtimeCompensator {
                              std::uint16_t faults, SafeCommand sc,
                              const typename detail::PositionDifferentiator<T>::Next* motor, T theta_e) noexcept {
     load_.skip();
-    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) {
+    if (reference_rejected(c, ref)) {
       motor_.skip();
-      safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
       return;
     }
     if (motor != nullptr) motor_.commit(*motor, theta_e); else motor_.skip();
     safe(c, st, faults, sc);
+  }
+
+  /// A non-finite reference: the safe command with invalid_reference and fault::reference_nonfinite
+  /// (the estimators are the caller's business), and true; false when the reference is finite.
+  bool reference_rejected(Command<T>& c, const ReferenceSample<T>& ref) noexcept {
+    if (detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) return false;
+    safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
+    return true;
   }
 
   /// The law's command or next state is non-finite: invalid_reference when the reference is, else
@@ -770,10 +777,7 @@ class RealtimeCompensator {
   LASH_RT_COLD void nonfinite(Command<T>& c, const ReferenceSample<T>& ref, std::uint16_t faults) noexcept {
     motor_.skip();
     load_.skip();
-    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) {
-      safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
-      return;
-    }
+    if (reference_rejected(c, ref)) return;
     safe(c, CompensatorStatus::numerical_fault, static_cast<std::uint16_t>(faults | fault::output_nonfinite),
          p_.on_invalid);
   }
@@ -785,10 +789,7 @@ class RealtimeCompensator {
       c = Command<T>{};
       return false;
     }
-    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) {
-      safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
-      return false;
-    }
+    if (reference_rejected(c, ref)) return false;
     const CompensatorStatus rs = reset(m, ref);
     if (rs == CompensatorStatus::ok) return true;
     const std::uint16_t faults = static_cast<std::uint16_t>(
