@@ -1,4 +1,4 @@
-# Benchmarks (issue 4, point 6): `make bench` builds lash_bench and writes build/bench.json.
+# Benchmarks: `make bench` builds lash_bench and writes build/bench.json.
 #   bench_controller.cpp  controller step latency: median / p99 / max per call, allocations per call
 #   bench_scenarios.cpp   the paper experiment (20 s) and simulation (50 s) end to end, per integrator,
 #                         with RHS counts and the final-state accuracy against a much smaller step

@@ -1,4 +1,4 @@
-// Controller step latency (issue 4, point 6; target: median <= 50 ns, p99 <= 200 ns, 0 allocations).
+// Controller step latency (target: median <= 50 ns, p99 <= 200 ns, 0 allocations).
 // RealtimeCompensator<T>::step is timed twice: step(m, ref, out) into a reused Command (the primary
 // figure, the hot-path API) and the by-value step(m, ref).
 //
@@ -24,8 +24,8 @@
 #include "bench_common.hpp"
 #include "lash/control/compensating_controller.hpp"
 #include "lash/sim/closed_loop.hpp"
-#if __has_include("lash/control/realtime_compensator.hpp")
-#include "lash/control/realtime_compensator.hpp"
+#if __has_include("lash/realtime/compensator.hpp")
+#include "lash/realtime/compensator.hpp"
 #define LASH_BENCH_HAVE_REALTIME 1
 #endif
 
@@ -64,8 +64,8 @@ const std::vector<ClosedLoopState>& experiment_states() {
     const lash::CompensatingController<double> ctrl(sc.controller);
     const ClosedLoopSystem sys(plant, ctrl, sc.reference);
     lash::Plant<double>::State xp{};
-    xp[lash::PlantIndex::th_s] = sc.initial.theta_s;
-    xp[lash::PlantIndex::th_e] = sc.initial.theta_e.value_or(sc.plant.N0 * sc.initial.theta_s);
+    xp[lash::PlantIndex::theta_s] = sc.initial.theta_s;
+    xp[lash::PlantIndex::theta_e] = sc.initial.theta_e.value_or(sc.plant.N0 * sc.initial.theta_s);
     ClosedLoopState x = sys.initial_state(xp, 0.0);
     boost::numeric::odeint::runge_kutta4<ClosedLoopState> rk;
     std::vector<ClosedLoopState> out;
@@ -124,7 +124,7 @@ void BM_CompensatingController_evaluate(benchmark::State& st) {
   for (std::size_t i = 0; i < states.size(); ++i) {
     const auto xp = ClosedLoopSystem::plant_part(states[i]);
     cases.push_back({ClosedLoopSystem::controller_part(states[i]),
-                     ClosedLoopSystem::input_from(xp, plant.forces(xp).ddth_s),
+                     ClosedLoopSystem::input_from(xp, plant.forces(xp).ddtheta_s),
                      lash::sample_reference(sc.reference, 1e-3 * static_cast<double>(i))});
   }
   lash::bench::LatencyRecorder rec(kCalls);
@@ -159,7 +159,7 @@ void BM_CompensatingController_evaluate(benchmark::State& st) {
 }
 
 #ifdef LASH_BENCH_HAVE_REALTIME
-// The experiment's law (SPEC §7.2) in scalar type T.
+// The experiment's law (docs/model.md §7.2) in scalar type T.
 template <typename T>
 lash::ControllerParams<T> experiment_law() {
   lash::PlantParams<T> plant;
@@ -185,11 +185,11 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
   for (std::size_t i = 0; i < states.size(); ++i) {
-    meas[i].theta_e = static_cast<T>(states[i][lash::PlantIndex::th_e]);
-    meas[i].theta_s = static_cast<T>(states[i][lash::PlantIndex::th_s]);
+    meas[i].theta_e = static_cast<T>(states[i][lash::PlantIndex::theta_e]);
+    meas[i].theta_s = static_cast<T>(states[i][lash::PlantIndex::theta_s]);
     if (Tacho) {
-      meas[i].dtheta_e = static_cast<T>(states[i][lash::PlantIndex::dth_e]);
-      meas[i].dtheta_s = static_cast<T>(states[i][lash::PlantIndex::dth_s]);
+      meas[i].dtheta_e = static_cast<T>(states[i][lash::PlantIndex::dtheta_e]);
+      meas[i].dtheta_s = static_cast<T>(states[i][lash::PlantIndex::dtheta_s]);
       meas[i].has_dtheta_e = meas[i].has_dtheta_s = true;
     }
   }

@@ -1,5 +1,5 @@
-// The paper scenarios simulated end to end with lash::sim::simulate() (issue 4, point 6):
-//   scenario/experiment/...   paper experiment, 20 s regulation from -pi/2, compensated (SPEC §7.2)
+// The paper scenarios simulated end to end with lash::sim::simulate():
+//   scenario/experiment/...   paper experiment, 20 s regulation from -pi/2, compensated (docs/model.md §7.2)
 //   scenario/simulation/...   paper simulation, 50 s tracking of 0.5 sin(0.2 pi t), compensated (§7.1)
 // for each integrator setting (name: integrator, step or tolerance, recording):
 //   rows:1ms   the shipped recording (a row every 1 ms: 20 001 / 50 001 rows of 32 columns)
@@ -9,7 +9,7 @@
 //   err_theta_s, err_theta_e          |final state - reference| [rad]; reference = RK4 at dt = 1e-5 s
 //   halved_err_theta_s, _theta_e      |final state - same integrator at half the step| [rad]
 //                                     (rosenbrock4, auto: tolerances / 16, the same factor for order 4)
-// Target (issue 4): experiment with err <= 1e-6 rad in <= 1 ms.
+// Target: experiment with err <= 1e-6 rad in <= 1 ms.
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -60,7 +60,7 @@ Scenario make(const Setting& s, double dt_scale = 1.0, double tol_scale = 1.0) {
 }
 
 struct Final {
-  double th_s = 0, th_e = 0;
+  double theta_s = 0, theta_e = 0;
 };
 Final final_state(const lash::sim::SimulationResult& r) {
   const std::size_t n = r.trajectory.size();
@@ -103,10 +103,10 @@ Accuracy accuracy(const Setting& s, const std::string& key) {
     a.rhs = r.rhs_evaluations;
     a.steps = r.steps;
     a.rows = r.trajectory.size();
-    a.err_s = std::fabs(f.th_s - ref.th_s);
-    a.err_e = std::fabs(f.th_e - ref.th_e);
-    a.half_s = std::fabs(f.th_s - fh.th_s);
-    a.half_e = std::fabs(f.th_e - fh.th_e);
+    a.err_s = std::fabs(f.theta_s - ref.theta_s);
+    a.err_e = std::fabs(f.theta_e - ref.theta_e);
+    a.half_s = std::fabs(f.theta_s - fh.theta_s);
+    a.half_e = std::fabs(f.theta_e - fh.theta_e);
   }
   std::lock_guard<std::mutex> lock(m);
   cache[key] = a;

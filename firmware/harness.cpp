@@ -8,7 +8,7 @@
 //     output and exit through ARM semihosting, run under qemu-system-arm -M mps2-an386.
 // Both print the same line; tests/firmware.cmake compares the checksums.
 //
-// Bench: the paper's experiment (SPEC §7.2: K = 2 N m/rad, j0 = 0.48 rad, gains KP1 = 1, KD1 = 0.01,
+// Bench: the paper's experiment (docs/model.md §7.2: K = 2 N m/rad, j0 = 0.48 rad, gains KP1 = 1, KD1 = 0.01,
 // KP2 = 10, KD2 = 5, k2 = 0.02), regulation from theta_s = -pi/2 to 0, controller at 2 kHz from encoder
 // positions only (tracking loops 1000 / 300 rad/s), |U| <= 100 N m; the plant is integrated by explicit
 // Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s.
@@ -17,7 +17,7 @@
 // (arm-none-eabi-nm --size-sort); everything step() calls except libm is inlined into it.
 #include <cstdint>
 
-#include "lash/control/realtime_compensator.hpp"
+#include "lash/realtime/compensator.hpp"
 #include "lash/model/plant.hpp"
 
 #if defined(LASH_FW_SEMIHOSTING)
@@ -155,16 +155,16 @@ extern "C" int lash_fw_main() {
   }
 
   lash::Plant<T>::State x{};
-  x[lash::PlantIndex::th_s] = T(-1.57079632679);
-  x[lash::PlantIndex::th_e] = pp.N0 * x[lash::PlantIndex::th_s];
+  x[lash::PlantIndex::theta_s] = T(-1.57079632679);
+  x[lash::PlantIndex::theta_e] = pp.N0 * x[lash::PlantIndex::theta_s];
   const lash::ReferenceSample<T> ref{};  // theta_s^d = 0 (regulation)
   lash::Command<T> cmd;
   T checksum = T(0);
   int n_ok = 0, n_sat = 0, n_other = 0;
   for (int k = 0; k < kSamples; ++k) {
     lash::Measurement<T> m;
-    m.theta_e = x[lash::PlantIndex::th_e];
-    m.theta_s = x[lash::PlantIndex::th_s];
+    m.theta_e = x[lash::PlantIndex::theta_e];
+    m.theta_s = x[lash::PlantIndex::theta_s];
     lash_fw_step(comp, m, ref, cmd);
     if (cmd.status == lash::CompensatorStatus::ok) ++n_ok;
     else if (cmd.status == lash::CompensatorStatus::saturated) ++n_sat;
@@ -185,7 +185,7 @@ extern "C" int lash_fw_main() {
   l.put(" bits=");
   l.put_hex(bits(checksum));
   l.put(" theta_s=");
-  l.put_fixed(x[lash::PlantIndex::th_s]);
+  l.put_fixed(x[lash::PlantIndex::theta_s]);
   l.put(" j0_hat=");
   l.put_fixed(comp.state()[lash::ControllerIndex::j0_hat]);
   l.put(" ok=");
@@ -196,7 +196,7 @@ extern "C" int lash_fw_main() {
   l.put_int(n_other);
   l.put("\n");
   out(l.buf);
-  const bool finite = checksum == checksum && x[lash::PlantIndex::th_s] == x[lash::PlantIndex::th_s];
+  const bool finite = checksum == checksum && x[lash::PlantIndex::theta_s] == x[lash::PlantIndex::theta_s];
   return (finite && n_other == 0) ? 0 : 1;
 }
 

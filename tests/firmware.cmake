@@ -1,4 +1,4 @@
-# Firmware-ready core (issue 4, point 5; docs/realtime.md). Included from tests/CMakeLists.txt.
+# Firmware-ready core (docs/realtime.md). Included from tests/CMakeLists.txt.
 #   firmware.cxx17_strict_{host,freestanding}  the compensator headers in a C++17 TU, float and double
 #       instantiated, -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion -Wconversion
 #       -Wsign-conversion -Werror (firmware/compile_check.cpp), hosted and -ffreestanding; and with clang++

@@ -1,4 +1,4 @@
-# Install test (issue 4, point 4): install this build into a temporary prefix, then configure, build and
+# Install test: install this build into a temporary prefix, then configure, build and
 # run examples/consumer against that prefix with find_package(lash). Included by tests/CMakeLists.txt.
 # The work happens in tests/install/consumer_test.cmake (run with cmake -P); every run uses a fresh
 # directory under <build>/tests/install-test-<random>/ so parallel ctest runs do not collide, and removes

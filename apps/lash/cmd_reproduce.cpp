@@ -110,7 +110,7 @@ int run_reproduce(const ReproduceOptions& o) {
   std::cout << "\n";
   lash::cli::print_claims(std::cout, claims);
   if (files[0].preset == "paper_literal") {
-    std::cout << "\npreset paper_literal: outer-loop sign +1 as printed; SPEC §5.5 predicts an unstable base loop.\n";
+    std::cout << "\npreset paper_literal: outer-loop sign +1 as printed; docs/model.md §5.5 predicts an unstable base loop.\n";
     for (const auto& s : outcomes)
       for (const auto& r : s.runs) std::cout << "  " << s.file.scenario.name << "/" << r.name << ": " << r.summary.behaviour() << "\n";
   }

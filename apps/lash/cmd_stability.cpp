@@ -5,8 +5,8 @@
 // Stability of the linearised closed-loop error system (40) (lash/analysis/error_system.hpp) for the
 // controller parameters of a scenario file, or of the defaults with a preset and one of the paper's
 // gain sets: the characteristic polynomial (closed form, cross-checked against det(pI - A)), its
-// Routh array, root counts, roots and verdict; the base loop with perfect observers (SPEC §5.5); the
-// paper's printed (41) for comparison (SPEC §6.3). --limits adds each gain's stable interval;
+// Routh array, root counts, roots and verdict; the base loop with perfect observers (docs/model.md §5.5); the
+// paper's printed (41) for comparison (docs/model.md §6.3). --limits adds each gain's stable interval;
 // --map writes OUT/stability_map.csv (p1,p2,stable,max_real_part) and OUT/stability_map.png
 // (python/lash_stability_map.py, run with /usr/bin/python3 or $LASH_PYTHON).
 // JSON schema "lash.stability/1": docs/stability.md.
@@ -120,8 +120,8 @@ struct Setup {
 Setup build_setup(const StabilityOptions& o) {
   Setup s;
   if (!o.preset.empty()) {
-    control::Preset p{};
-    if (!control::parse_preset(o.preset, p))
+    Preset p{};
+    if (!parse_preset(o.preset, p))
       throw cli::UsageError("--preset: unknown preset \"" + o.preset + "\" (paper_literal | paper_corrected | physical)");
     s.preset = o.preset;
   }
@@ -137,7 +137,7 @@ Setup build_setup(const StabilityOptions& o) {
   } else {
     if (!o.sets.empty()) throw cli::UsageError("--set needs a scenario file (use --param NAME=VALUE without one)");
     PlantParams<double> plant{};
-    control::apply_preset(s.preset, plant, s.params);
+    apply_preset(s.preset, plant, s.params);
     s.params.model = NominalModel<double>::from_plant(plant);
   }
   if (!o.gains.empty()) {
@@ -253,7 +253,7 @@ int run_stability(const StabilityOptions& o) {
   const auto& c = es.coefficients();
   text << "lash stability: " << s.source << ", preset " << s.preset << ", gains " << s.gains << ", variant "
        << (c.variant == J0ObserverVariant::A ? "A" : "B") << ", side " << to_string(s.side)
-       << (s.side == Side::positive ? " (dth >> 0, w~ = -4K j0~)" : " (dth << 0, w~ = +4K j0~)") << ", s_out "
+       << (s.side == Side::positive ? " (dtheta >> 0, w~ = -4K j0~)" : " (dtheta << 0, w~ = +4K j0~)") << ", s_out "
        << cli::fmt_g(c.s_out, 3) << ", load_torque_scaling " << (c.S == 1.0 ? "paper" : "physical") << "\n";
   text << "  KP1 " << cli::fmt_g(s.params.gains.KP1, 6) << "  KD1 " << cli::fmt_g(s.params.gains.KD1, 6) << "  KP2 "
        << cli::fmt_g(s.params.gains.KP2, 6) << "  KD2 " << cli::fmt_g(s.params.gains.KD2, 6) << "  k1 "
@@ -271,14 +271,14 @@ int run_stability(const StabilityOptions& o) {
     }
     text << "\n";
   }
-  text << "\nCharacteristic polynomial (closed form, SPEC §6.2):\n  P(p) = " << P.to_string("p", 8) << "\n";
+  text << "\nCharacteristic polynomial (closed form, docs/model.md §6.2):\n  P(p) = " << P.to_string("p", 8) << "\n";
   text << "  Js Jm/K det(pI - A) agrees to a relative " << cli::fmt_g(det_diff, 2) << "\n";
   cli::print_routh(text, P, a, "  ");
   text << "  => " << to_string(a.verdict) << ", max Re " << cli::fmt_g(maxre, 6) << " 1/s";
   if (maxre < 0) text << " (slowest time constant " << cli::fmt_g(-1.0 / maxre, 4) << " s)";
-  text << "\n\nBase loop with perfect observers (SPEC §5.5): " << B.to_string("p", 8) << "\n";
+  text << "\n\nBase loop with perfect observers (docs/model.md §5.5): " << B.to_string("p", 8) << "\n";
   cli::print_routh(text, B, ab, "  ");
-  text << "\nPaper's printed eq. (41), best reading (SPEC §6.3; wrong, shown for comparison only):\n  Q(p) = "
+  text << "\nPaper's printed eq. (41), best reading (docs/model.md §6.3; wrong, shown for comparison only):\n  Q(p) = "
        << Q.to_string("p", 8) << "\n  verdict of the printed polynomial: " << to_string(aq.verdict) << " (" << aq.rhp
        << " rhp, " << aq.imag << " imag incl. " << aq.zero_roots << " at p = 0); corrected polynomial: "
        << to_string(a.verdict) << "\n";
@@ -379,9 +379,9 @@ const cli::Registrar reg{"stability", [](CLI::App& root) -> cli::Runner {
   CLI::App* sub = root.add_subcommand("stability", "Routh-Hurwitz stability of the linearised closed loop (40)");
   sub->add_option("scenario", opts->file, "scenario file (TOML); without it: defaults + --preset + --gains");
   sub->add_option("--preset", opts->preset, "paper_literal | paper_corrected (default) | physical");
-  sub->add_option("--gains", opts->gains, "the paper's gain set: sim (SPEC §7.1, default) | exp (SPEC §7.2)")
+  sub->add_option("--gains", opts->gains, "the paper's gain set: sim (docs/model.md §7.1, default) | exp (docs/model.md §7.2)")
       ->check(CLI::IsMember({"sim", "exp"}));
-  sub->add_option("--side", opts->side, "linearisation side: pos (dth >> 0, default) | neg (dth << 0)")
+  sub->add_option("--side", opts->side, "linearisation side: pos (dtheta >> 0, default) | neg (dtheta << 0)")
       ->check(CLI::IsMember({"pos", "neg"}));
   sub->add_option("--variant", opts->variant, "backlash-observer variant A | B (default: the parameters')")
       ->check(CLI::IsMember({"A", "B"}));

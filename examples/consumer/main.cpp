@@ -1,5 +1,5 @@
 // Minimal consumer of the installed lash package: evaluates the controller once, simulates the first
-// two seconds of the paper's experiment (regulation from theta_s = -pi/2, SPEC §7.2) and, when given a
+// two seconds of the paper's experiment (regulation from theta_s = -pi/2, docs/model.md §7.2) and, when given a
 // scenario file and the installed headers have the TOML loader, loads and simulates that file too.
 // Prints "lash-consumer OK ..." on success; exits non-zero otherwise.
 #include <cmath>
@@ -48,11 +48,11 @@ int main(int argc, char** argv) try {
 
   const auto res = lash::sim::simulate(experiment(2.0));
   if (!res.ok() || res.trajectory.empty()) return std::fprintf(stderr, "simulation failed\n"), 1;
-  const double th_s = res.trajectory.at(res.trajectory.size() - 1, lash::sim::Column::theta_s);
+  const double theta_s = res.trajectory.at(res.trajectory.size() - 1, lash::sim::Column::theta_s);
   std::printf("lash-consumer OK version=%s U0=%.6g theta_s(2s)=%.9f steps=%zu\n", LASH_PACKAGE_VERSION,
-              out.U, th_s, res.steps);
-  // The load leaves -pi/2 and overshoots the origin (about +0.88 rad at 2 s, SPEC §7.2 gains).
-  if (!(th_s > -std::numbers::pi / 2 && th_s < std::numbers::pi / 2)) return std::fprintf(stderr, "theta_s out of range\n"), 1;
+              out.U, theta_s, res.steps);
+  // The load leaves -pi/2 and overshoots the origin (about +0.88 rad at 2 s, docs/model.md §7.2 gains).
+  if (!(theta_s > -std::numbers::pi / 2 && theta_s < std::numbers::pi / 2)) return std::fprintf(stderr, "theta_s out of range\n"), 1;
 
 #ifdef LASH_CONSUMER_HAS_IO
   if (argc > 1) {  // links the TOML loader too (exercises the private toml++ dependency of liblash.a)

@@ -7,7 +7,7 @@
 //
 // The "driver" here is a simulated bench (lash::Plant integrated at 10 kHz by RK4, 4096 / 65536-count
 // encoders, 100 N m amplifier limit); on hardware only the Bench class changes. The compensator runs in
-// float, as it would on a Cortex-M4F. Scenario: the paper's experiment (SPEC §7.2), regulation from
+// float, as it would on a Cortex-M4F. Scenario: the paper's experiment (docs/model.md §7.2), regulation from
 // theta_s = -pi/2 to 0, with a 50 ms load-encoder dropout injected at t = 8 s to show the status path.
 //
 //   lash_control_loop [--seconds S] [--realtime]
@@ -22,7 +22,7 @@
 #include <cstring>
 #include <ctime>
 
-#include "lash/control/realtime_compensator.hpp"
+#include "lash/realtime/compensator.hpp"
 #include "lash/model/plant.hpp"
 #include "lash/sim/sensors.hpp"
 
@@ -42,22 +42,22 @@ class Bench {
   static constexpr double kMotorCpr = 4096, kLoadCpr = 65536;
 
   Bench() {
-    p_.K = 2.0;            // SPEC §7.2
+    p_.K = 2.0;            // docs/model.md §7.2
     p_.backlash.j0 = 0.48;
     plant_ = lash::Plant<double>(p_);
-    x_[lash::PlantIndex::th_s] = -kPi / 2;
-    x_[lash::PlantIndex::th_e] = p_.N0 * x_[lash::PlantIndex::th_s];
+    x_[lash::PlantIndex::theta_s] = -kPi / 2;
+    x_[lash::PlantIndex::theta_e] = p_.N0 * x_[lash::PlantIndex::theta_s];
   }
   const lash::PlantParams<double>& params() const { return p_; }
 
   EncoderCounts read_encoders() const {
     EncoderCounts c;
-    c.motor = static_cast<std::int64_t>(std::floor(x_[lash::PlantIndex::th_e] / (2 * kPi) * kMotorCpr));
-    c.load = static_cast<std::int64_t>(std::floor(x_[lash::PlantIndex::th_s] / (2 * kPi) * kLoadCpr));
+    c.motor = static_cast<std::int64_t>(std::floor(x_[lash::PlantIndex::theta_e] / (2 * kPi) * kMotorCpr));
+    c.load = static_cast<std::int64_t>(std::floor(x_[lash::PlantIndex::theta_s] / (2 * kPi) * kLoadCpr));
     c.load_ok = !(t_ >= 8.0 && t_ < 8.05);  // injected dropout
     return c;
   }
-  void write_torque(double U) { U_ = lash::sim::saturate(U, 100.0); }  // the amplifier's limit
+  void write_torque(double U) { U_ = lash::clamp_abs(U, 100.0); }  // the amplifier's limit
   /// Let the physics run for one control period (RK4 at 10 kHz).
   void advance(double Ts) {
     const int n = static_cast<int>(std::lround(Ts / 1e-4));
@@ -75,7 +75,7 @@ class Bench {
     }
     t_ += Ts;
   }
-  double theta_s() const { return x_[lash::PlantIndex::th_s]; }
+  double theta_s() const { return x_[lash::PlantIndex::theta_s]; }
   double time() const { return t_; }
 
  private:
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
   }
 
   Bench bench;
-  // Configure once (non-real-time): the paper's experimental gains (SPEC §7.2), 1 kHz.
+  // Configure once (non-real-time): the paper's experimental gains (docs/model.md §7.2), 1 kHz.
   lash::RealtimeParams<float> p;
   const auto& pp = bench.params();
   p.law.model.K = static_cast<float>(pp.K);

@@ -27,7 +27,7 @@ ErrorSystem::ErrorSystem(const ControllerParams<double>& params, Side side, J0Ob
   c_.j = params.friction_pole();
   c_.k2 = params.backlash_observer.k2;
   c_.k3 = params.backlash_observer.k3;
-  c_.S = m.load_torque_scaling == LoadTorqueScaling::physical ? m.N0 : 1.0;
+  c_.S = load_torque_scale(m.load_torque_scaling, m.N0);
   c_.s_out = params.outer_loop_sign;
   c_.m2 = m.Jm / m.K;
   c_.m1 = (m.fm + g.KD1) / m.K;
@@ -108,9 +108,9 @@ Polynomial ErrorSystem::base_loop() const {
 Polynomial ErrorSystem::paper_printed() const {
   const ErrorSystemCoefficients& c = c_;
   const double j = c.j, K4 = 4.0 * c.K, Js = c.Js, k2 = c.k2, k3 = c.k3, Gk0 = c.Gk0;
-  // alpha(p) = -[(p + j) L(p) + G k0]; B(p) = (p + j) M(p)  (SPEC §6.2)
+  // alpha(p) = -[(p + j) L(p) + G k0]; B(p) = (p + j) M(p)  (docs/model.md §6.2)
   const double a3 = -c.A2, a2 = -c.A1 - j * c.A2, a1 = -c.A0 - j * c.A1, a0 = -Gk0 - j * c.A0;
-  (void)a1;  // the print never uses alpha_1 (one of its index slips, SPEC §6.4)
+  (void)a1;  // the print never uses alpha_1 (one of its index slips, docs/model.md §6.4)
   const double B3 = c.m2, B2 = j * c.m2 + c.m1, B1 = j * c.m1 + c.m0, B0 = j * c.m0;
   std::vector<double> q(9, 0.0);  // ascending, q[0] = Q0 = 0
   q[8] = K4 * Js * a3;

@@ -718,25 +718,25 @@ ScenarioFile parse_scenario_file(std::string_view text, const std::string& sourc
   out.source = source;
 
   // 1. preset: the caller's, else the file's `preset` key, else the default.
-  std::string preset_name(control::preset_name(control::kDefaultPreset));
+  std::string name(lash::preset_name(kDefaultPreset));
   std::string preset_key = "preset";
   if (const toml::node* n = doc.get("preset")) {
     if (!n->is_string()) type_error("preset", "a string", *n);
-    preset_name = n->as_string()->get();
+    name = n->as_string()->get();
   }
   if (preset) {
-    preset_name = *preset;
+    name = *preset;
     preset_key = "--preset";
   }
-  control::Preset p{};
-  if (!control::parse_preset(preset_name, p)) {
+  Preset p{};
+  if (!parse_preset(name, p)) {
     std::string expected = "expected one of";
-    for (std::size_t i = 0; i < control::kPresetNames.size(); ++i)
-      expected += std::string(i ? ", " : " ") + quote_str(control::kPresetNames[i]);
-    throw ConfigError(preset_key, expected, "got " + quote_str(preset_name));
+    for (std::size_t i = 0; i < kPresetNames.size(); ++i)
+      expected += std::string(i ? ", " : " ") + quote_str(kPresetNames[i]);
+    throw ConfigError(preset_key, expected, "got " + quote_str(name));
   }
-  control::apply_preset(p, out.scenario.plant, out.scenario.controller);
-  out.preset = preset_name;
+  apply_preset(p, out.scenario.plant, out.scenario.controller);
+  out.preset = name;
 
   // 2. the file's keys (and the overrides merged into them).
   Reader rd{&doc, ""};

@@ -7,13 +7,15 @@
 #include <utility>
 
 #include "lash/sim/closed_loop_jacobian.hpp"
-#include "lash/sim/auto_integrator.hpp"
-#include "lash/sim/stiff_integrator.hpp"
+#include "lash/integrators/auto_switch.hpp"
+#include "lash/integrators/rodas4.hpp"
 #include "adaptive_run.hpp"
 
 namespace lash::sim::detail {
 
 namespace {
+
+using namespace lash::integrators;
 
 /// Counters of either adaptive stepper.
 std::size_t accepted_steps(const Rosenbrock4<kClosedLoopStates>& s) { return s.stats().accepted; }

@@ -15,8 +15,8 @@ struct RunHooks {
 };
 
 /// Continuous-controller run with an adaptive integrator: RODAS4 (Integrator::rosenbrock4,
-/// lash/sim/stiff_integrator.hpp) or the Dormand-Prince / RODAS4 switch (Integrator::auto_switch,
-/// lash/sim/auto_integrator.hpp). Rows at t = k dt for k = 0, decimation, 2 decimation, ... and at the
+/// lash/integrators/rodas4.hpp) or the Dormand-Prince / RODAS4 switch (Integrator::auto_switch,
+/// lash/integrators/auto_switch.hpp). Rows at t = k dt for k = 0, decimation, 2 decimation, ... and at the
 /// end, from the dense output.
 SimulationResult run_adaptive(const Scenario& scenario, const RunHooks& hooks);
 

@@ -157,10 +157,10 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
     out.push_back(std::move(c));
   }
   {
-    // Stability (SPEC §5.5): the tracking-error envelope of the compensated tracking run.
+    // Stability (docs/model.md §5.5): the tracking-error envelope of the compensated tracking run.
     ClaimResult c;
     c.name = "error envelope growth [-]";
-    c.paper = "stable, no growing oscillation (SPEC 5.5: needs s_out = -1)";
+    c.paper = "stable, no growing oscillation (docs/model.md §5.5: needs s_out = -1)";
     c.criterion = "every run completes and growth <= 1.05 (max |e_s| last period / first steady period)";
     c.baseline = trk.b ? trk.b->envelope_growth : std::nullopt;
     c.compensated = trk.c ? trk.c->envelope_growth : std::nullopt;

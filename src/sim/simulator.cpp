@@ -5,7 +5,7 @@
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <cmath>
 
-#include "lash/control/realtime_compensator.hpp"
+#include "lash/realtime/compensator.hpp"
 #include "lash/sim/closed_loop.hpp"
 #include "lash/sim/sensors.hpp"
 #include "adaptive_run.hpp"
@@ -30,8 +30,8 @@ int first_bad_state(const ClosedLoopState& x, const SimulationParams& s) noexcep
   for (int i = 0; i < kClosedLoopStates; ++i) {
     const double v = x[static_cast<std::size_t>(i)];
     double bound = s.max_state;
-    if (i == PlantIndex::th_e || i == PlantIndex::th_s) bound = s.max_position;
-    if (i == PlantIndex::dth_e || i == PlantIndex::dth_s) bound = s.max_velocity;
+    if (i == PlantIndex::theta_e || i == PlantIndex::theta_s) bound = s.max_position;
+    if (i == PlantIndex::dtheta_e || i == PlantIndex::dtheta_s) bound = s.max_velocity;
     if (!std::isfinite(v) || std::fabs(v) > bound) return i;
   }
   return -1;
@@ -41,21 +41,21 @@ Trajectory::Row make_row(double t, const ClosedLoopState& x, const ClosedLoopEva
   Trajectory::Row r{};
   auto set = [&r](Column c, double v) { r[static_cast<std::size_t>(c)] = v; };
   set(Column::t, t);
-  set(Column::theta_sd, e.ref.th_sd);
-  set(Column::dtheta_sd, e.ref.dth_sd);
-  set(Column::ddtheta_sd, e.ref.ddth_sd);
-  set(Column::theta_s, x[PlantIndex::th_s]);
-  set(Column::dtheta_s, x[PlantIndex::dth_s]);
-  set(Column::ddtheta_s, e.forces.ddth_s);
-  set(Column::theta_e, x[PlantIndex::th_e]);
-  set(Column::dtheta_e, x[PlantIndex::dth_e]);
-  set(Column::dtheta, e.forces.dth);
+  set(Column::theta_sd, e.ref.theta_sd);
+  set(Column::dtheta_sd, e.ref.dtheta_sd);
+  set(Column::ddtheta_sd, e.ref.ddtheta_sd);
+  set(Column::theta_s, x[PlantIndex::theta_s]);
+  set(Column::dtheta_s, x[PlantIndex::dtheta_s]);
+  set(Column::ddtheta_s, e.forces.ddtheta_s);
+  set(Column::theta_e, x[PlantIndex::theta_e]);
+  set(Column::dtheta_e, x[PlantIndex::dtheta_e]);
+  set(Column::dtheta, e.forces.dtheta);
   set(Column::e_s, e.out.e_s);
   set(Column::de_s, e.out.de_s);
-  set(Column::theta_ed, e.out.th_ed);
-  set(Column::theta_eref, e.out.th_eref);
-  set(Column::dtheta_eref, e.out.dth_eref);
-  set(Column::e_e_ref, x[PlantIndex::th_e] - e.out.th_eref);
+  set(Column::theta_ed, e.out.theta_ed);
+  set(Column::theta_eref, e.out.theta_eref);
+  set(Column::dtheta_eref, e.out.dtheta_eref);
+  set(Column::e_e_ref, x[PlantIndex::theta_e] - e.out.theta_eref);
   set(Column::U, e.out.U);
   set(Column::C, e.forces.C);
   set(Column::w, e.forces.w);
@@ -134,11 +134,11 @@ SimulationResult run(const Scenario& sc, int stages) {
     t = static_cast<double>(k) * sp.dt;
     if (realtime && k % static_cast<std::size_t>(per_sample) == 0) {
       // Controller sample, hardware-like: read encoders -> step -> write (clipped) torque.
-      const Measurement<double> m = sensors.sample(x[PlantIndex::th_e], x[PlantIndex::th_s]);
+      const Measurement<double> m = sensors.sample(x[PlantIndex::theta_e], x[PlantIndex::theta_s]);
       const ReferenceSample<double> ref = sample_reference(sc.reference, t);
       const Command<double> cmd = rt.step(m, ref);
       held.out = cmd.diag.law;
-      held.out.U = saturate(cmd.U, sc.sensors.torque_limit);
+      held.out.U = clamp_abs(cmd.U, sc.sensors.torque_limit);
       held.ref = ref;
       for (int i = 0; i < kControllerStates; ++i) x[kPlantStates + i] = rt.state()[static_cast<std::size_t>(i)];
       ++res.rhs_evaluations;

@@ -36,20 +36,20 @@ COLS = ("t theta_sd dtheta_sd ddtheta_sd theta_s dtheta_s ddtheta_s theta_e dthe
 N0, K, J0, JS = 59.0, 1.0, 0.1, 7.5
 rng = np.random.default_rng(1)
 
-def transmitted(dth, k, j0):
-    return k * (dth - 4 * j0 * np.tanh(dth / (4 * j0)))
+def transmitted(dtheta, k, j0):
+    return k * (dtheta - 4 * j0 * np.tanh(dtheta / (4 * j0)))
 
 def build(t, thsd, dthsd, ddthsd, ths, dths, ddths, comp, k, j0, noise):
     F = 8.0 * np.tanh(dths / 0.01) + 16.0 * dths
     C = JS * ddths + F
     # invert C(dtheta) by a few Newton steps
-    dth = C / k
+    dtheta = C / k
     for _ in range(60):
-        g = transmitted(dth, k, j0) - C
-        dg = k * (1 - 1 / np.cosh(dth / (4 * j0)) ** 2) + 1e-3
-        dth = dth - g / dg
-    w = C - k * dth
-    the = N0 * ths + dth
+        g = transmitted(dtheta, k, j0) - C
+        dg = k * (1 - 1 / np.cosh(dtheta / (4 * j0)) ** 2) + 1e-3
+        dtheta = dtheta - g / dg
+    w = C - k * dtheta
+    the = N0 * ths + dtheta
     dthe = np.gradient(the, t)
     ramp = 1 - np.exp(-t / 0.5) if comp else np.zeros_like(t)
     F_hat, w_hat = F * ramp, w * ramp
@@ -57,7 +57,7 @@ def build(t, thsd, dthsd, ddthsd, ths, dths, ddths, comp, k, j0, noise):
     theref = N0 * thsd + z_d / k
     U = C + 0.001 * dthe + noise * rng.standard_normal(t.size)
     d = dict(t=t, theta_sd=thsd, dtheta_sd=dthsd, ddtheta_sd=ddthsd, theta_s=ths, dtheta_s=dths,
-             ddtheta_s=ddths, theta_e=the, dtheta_e=dthe, dtheta=dth, e_s=ths - thsd,
+             ddtheta_s=ddths, theta_e=the, dtheta_e=dthe, dtheta=dtheta, e_s=ths - thsd,
              de_s=dths - dthsd, theta_ed=the - theref, theta_eref=theref,
              dtheta_eref=np.gradient(theref, t), e_e_ref=the - theref, U=U, C=C, w=w, F=F,
              F_hat=F_hat, w_hat=w_hat, F_tilde=F - F_hat, w_tilde=w - w_hat,

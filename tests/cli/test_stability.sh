@@ -40,7 +40,7 @@ check "--map without --out" 2 "$LASH" stability --map KP1:1:2:3 --map KD1:1:2:3
 check "bad --map" 2 "$LASH" stability --map KP1:1:2 --map KD1:1:2:3 --out "$OUT/m"
 check "missing scenario" 2 "$LASH" stability "$OUT/no-such.toml"
 
-# defaults: paper_corrected, simulation gains, variant A, dth >> 0
+# defaults: paper_corrected, simulation gains, variant A, dtheta >> 0
 check "defaults" 0 "$LASH" stability --json
 json_check "schema" "d['schema'] == 'lash.stability/1'"
 json_check "stable" "d['verdict'] == 'stable' and d['polynomial']['counts'] == {'rhp': 0, 'imag': 0, 'lhp': 6}"
@@ -58,7 +58,7 @@ check "paper_literal" 0 "$LASH" stability --preset paper_literal --json
 json_check "literal unstable" "d['verdict'] == 'unstable' and d['parameters']['outer_loop_sign'] == 1"
 json_check "literal base pair" "any($(near "r['re']" 0.00751 2e-5) and $(near "abs(r['im'])" 2.2758 1e-4) for r in d['base_loop']['roots'])"
 
-# experiment gains, dth << 0 side
+# experiment gains, dtheta << 0 side
 check "exp gains" 0 "$LASH" stability --gains exp --json
 json_check "exp stable" "d['verdict'] == 'stable' and d['parameters']['values']['KP1'] == 1.0"
 check "negative side" 0 "$LASH" stability --side neg --json

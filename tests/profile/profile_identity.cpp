@@ -13,7 +13,7 @@
 #include <cstring>
 #include <limits>
 
-#include "lash/control/realtime_compensator.hpp"
+#include "lash/realtime/compensator.hpp"
 
 namespace {
 
@@ -34,7 +34,7 @@ void hash_command(Fnv& f, const lash::Command<T>& c) {
   f.add(c.saturated);
   const lash::ControllerOutput<T>& o = c.diag.law;
   for (T v : {o.U, o.F_hat, o.w_hat, o.mu_hat, o.j0_hat, o.c_hat, o.z, o.z_d, o.z_f, o.dz_f, o.ddz_f, o.e_z, o.e_s,
-              o.de_s, o.dde_s, o.ddth_s, o.th_ed, o.dth_ed, o.th_eref, o.dth_eref})
+              o.de_s, o.dde_s, o.ddtheta_s, o.theta_ed, o.dtheta_ed, o.theta_eref, o.dtheta_eref})
     f.add(v);
   const lash::Diagnostics<T>& d = c.diag;
   for (T v : {d.theta_s, d.dtheta_e, d.dtheta_s, d.ddtheta_s, d.dtheta_e_est, d.dtheta_s_est}) f.add(v);
@@ -58,21 +58,21 @@ void run(const char* name, const lash::RealtimeParams<T>& p) {
   for (int k = 0; k < 20000; ++k) {
     const double t = 1e-3 * k;
     // A load that moves, reverses and rests (sticking phases), the motor 59x with a link deflection.
-    const double th_s = (t < 12.0 ? 0.8 * std::sin(0.9 * t) * std::exp(-0.15 * t) : 0.8 * std::sin(10.8) * std::exp(-1.8));
-    const double th_e = 59.0 * th_s + 0.05 * std::sin(3.0 * t);
+    const double theta_s = (t < 12.0 ? 0.8 * std::sin(0.9 * t) * std::exp(-0.15 * t) : 0.8 * std::sin(10.8) * std::exp(-1.8));
+    const double theta_e = 59.0 * theta_s + 0.05 * std::sin(3.0 * t);
     lash::Measurement<T> m;
-    m.theta_s = static_cast<T>(q * std::floor(th_s / q));
-    m.theta_e = static_cast<T>(q * std::floor(th_e / q));
+    m.theta_s = static_cast<T>(q * std::floor(theta_s / q));
+    m.theta_e = static_cast<T>(q * std::floor(theta_e / q));
     lash::ReferenceSample<T> ref;
-    ref.th_sd = static_cast<T>(0.5 * std::sin(0.628 * t));
-    ref.dth_sd = static_cast<T>(0.314 * std::cos(0.628 * t));
-    ref.ddth_sd = static_cast<T>(-0.197 * std::sin(0.628 * t));
+    ref.theta_sd = static_cast<T>(0.5 * std::sin(0.628 * t));
+    ref.dtheta_sd = static_cast<T>(0.314 * std::cos(0.628 * t));
+    ref.ddtheta_sd = static_cast<T>(-0.197 * std::sin(0.628 * t));
     // Faults of every kind, at co-prime periods (so that they also coincide).
     if (k % 97 == 13) m.theta_e_valid = false;
     if (k % 131 == 7) m.theta_s_valid = false;
     if (k % 173 == 50) m.theta_e = std::numeric_limits<T>::quiet_NaN();
     if (k % 211 == 3) m.theta_s = m.theta_s + T(0.5);                     // implausible jump
-    if (k % 307 == 100) ref.dth_sd = std::numeric_limits<T>::infinity();  // invalid reference
+    if (k % 307 == 100) ref.dtheta_sd = std::numeric_limits<T>::infinity();  // invalid reference
     if (k >= 15000 && k < 15020) m.theta_s_valid = false;                // a gap: resync afterwards
     if (k % 2 == 0) {
       comp.step(m, ref, out);

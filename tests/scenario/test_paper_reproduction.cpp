@@ -1,9 +1,9 @@
 // End-to-end: the shipped paper scenarios (scenarios/*.toml), run baseline and compensated with the
-// default preset (paper_corrected), reproduce the paper's claims (issue 2, "How it is checked"):
+// default preset (paper_corrected), reproduce the paper's claims:
 //   regulation static error: baseline in [0.2, 0.45] rad (paper ~0.32), compensated < 0.05 rad;
 //   tracking max |e_s| (last two periods): compensated < 0.7 x baseline;
 //   hysteresis loop narrower after compensation.
-// With paper_literal (s_out = +1) the tracking error envelope grows, as SPEC §5.5 predicts.
+// With paper_literal (s_out = +1) the tracking error envelope grows, as docs/model.md §5.5 predicts.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -102,7 +102,7 @@ TEST_F(PaperReproduction, LibraryClaimsAgree) {
 
 TEST(PaperLiteral, OuterLoopSignPlusOneGivesGrowingOscillation) {
   const Pair p = run_pair("paper-simulation.toml", std::string("paper_literal"));
-  // SPEC §5.5/§6.5: with s_out = +1 the compensated loop is unstable: its tracking-error envelope
+  // docs/model.md §5.5/§6.5: with s_out = +1 the compensated loop is unstable: its tracking-error envelope
   // grows (x3 over the 50 s run; it diverges near t = 230 s when run longer).
   ASSERT_TRUE(p.compensated.envelope_growth.has_value());
   EXPECT_GT(*p.compensated.envelope_growth, 1.5);

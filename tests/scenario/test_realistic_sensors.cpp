@@ -1,11 +1,11 @@
-// The compensator still beats the baseline with realistic sensors and actuator (issue 4, point 2):
+// The compensator still beats the baseline with realistic sensors and actuator:
 // the RealtimeCompensator at 2 kHz on quantised (4096 / 65536 counts per rev), noisy (0.3 / 0.2 count
 // std), one-sample-delayed encoder positions, torque limited to 100 N m (the paper's regulation needs
 // ~120 N m at the start, so the limit is hit).
 //
-//   regulation (paper experiment, SPEC §7.2): baseline static error in [0.2, 0.45] rad (paper ~0.32),
+//   regulation (paper experiment, docs/model.md §7.2): baseline static error in [0.2, 0.45] rad (paper ~0.32),
 //     compensated < 0.05 rad and < 0.2 x baseline; |U| <= torque limit on every recorded sample.
-//   tracking (paper simulation, SPEC §7.1, 20 s): compensated max |e_s| < 0.8 x baseline.
+//   tracking (paper simulation, docs/model.md §7.1, 20 s): compensated max |e_s| < 0.8 x baseline.
 //   determinism: the same seed gives the same trajectory bit for bit; another seed a different one.
 // The scenarios are the shipped files scenarios/paper-*-encoders.toml; the same settings are also
 // built in code from the ideal files so that a change of the files cannot silently weaken the test.

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's two cases built in C++ (SPEC §7.1, §7.2), for tests that must not depend on the TOML loader.
+// The paper's two cases built in C++ (docs/model.md §7.1, §7.2), for tests that must not depend on the TOML loader.
 #include <cmath>
 
 #include "lash/sim/scenario.hpp"
@@ -7,7 +7,7 @@
 namespace lash::test {
 
 inline sim::Scenario paper_simulation(double duration = 50.0) {
-  sim::Scenario s;  // struct defaults = SPEC §7.1 / §7.4 with the paper_corrected preset
+  sim::Scenario s;  // struct defaults = docs/model.md §7.1 / §7.4 with the paper_corrected preset
   s.name = "paper-simulation";
   s.simulation.duration = duration;
   return s;

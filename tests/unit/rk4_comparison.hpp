@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the adaptive-integrator tests: a scenario run with an adaptive integrator against
-// fixed-step RK4 at dt = 2e-5 s (5x below the SPEC step; its own error at the final state is below
+// fixed-step RK4 at dt = 2e-5 s (5x below the paper's step (1e-4 s); its own error at the final state is below
 // 1e-10 rad on the paper scenarios), both recording a row every 1 ms.
 #include <gtest/gtest.h>
 

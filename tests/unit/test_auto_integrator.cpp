@@ -1,4 +1,4 @@
-// The switching integrator (Integrator::auto_switch, lash/sim/auto_integrator.hpp): it switches to
+// The switching integrator (Integrator::auto_switch, lash/integrators/auto_switch.hpp): it switches to
 // RODAS4 when and only when the problem is stiff, stays accurate through the switches (also in the
 // dense output), and on both paper scenarios agrees with fixed-step RK4 at a small step. Accuracy and
 // counts only: nothing here is timed (speed is in bench/, docs/performance.md).
@@ -10,17 +10,17 @@
 #include <string>
 
 #include "lash/io/config_error.hpp"
-#include "lash/sim/auto_integrator.hpp"
+#include "lash/integrators/auto_switch.hpp"
 #include "lash/sim/simulator.hpp"
 #include "paper_cases.hpp"
 #include "rk4_comparison.hpp"
 
 namespace {
 
-using lash::sim::AutoSwitchIntegrator;
-using lash::sim::AutoSwitchSettings;
+using lash::integrators::AutoSwitchIntegrator;
+using lash::integrators::AutoSwitchSettings;
 using lash::sim::Column;
-using lash::sim::FiniteDifferenceJacobian;
+using lash::integrators::FiniteDifferenceJacobian;
 using lash::sim::Integrator;
 
 // Prothero-Robinson problem with a stiffness that changes in time:
@@ -119,7 +119,7 @@ TEST(AutoSwitch, NonFiniteRightHandSideFailsCleanly) {
 
 TEST(AutoSwitch, MatchesRk4OnPaperExperiment) {
   const auto c = lash::test::compare_with_rk4(lash::test::paper_experiment(20.0), Integrator::auto_switch);
-  // Issue 4 target accuracy at the default tolerances (rtol = atol = 1e-6): final state within 1e-6 rad.
+  // Target accuracy at the default tolerances (rtol = atol = 1e-6): final state within 1e-6 rad.
   EXPECT_LT(c.final_s, 1e-7);
   EXPECT_LT(c.final_e, 1e-6);
   EXPECT_LT(c.max_row_s, 1e-6);  // every recorded row, through both methods' dense output

@@ -1,5 +1,5 @@
-// SPEC §5: the control law (31)-(32), its motor-side-reference form (§5.4) and the closed loop (33).
-// Acceptance tests 1 and 3 of SPEC §9.
+// docs/model.md §5: the control law (31)-(32), its motor-side-reference form (§5.4) and the closed loop (33).
+// Acceptance tests 1 and 3 of docs/model.md §9.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,14 +18,14 @@ using lash::sim::ClosedLoopEval;
 using lash::sim::ClosedLoopState;
 using lash::sim::ClosedLoopSystem;
 
-/// U from the printed law (31), minus signs restored, z_d replaced by the filtered z_f (SPEC §5.6).
+/// U from the printed law (31), minus signs restored, z_d replaced by the filtered z_f (docs/model.md §5.6).
 double law31(const lash::ControllerParams<double>& p, const lash::ControllerInput<double>& in,
              const lash::ReferenceSample<double>& r, const lash::ControllerOutput<double>& o) {
   const auto& m = p.model;
   const auto& g = p.gains;
-  const double e_e = in.th_e - o.th_ed, de_e = in.dth_e - o.dth_ed;
-  return m.Jm / m.K * o.ddz_f + (m.fm + g.KD1) / m.K * o.dz_f + g.KP1 / m.K * o.z_f + (m.Jm * m.N0 + m.Js) * r.ddth_sd +
-         (m.fm + g.KD1) * m.N0 * r.dth_sd + g.KP1 * m.N0 * r.th_sd - g.k1 * o.e_z - g.KD1 * de_e - g.KP1 * e_e + o.F_hat;
+  const double e_e = in.theta_e - o.theta_ed, de_e = in.dtheta_e - o.dtheta_ed;
+  return m.Jm / m.K * o.ddz_f + (m.fm + g.KD1) / m.K * o.dz_f + g.KP1 / m.K * o.z_f + (m.Jm * m.N0 + m.Js) * r.ddtheta_sd +
+         (m.fm + g.KD1) * m.N0 * r.dtheta_sd + g.KP1 * m.N0 * r.theta_sd - g.k1 * o.e_z - g.KD1 * de_e - g.KP1 * e_e + o.F_hat;
 }
 
 TEST(ControlLaw, MotorSideReferenceFormEqualsLaw31) {
@@ -62,8 +62,8 @@ double residual33(const ClosedLoopSystem& sys, const ClosedLoopState& x, double 
   const double A1 = (m.fm + g.KD1) * m.N0 - s * (g.KP1 * g.KD2 + g.KD1 * g.KP2);
   const double A0 = g.KP1 * (m.N0 - s * g.KP2);
   using I = lash::PlantIndex;
-  const double de_z = m.K * (x[I::dth_e] - m.N0 * x[I::dth_s]) - e.out.dz_f;
-  const double dde_z = m.K * (dx[I::dth_e] - m.N0 * dx[I::dth_s]) - e.out.ddz_f;
+  const double de_z = m.K * (x[I::dtheta_e] - m.N0 * x[I::dtheta_s]) - e.out.dz_f;
+  const double dde_z = m.K * (dx[I::dtheta_e] - m.N0 * dx[I::dtheta_s]) - e.out.ddz_f;
   const double F_tilde = e.forces.F - e.out.F_hat;
   return m.Jm / m.K * dde_z + (m.fm + g.KD1) / m.K * de_z + (g.k1 + g.KP1 / m.K) * e.out.e_z + A2 * e.out.dde_s +
          A1 * e.out.de_s + A0 * e.out.e_s + F_tilde;
@@ -119,7 +119,7 @@ INSTANTIATE_TEST_SUITE_P(BothSignsBothCases, ClosedLoop33,
 
 // The constructor precomputes the negated gains (-j, -KP1, -4K, -k2) and the constant c_hat of the
 // fixed_initial / oracle modes: the observer signals and rates must still follow (11), (35), (38) and
-// SPEC §4.2 in every c_mode and variant.
+// docs/model.md §4.2 in every c_mode and variant.
 TEST(ControlLaw, ObserverSignalsFollowTheirFormulasInEveryCModeAndVariant) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -151,19 +151,19 @@ TEST(ControlLaw, ObserverSignalsFollowTheirFormulasInEveryCModeAndVariant) {
             : mode == lash::CMode::oracle ? 1.0 / (2.0 * m.j0)
                                           : 1.0 / (2.0 * p.backlash_observer.j0_hat0);
         EXPECT_TRUE(near(o.c_hat, c_expected)) << o.c_hat << " " << c_expected;
-        const double dth = in.th_e - m.N0 * in.th_s;
-        EXPECT_TRUE(near(o.w_hat, -4.0 * m.K * j0h * std::tanh(c_expected * dth / 2.0))) << o.w_hat;
-        const double e_s = in.th_s - r.th_sd, de_s = in.dth_s - r.dth_sd;
+        const double dtheta = in.theta_e - m.N0 * in.theta_s;
+        EXPECT_TRUE(near(o.w_hat, -4.0 * m.K * j0h * std::tanh(c_expected * dtheta / 2.0))) << o.w_hat;
+        const double e_s = in.theta_s - r.theta_sd, de_s = in.dtheta_s - r.dtheta_sd;
         const double j = p.friction_pole(), mu_c = p.mu_c();
         const double mu_rate = -j * x[lash::ControllerIndex::mu_hat] +
-                               j * mu_c * std::tanh(in.dth_s / p.friction_observer.eps) - p.friction_observer.k0 * e_s;
+                               j * mu_c * std::tanh(in.dtheta_s / p.friction_observer.eps) - p.friction_observer.k0 * e_s;
         EXPECT_TRUE(near(dx[lash::ControllerIndex::mu_hat], mu_rate)) << dx[lash::ControllerIndex::mu_hat];
         const auto& b = p.backlash_observer;
         const double j0_rate = variant == lash::J0ObserverVariant::A ? -b.k2 * e_s - b.k3 * de_s : -b.k2 * de_s - b.k3 * e_s;
         EXPECT_TRUE(near(dx[lash::ControllerIndex::j0_hat], j0_rate)) << dx[lash::ControllerIndex::j0_hat];
-        const double pd_part = -p.gains.KP1 * (in.th_e - o.th_eref) - p.gains.KD1 * (in.dth_e - o.dth_eref);
-        EXPECT_TRUE(near(o.U, m.Jm / m.K * o.ddz_f + m.fm / m.K * o.dz_f + (m.Jm * m.N0 + m.Js) * r.ddth_sd +
-                                  m.fm * m.N0 * r.dth_sd + pd_part - p.gains.k1 * o.e_z + o.F_hat))
+        const double pd_part = -p.gains.KP1 * (in.theta_e - o.theta_eref) - p.gains.KD1 * (in.dtheta_e - o.dtheta_eref);
+        EXPECT_TRUE(near(o.U, m.Jm / m.K * o.ddz_f + m.fm / m.K * o.dz_f + (m.Jm * m.N0 + m.Js) * r.ddtheta_sd +
+                                  m.fm * m.N0 * r.dtheta_sd + pd_part - p.gains.k1 * o.e_z + o.F_hat))
             << o.U;
       }
     }
@@ -181,7 +181,7 @@ TEST(ControlLaw, BaselinesDropTheObservers) {
   c.evaluate(x, in, r, o, dx);
   EXPECT_EQ(o.F_hat, 0.0);
   EXPECT_EQ(o.w_hat, 0.0);
-  EXPECT_DOUBLE_EQ(o.z_d, p.model.Js * r.ddth_sd);
+  EXPECT_DOUBLE_EQ(o.z_d, p.model.Js * r.ddtheta_sd);
   EXPECT_EQ(dx[lash::ControllerIndex::mu_hat], 0.0);
   EXPECT_EQ(dx[lash::ControllerIndex::j0_hat], 0.0);
 
@@ -189,14 +189,14 @@ TEST(ControlLaw, BaselinesDropTheObservers) {
   const lash::CompensatingController<double> pd(p);
   pd.evaluate(x, in, r, o, dx);
   const auto& g = p.gains;
-  const double th_ed = p.outer_loop_sign * (g.KD2 * (in.dth_s - r.dth_sd) + g.KP2 * (in.th_s - r.th_sd));
-  const double dth_ed = p.outer_loop_sign * (g.KD2 * (in.ddth_s - r.ddth_sd) + g.KP2 * (in.dth_s - r.dth_sd));
-  const double U = -g.KP1 * (in.th_e - p.model.N0 * r.th_sd - th_ed) - g.KD1 * (in.dth_e - p.model.N0 * r.dth_sd - dth_ed);
+  const double theta_ed = p.outer_loop_sign * (g.KD2 * (in.dtheta_s - r.dtheta_sd) + g.KP2 * (in.theta_s - r.theta_sd));
+  const double dtheta_ed = p.outer_loop_sign * (g.KD2 * (in.ddtheta_s - r.ddtheta_sd) + g.KP2 * (in.dtheta_s - r.dtheta_sd));
+  const double U = -g.KP1 * (in.theta_e - p.model.N0 * r.theta_sd - theta_ed) - g.KD1 * (in.dtheta_e - p.model.N0 * r.dtheta_sd - dtheta_ed);
   EXPECT_NEAR(o.U, U, 1e-12);
 }
 
 TEST(ControlLaw, InitialCommandOfRegulationMatchesSpec) {
-  // SPEC §7.4: the initial U of the regulation scenario is 77 N m (s_out = +1) or 108 N m (s_out = -1).
+  // docs/model.md §7.4: the initial U of the regulation scenario is 77 N m (s_out = +1) or 108 N m (s_out = -1).
   for (double s : {+1.0, -1.0}) {
     auto sc = lash::test::paper_experiment(0.01);
     sc.controller.outer_loop_sign = s;

@@ -1,5 +1,5 @@
 // The linearised error system (40): closed form == det(pI - A) for every variant, side and sign;
-// SPEC §5.5's base-loop roots; SPEC §6.5's roots; the printed (41) and how it differs.
+// docs/model.md §5.5's base-loop roots; docs/model.md §6.5's roots; the printed (41) and how it differs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +20,7 @@ using cd = std::complex<double>;
 TEST(ErrorSystem, CoefficientsOfTheSimulationSet) {
   const ErrorSystem es(paper_params(PaperGainSet::simulation, -1.0));
   const auto& c = es.coefficients();
-  EXPECT_NEAR(c.A2, 7.70735, 1e-5);  // SPEC §5.5 table
+  EXPECT_NEAR(c.A2, 7.70735, 1e-5);  // docs/model.md §5.5 table
   EXPECT_NEAR(c.A1, 41.5254, 1e-4);
   EXPECT_NEAR(c.A0, 1110.0, 1e-9);
   EXPECT_NEAR(c.m2, 0.000972, 1e-15);
@@ -70,7 +70,7 @@ TEST(ErrorSystem, EigenvaluesOfTheStateMatrixAreTheRootsOfTheClosedForm) {
 }
 
 TEST(ErrorSystem, ClosedFormCoefficientTableOfSpec62) {
-  // c6..c0 of SPEC §6.2 (variant A), written out term by term.
+  // c6..c0 of docs/model.md §6.2 (variant A), written out term by term.
   const ErrorSystem es(paper_params(PaperGainSet::simulation, -1.0));
   const auto& c = es.coefficients();
   const double j = c.j, Js = c.Js, K4 = 4 * c.K, m2 = c.m2, m1 = c.m1, m0 = c.m0, k2 = c.k2, k3 = c.k3;
@@ -88,7 +88,7 @@ TEST(ErrorSystem, ClosedFormCoefficientTableOfSpec62) {
   // variant B: c0 = 4 K j k3 m0
   const ErrorSystem esb(paper_params(PaperGainSet::simulation, -1.0, J0ObserverVariant::B));
   EXPECT_NEAR(esb.characteristic_polynomial().coeff(0), 4 * 10 * 1 * 16.0, 1e-10);
-  // dth << 0: the last term changes sign, c0 < 0
+  // dtheta << 0: the last term changes sign, c0 < 0
   const ErrorSystem neg(paper_params(PaperGainSet::simulation, -1.0), Side::negative);
   EXPECT_NEAR(neg.characteristic_polynomial().coeff(0), -6.4, 1e-12);
 }
@@ -129,7 +129,7 @@ TEST(ErrorSystem, BaseLoopRootsOfSpec55) {
     const Polynomial q = es.base_loop();
     EXPECT_EQ(q.degree(), 4);
     SCOPED_TRACE(std::string(to_string(r.g)) + " s_out=" + std::to_string(r.s));
-    // 5 significant digits as printed in SPEC §5.5 (the last digit is rounded)
+    // 5 significant digits as printed in docs/model.md §5.5 (the last digit is rounded)
     const auto got = q.roots();
     ASSERT_EQ(got.size(), 4u);
     for (const cd& w : r.roots) {
@@ -198,7 +198,7 @@ TEST(ErrorSystem, NegativeSideIsAlwaysUnstable) {
 }
 
 TEST(ErrorSystem, PhysicalScalingBaseLoopOfSpec81) {
-  // SPEC §8.1: with the paper's gains the physical base loop is stable only for (sim, -1), max Re -1.85;
+  // docs/model.md §8.1: with the paper's gains the physical base loop is stable only for (sim, -1), max Re -1.85;
   // (sim, +1) +0.59, (exp, +1) +6.97, (exp, -1) +1.52.
   struct C { PaperGainSet g; double s; double maxre; };
   for (const C& c : {C{PaperGainSet::simulation, -1, -1.85}, C{PaperGainSet::simulation, +1, 0.59},

@@ -1,4 +1,4 @@
-// lash::fast_tanh (lash/model/fast_tanh.hpp) against a more precise reference on dense grids:
+// lash::fast_tanh (lash/core/fast_tanh.hpp) against a more precise reference on dense grids:
 // long double tanh (64-bit significand on x86-64) for double, double tanh for float.
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <random>
 
 #include "lash/control/compensating_controller.hpp"
-#include "lash/control/realtime_compensator.hpp"
-#include "lash/model/fast_tanh.hpp"
+#include "lash/realtime/compensator.hpp"
+#include "lash/core/fast_tanh.hpp"
 
 namespace {
 
@@ -149,19 +149,19 @@ TEST(FastTanhInLaw, MatchesStdTanhFormulas) {
     x[lash::ControllerIndex::mu_hat] = 0.3 * u(rng);
     x[lash::ControllerIndex::j0_hat] = p.backlash_observer.j0_hat0;
     lash::ControllerInput<double> in;
-    in.th_s = u(rng);
-    in.th_e = p.model.N0 * in.th_s + 0.5 * u(rng);
-    in.dth_s = 0.01 * u(rng);
-    in.dth_e = p.model.N0 * in.dth_s;
+    in.theta_s = u(rng);
+    in.theta_e = p.model.N0 * in.theta_s + 0.5 * u(rng);
+    in.dtheta_s = 0.01 * u(rng);
+    in.dtheta_e = p.model.N0 * in.dtheta_s;
     lash::ReferenceSample<double> ref{};
     lash::ControllerOutput<double> out;
     lash::CompensatingController<double>::State dx{};
     law.evaluate(x, in, ref, out, dx);
-    const double dth = in.th_e - p.model.N0 * in.th_s;
-    const double th = std::tanh(out.c_hat * dth / 2);
+    const double dtheta = in.theta_e - p.model.N0 * in.theta_s;
+    const double th = std::tanh(out.c_hat * dtheta / 2);
     EXPECT_NEAR(out.w_hat, -4 * p.model.K * out.j0_hat * th, 1e-14 * (1 + std::fabs(out.w_hat)));
     const double j = law.friction_pole();
-    const double mu_rate = -j * out.mu_hat + j * law.mu_c() * std::tanh(in.dth_s / p.friction_observer.eps) -
+    const double mu_rate = -j * out.mu_hat + j * law.mu_c() * std::tanh(in.dtheta_s / p.friction_observer.eps) -
                            p.friction_observer.k0 * out.e_s;
     EXPECT_NEAR(dx[lash::ControllerIndex::mu_hat], mu_rate, 1e-13 * (1 + std::fabs(mu_rate)));
     const double j0_rate = (-p.backlash_observer.k2 * out.e_s - p.backlash_observer.k3 * out.de_s) * th;

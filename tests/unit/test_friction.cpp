@@ -1,4 +1,4 @@
-// SPEC §2.3: contact model (acceptance test 5) and the plant friction models.
+// docs/model.md §2.3: contact model (acceptance test 5) and the plant friction models.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,7 +27,7 @@ TEST(Friction, ContactModelF1MatchesQuadrature) {
     EXPECT_NEAR(quad, lash::contact_friction_F1(P0, a, mu), 1e-9 * quad) << "a = " << a;
     EXPECT_NEAR(lash::contact_friction_F1(P0, a, mu), kPi * P0 * a * a * mu / 2, 1e-12 * quad);
   }
-  // With the SPEC §7.4 example a = 0.01 m, P0 = 2G/(pi a^2): G mu_c = a0 = 8 N m for G = 16, mu_c = 0.5.
+  // With the docs/model.md §7.4 example a = 0.01 m, P0 = 2G/(pi a^2): G mu_c = a0 = 8 N m for G = 16, mu_c = 0.5.
   const double G = 16.0, a = 0.01, P0 = 2 * G / (kPi * a * a);
   EXPECT_NEAR(lash::contact_friction_F1(P0, a, 0.5), 8.0, 1e-12);
 }

@@ -1,4 +1,4 @@
-// The adaptive stiff integrator (Integrator::rosenbrock4, lash/sim/stiff_integrator.hpp): accuracy on
+// The adaptive stiff integrator (Integrator::rosenbrock4, lash/integrators/rodas4.hpp): accuracy on
 // problems with known solutions, dense output, and agreement with fixed-step RK4 at a small step on
 // both paper scenarios. Accuracy only: nothing here is timed (speed is in bench/, docs/performance.md).
 #include <gtest/gtest.h>
@@ -15,17 +15,17 @@
 #include "lash/io/config_error.hpp"
 #include "lash/sim/closed_loop_jacobian.hpp"
 #include "lash/sim/simulator.hpp"
-#include "lash/sim/stiff_integrator.hpp"
+#include "lash/integrators/rodas4.hpp"
 #include "paper_cases.hpp"
 #include "rk4_comparison.hpp"
 
 namespace {
 
 using lash::sim::Column;
-using lash::sim::FiniteDifferenceJacobian;
+using lash::integrators::FiniteDifferenceJacobian;
 using lash::sim::Integrator;
-using lash::sim::Rosenbrock4;
-using lash::sim::StiffSettings;
+using lash::integrators::Rosenbrock4;
+using lash::integrators::StiffSettings;
 
 // Prothero-Robinson problem y' = lambda (y - cos t) - sin t, y(0) = 1: exact y = cos t for every
 // lambda; with lambda = -1e6 an explicit method would need h < 3e-6.
@@ -154,10 +154,10 @@ TEST(ClosedLoopJacobian, MatchesCentralDifferencesForEveryOption) {
     const lash::sim::ClosedLoopJacobian jac(sys);
     for (int trial = 0; trial < 200; ++trial) {
       ClosedLoopState x{};
-      const double th_s = u(rng);
-      x[0] = sc.plant.N0 * th_s + 2.0 * u(rng);
+      const double theta_s = u(rng);
+      x[0] = sc.plant.N0 * theta_s + 2.0 * u(rng);
       x[1] = 20.0 * u(rng);
-      x[2] = th_s;
+      x[2] = theta_s;
       x[3] = (trial % 2) ? 0.5 * u(rng) : 3e-3 * u(rng);  // inside the sign band every other trial
       x[4] = 0.5 * u(rng);
       x[5] = 0.5 * u(rng);
@@ -211,7 +211,7 @@ TEST(ClosedLoopJacobian, StickBandAndRegressorFallBackToFiniteDifferences) {
 // (rtol = atol = 1e-6).
 TEST(Rosenbrock4, MatchesRk4OnPaperExperiment) {
   const auto c = lash::test::compare_with_rk4(lash::test::paper_experiment(20.0), Integrator::rosenbrock4);
-  // Issue 4 target accuracy: final state within 1e-6 rad (both encoders' sides).
+  // Target accuracy: final state within 1e-6 rad (both encoders' sides).
   EXPECT_LT(c.final_s, 1e-7);
   EXPECT_LT(c.final_e, 1e-6);
   EXPECT_LT(c.max_row_s, 1e-7);  // every recorded row, through the dense output

@@ -1,4 +1,4 @@
-// SPEC §3.4, §4.3 and acceptance test 6 of §9: with the plant friction equal to the observer's model
+// docs/model.md §3.4, §4.3 and acceptance test 6 of §9: with the plant friction equal to the observer's model
 // (paper_dynamic) and oracle derivatives, the estimation errors obey
 //   d(mu~)/dt = -j mu~ + k0 e_s          and          d(j0~)/dt = k2 e_s + k3 e_s'   (variant A)
 // along the simulated closed loop.
@@ -89,7 +89,7 @@ TEST_P(J0Error, BacklashErrorDynamicsAlongTrajectory) {
 INSTANTIATE_TEST_SUITE_P(Variants, J0Error, ::testing::Values(lash::J0ObserverVariant::A, lash::J0ObserverVariant::B));
 
 TEST(Observers, WhatTheLinearisationNeglects) {
-  // SPEC §4.4: w~ = -4K j0~ tanh(c dth/2) exactly when c_hat = c; -> -4K j0~ for dth >> 0.
+  // docs/model.md §4.4: w~ = -4K j0~ tanh(c dtheta/2) exactly when c_hat = c; -> -4K j0~ for dtheta >> 0.
   auto sc = paper_dynamic_case(lash::J0ObserverVariant::A);
   sc.controller.backlash_observer.c_mode = lash::CMode::oracle;
   const auto res = lash::sim::simulate(sc);
@@ -98,9 +98,9 @@ TEST(Observers, WhatTheLinearisationNeglects) {
   const double K = sc.plant.K, j0 = sc.plant.backlash.j0, c = 1 / (2 * j0);
   std::size_t large = 0;
   for (std::size_t i = 0; i < tr.size(); i += 101) {
-    const double jt = j0 - tr.at(i, Column::j0_hat), dth = tr.at(i, Column::dtheta);
-    EXPECT_NEAR(tr.at(i, Column::w_tilde), -4 * K * jt * std::tanh(c * dth / 2), 1e-9);
-    if (dth > 60 * j0) {  // tanh(15) = 1 - 2e-13
+    const double jt = j0 - tr.at(i, Column::j0_hat), dtheta = tr.at(i, Column::dtheta);
+    EXPECT_NEAR(tr.at(i, Column::w_tilde), -4 * K * jt * std::tanh(c * dtheta / 2), 1e-9);
+    if (dtheta > 60 * j0) {  // tanh(15) = 1 - 2e-13
       ++large;
       EXPECT_NEAR(tr.at(i, Column::w_tilde), -4 * K * jt, 1e-6);
     }
@@ -109,7 +109,7 @@ TEST(Observers, WhatTheLinearisationNeglects) {
 }
 
 TEST(Observers, ProjectionKeepsEstimateInBounds) {
-  auto sc = lash::test::paper_experiment(20.0);  // without projection j0_hat winds up negative (SPEC §8.5)
+  auto sc = lash::test::paper_experiment(20.0);  // without projection j0_hat winds up negative (docs/model.md §8.5)
   auto free_run = lash::sim::simulate(sc);
   ASSERT_TRUE(free_run.ok());
   double min_free = 1e9;
@@ -129,7 +129,7 @@ TEST(Observers, NominalMuPrintedVsConsistent) {
   lash::ControllerParams<double> p;
   EXPECT_DOUBLE_EQ(p.mu_c(), 0.5);  // a0 / G = 8 / 16
   p.friction_observer.mu_nominal = lash::MuNominal::printed;
-  // pi a0 / (2 a^2 P0) with G = pi P0 a^2 / 2:  G mu_c = pi^2 a0 / 4 = 19.74 N m  (SPEC §3.3)
+  // pi a0 / (2 a^2 P0) with G = pi P0 a^2 / 2:  G mu_c = pi^2 a0 / 4 = 19.74 N m  (docs/model.md §3.3)
   EXPECT_NEAR(p.model.G * p.mu_c(), 19.7392088, 1e-6);
   EXPECT_DOUBLE_EQ(p.friction_pole(), 10.0);
 }

@@ -173,7 +173,7 @@ TEST(TransmissionCsv, ColumnsAndSpecValues) {
   EXPECT_DOUBLE_EQ(row(0)[0], -16.0);
   EXPECT_DOUBLE_EQ(row(3200)[0], 16.0);
   EXPECT_NEAR(row(1600)[1], 0.0, 1e-12);
-  // dtheta = j0 (row 1700): sigmoid C(j0) = 0.0203 K j0 (SPEC §9 test 4); dead zone j0 gives 0.
+  // dtheta = j0 (row 1700): sigmoid C(j0) = 0.0203 K j0 (docs/model.md §9 test 4); dead zone j0 gives 0.
   const auto r = row(1700);
   EXPECT_NEAR(r[0], 1.0, 1e-12);
   EXPECT_NEAR(r[1], 0.0203, 5e-5);

@@ -86,7 +86,7 @@ TEST(Polynomial, RootsOfKnownPolynomials) {
 }
 
 TEST(Polynomial, RootsSpanningSixDecades) {
-  // Root spread of the error system of SPEC §6.5: -478.24, -36.54, -10.001, -0.00054, -0.0342 +- 3.038j
+  // Root spread of the error system of docs/model.md §6.5: -478.24, -36.54, -10.001, -0.00054, -0.0342 +- 3.038j
   const std::vector<double> real_roots{-478.24, -36.54, -10.001, -0.00054};
   Polynomial p = Polynomial::from_descending({1.0, 2 * 0.0342, 0.0342 * 0.0342 + 3.038 * 3.038});
   for (double x : real_roots) p = p * Polynomial::linear(1.0, -x);

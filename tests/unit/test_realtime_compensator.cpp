@@ -1,4 +1,4 @@
-// RealtimeCompensator<T> (lash/control/realtime_compensator.hpp): the real-time contract (no heap,
+// RealtimeCompensator<T> (lash/realtime/compensator.hpp): the real-time contract (no heap,
 // noexcept, bounded), every status path, bumpless reset, float and double, and agreement with the
 // continuous-time CompensatingController on the same trajectory.
 //
@@ -7,7 +7,7 @@
 // every call is counted. No Eigen is used by the compensator: the header is included before anything
 // else and the test checks that it did not pull Eigen in (so no EIGEN_RUNTIME_NO_MALLOC guard is
 // needed around step(); if it ever does, that check fails and points here).
-#include "lash/control/realtime_compensator.hpp"
+#include "lash/realtime/compensator.hpp"
 #if defined(EIGEN_WORLD_VERSION) || defined(EIGEN_CORE_H)
 #error "realtime_compensator.hpp includes Eigen: add an Eigen::internal::set_is_malloc_allowed(false) guard"
 #endif
@@ -106,10 +106,10 @@ static_assert(std::is_trivially_copyable_v<lash::Command<float>>);
 static_assert(std::is_trivially_copyable_v<lash::Measurement<double>>);
 
 template <typename T>
-lash::Measurement<T> at_rest(T th_s, T deflection) {
+lash::Measurement<T> at_rest(T theta_s, T deflection) {
   lash::Measurement<T> m;
-  m.theta_s = th_s;
-  m.theta_e = T(59) * th_s + deflection;
+  m.theta_s = theta_s;
+  m.theta_e = T(59) * theta_s + deflection;
   return m;
 }
 
@@ -235,8 +235,8 @@ TYPED_TEST(RealtimeTyped, ResetGivesNoTorqueJump) {
   // Expected: the continuous law at its initial state with zero velocities.
   const lash::CompensatingController<T> law(p.law);
   lash::ControllerInput<T> in;
-  in.th_e = m.theta_e;
-  in.th_s = m.theta_s;
+  in.theta_e = m.theta_e;
+  in.theta_s = m.theta_s;
   const auto x0 = law.initial_state(in, ref);
   lash::ControllerOutput<T> out;
   typename lash::CompensatingController<T>::State dx{};
@@ -543,7 +543,7 @@ TYPED_TEST(RealtimeTyped, InvalidReferenceAndNumericalFault) {
   using T = TypeParam;
   Running<T> r;
   auto ref = r.ref();
-  ref.ddth_sd = std::numeric_limits<T>::quiet_NaN();
+  ref.ddtheta_sd = std::numeric_limits<T>::quiet_NaN();
   const auto state = r.c.state();
   const auto ci = r.c.step(r.meas(), ref);
   EXPECT_EQ(ci.status, CompensatorStatus::invalid_reference);
@@ -583,7 +583,7 @@ TYPED_TEST(RealtimeTyped, NonfiniteReferenceIsInvalidReferenceOnEveryPath) {
             Running<T> r(q), twin(q);
             ASSERT_EQ(r.last.status, CompensatorStatus::ok);
             auto ref = r.ref();
-            (comp == 0 ? ref.th_sd : comp == 1 ? ref.dth_sd : ref.ddth_sd) = bad;
+            (comp == 0 ? ref.theta_sd : comp == 1 ? ref.dtheta_sd : ref.ddtheta_sd) = bad;
             auto m = r.meas();
             if (reading == 1) m.theta_e_valid = false;
             if (reading >= 2) m.theta_s_valid = false;
@@ -614,7 +614,7 @@ TYPED_TEST(RealtimeTyped, NonfiniteReferenceIsInvalidReferenceOnEveryPath) {
   }
 }
 
-// Regulation from -pi/2 (SPEC §7.2): the initial command is ~108 N m. With U_max = 20 N m the command
+// Regulation from -pi/2 (docs/model.md §7.2): the initial command is ~108 N m. With U_max = 20 N m the command
 // saturates; mu_hat' > 0 there (it would raise U further), so mu_hat must not integrate while
 // saturated, whereas without the limit it grows.
 TYPED_TEST(RealtimeTyped, SaturationWithAntiWindup) {
@@ -672,7 +672,7 @@ TYPED_TEST(RealtimeTyped, LoadAccelerationSources) {
 TYPED_TEST(RealtimeTyped, VelocityFiltersOnRampsAndParabolas) {
   using T = TypeParam;
   const T Ts = T(1e-3);
-  lash::detail::PositionDifferentiator<T> tr, dd;
+  lash::EncoderVelocityEstimator<T> tr, dd;
   lash::VelocityFilterParams<T> pt, pd;
   pd.kind = lash::VelocityFilterKind::dirty_derivative;
   pd.bandwidth = T(200);
@@ -751,8 +751,8 @@ TYPED_TEST(RealtimeTyped, RandomFaultsNeverGiveANonFiniteTorque) {
     else if (r < 0.05) m.theta_e_valid = false;
     else if (r < 0.06) m.theta_s_valid = false;
     else if (r < 0.065) m.dtheta_e = b;
-    else if (r < 0.07) ref.ddth_sd = b;
-    else if (r < 0.072) ref.th_sd = b;
+    else if (r < 0.07) ref.ddtheta_sd = b;
+    else if (r < 0.072) ref.theta_sd = b;
     const auto cmd = c.step(m, ref);
     ASSERT_TRUE(std::isfinite(cmd.U)) << k;
     ASSERT_LE(std::fabs(cmd.U), p.U_max) << k;
@@ -830,14 +830,14 @@ TYPED_TEST(RealtimeTyped, NoAllocationInConfigureResetStep) {
 // ---------------------------------------------------------------------------------------------------
 // Discrete vs continuous on the same trajectory.
 //
-// The paper's simulation scenario (sine tracking, SPEC §7.1, 10 s) is integrated with the continuous
+// The paper's simulation scenario (sine tracking, docs/model.md §7.1, 10 s) is integrated with the continuous
 // controller (RK4, dt = 2.5e-5 s). The recorded plant trajectory is replayed through the
 // RealtimeCompensator (open loop: the compensator sees exactly the continuous run's plant states), so
 // any difference in U is the compensator's own discretisation:
 //   (a) measured velocities and acceleration, 10 kHz: the only error is first order in Ts (forward
 //       Euler on mu_hat, j0_hat; z_d held over the sample in the ZOH filter, which the law sees through
 //       Jm/K z_f'' = Jm wf^2/K (z_d - z_f) = 39 (z_d - z_f)). It peaks at the load's velocity reversal
-//       (t = 1.78 s, where mu_hat' jumps with sgn(th_s')) at 0.17 N m, 0.7 % of max |U| = 24 N m.
+//       (t = 1.78 s, where mu_hat' jumps with sgn(theta_s')) at 0.17 N m, 0.7 % of max |U| = 24 N m.
 //       Tolerance 0.25 N m (1 %) at 10 kHz, and the error must halve with Ts (order 1: ratio 0.4-0.6).
 //   (b) positions only, 10 kHz, tracking loops at 4000 rad/s (w Ts = 0.4), compared with a continuous
 //       run that uses the same acceleration source (accel_source = filter): the velocity lag ~ 2/w
@@ -868,11 +868,11 @@ std::vector<ReplayRow> continuous_run(double duration, double dt, lash::AccelSou
     lash::sim::ClosedLoopEval e;
     sys.evaluate(x, k1, t, e);
     ReplayRow r;
-    r.m.theta_e = x[lash::PlantIndex::th_e];
-    r.m.theta_s = x[lash::PlantIndex::th_s];
-    r.m.dtheta_e = x[lash::PlantIndex::dth_e];
-    r.m.dtheta_s = x[lash::PlantIndex::dth_s];
-    r.m.ddtheta_s = e.forces.ddth_s;
+    r.m.theta_e = x[lash::PlantIndex::theta_e];
+    r.m.theta_s = x[lash::PlantIndex::theta_s];
+    r.m.dtheta_e = x[lash::PlantIndex::dtheta_e];
+    r.m.dtheta_s = x[lash::PlantIndex::dtheta_s];
+    r.m.ddtheta_s = e.forces.ddtheta_s;
     r.m.has_dtheta_e = r.m.has_dtheta_s = r.m.has_ddtheta_s = true;
     r.ref = e.ref;
     r.U = e.out.U;
@@ -907,8 +907,8 @@ ReplayStats replay(const std::vector<ReplayRow>& rows, std::size_t stride, lash:
     m.dtheta_s = static_cast<T>(rows[i].m.dtheta_s);
     m.ddtheta_s = static_cast<T>(rows[i].m.ddtheta_s);
     m.has_dtheta_e = m.has_dtheta_s = m.has_ddtheta_s = true;
-    lash::ReferenceSample<T> ref{static_cast<T>(rows[i].ref.th_sd), static_cast<T>(rows[i].ref.dth_sd),
-                                 static_cast<T>(rows[i].ref.ddth_sd)};
+    lash::ReferenceSample<T> ref{static_cast<T>(rows[i].ref.theta_sd), static_cast<T>(rows[i].ref.dtheta_sd),
+                                 static_cast<T>(rows[i].ref.ddtheta_sd)};
     const auto cmd = c.step(m, ref);
     EXPECT_EQ(cmd.status, CompensatorStatus::ok);
     if (static_cast<double>(i / stride) * static_cast<double>(p.sample_period) < skip) continue;
@@ -1007,8 +1007,8 @@ template <typename T>
       &lash::ControllerOutput<T>::z,     &lash::ControllerOutput<T>::z_d,    &lash::ControllerOutput<T>::z_f,
       &lash::ControllerOutput<T>::dz_f,  &lash::ControllerOutput<T>::ddz_f,  &lash::ControllerOutput<T>::e_z,
       &lash::ControllerOutput<T>::e_s,   &lash::ControllerOutput<T>::de_s,   &lash::ControllerOutput<T>::dde_s,
-      &lash::ControllerOutput<T>::ddth_s, &lash::ControllerOutput<T>::th_ed, &lash::ControllerOutput<T>::dth_ed,
-      &lash::ControllerOutput<T>::th_eref, &lash::ControllerOutput<T>::dth_eref};
+      &lash::ControllerOutput<T>::ddtheta_s, &lash::ControllerOutput<T>::theta_ed, &lash::ControllerOutput<T>::dtheta_ed,
+      &lash::ControllerOutput<T>::theta_eref, &lash::ControllerOutput<T>::dtheta_eref};
   static_assert(sizeof(lash::ControllerOutput<T>) == 20 * sizeof(T), "a ControllerOutput field is not compared");
   for (std::size_t i = 0; i < sizeof law_fields / sizeof law_fields[0]; ++i)
     if (!same_bits(la.*law_fields[i], lb.*law_fields[i]))
@@ -1054,7 +1054,7 @@ void check_out_parameter_writes_everything(const lash::RealtimeParams<T>& p, boo
     if (k == 2) m.theta_s_valid = false;                // start fails: load_encoder_lost
     if (k >= 40 && k < 50) m.theta_e = nan;             // invalid_measurement, hold; then resync
     if (k >= 60 && k < 75) m.theta_s_valid = false;     // load lost; then load resync
-    if (k == 80) ref.dth_sd = nan;                      // invalid_reference
+    if (k == 80) ref.dtheta_sd = nan;                      // invalid_reference
     if (k == 90) m.theta_e = std::numeric_limits<T>::max() / T(4);  // numerical_fault
     if (k == 100) m.dtheta_e = nan;                     // velocity_nonfinite (measured velocities)
     if (k == 103) m.ddtheta_s = nan;                    // accel_nonfinite (measured acceleration)

@@ -1,5 +1,5 @@
-// Numerics of RealtimeCompensator<T>::step added for the issue 4 latency target
-// (lash/control/realtime_compensator.hpp): subnormal flushing of the filter and controller states,
+// Numerics of RealtimeCompensator<T>::step
+// (lash/realtime/compensator.hpp): subnormal flushing of the filter and controller states,
 // the one-comparison finiteness probe, and the split next()/commit() of the encoder differentiator.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "lash/control/realtime_compensator.hpp"
+#include "lash/realtime/compensator.hpp"
 
 namespace {
 
@@ -27,13 +27,13 @@ TYPED_TEST_SUITE(StepNumerics, Types);
 TYPED_TEST(StepNumerics, FlushSubnormal) {
   using T = TypeParam;
   using L = std::numeric_limits<T>;
-  EXPECT_EQ(lash::detail::flush_subnormal(L::denorm_min()), T(0));
-  EXPECT_EQ(lash::detail::flush_subnormal(-L::min() / T(2)), T(0));
-  EXPECT_EQ(lash::detail::flush_subnormal(L::min()), L::min());
-  EXPECT_EQ(lash::detail::flush_subnormal(-L::min()), -L::min());
-  EXPECT_EQ(lash::detail::flush_subnormal(T(1e-30)), T(1e-30));
-  EXPECT_EQ(lash::detail::flush_subnormal(L::infinity()), L::infinity());
-  EXPECT_TRUE(std::isnan(lash::detail::flush_subnormal(L::quiet_NaN())));
+  EXPECT_EQ(lash::flush_subnormal(L::denorm_min()), T(0));
+  EXPECT_EQ(lash::flush_subnormal(-L::min() / T(2)), T(0));
+  EXPECT_EQ(lash::flush_subnormal(L::min()), L::min());
+  EXPECT_EQ(lash::flush_subnormal(-L::min()), -L::min());
+  EXPECT_EQ(lash::flush_subnormal(T(1e-30)), T(1e-30));
+  EXPECT_EQ(lash::flush_subnormal(L::infinity()), L::infinity());
+  EXPECT_TRUE(std::isnan(lash::flush_subnormal(L::quiet_NaN())));
 }
 
 // A load at rest with a constant (quantised) position reading: the tracking loop's velocity estimate
@@ -75,7 +75,7 @@ TYPED_TEST(StepNumerics, NextCommitEqualsUpdate) {
   for (auto kind : {lash::VelocityFilterKind::tracking, lash::VelocityFilterKind::dirty_derivative}) {
     lash::VelocityFilterParams<T> fp;
     fp.kind = kind;
-    lash::detail::PositionDifferentiator<T> a, b;
+    lash::EncoderVelocityEstimator<T> a, b;
     a.configure(fp, T(1e-3));
     b.configure(fp, T(1e-3));
     a.reset(T(1), T(0.5));

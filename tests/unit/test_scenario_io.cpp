@@ -159,18 +159,18 @@ TEST(ScenarioIo, InitialThetaEIsOptional) {
 TEST(ScenarioIo, PresetsFollowSpecSection9) {
   lash::PlantParams<double> p;
   lash::ControllerParams<double> c;
-  ASSERT_TRUE(lash::control::apply_preset("paper_literal", p, c));
+  ASSERT_TRUE(lash::apply_preset("paper_literal", p, c));
   EXPECT_EQ(c.outer_loop_sign, 1.0);
   EXPECT_EQ(c.friction_observer.mu_nominal, lash::MuNominal::printed);
   EXPECT_EQ(p.load_torque_scaling, lash::LoadTorqueScaling::paper);
-  ASSERT_TRUE(lash::control::apply_preset("physical", p, c));
+  ASSERT_TRUE(lash::apply_preset("physical", p, c));
   EXPECT_EQ(c.outer_loop_sign, -1.0);
   EXPECT_EQ(p.load_torque_scaling, lash::LoadTorqueScaling::physical);
   EXPECT_EQ(c.model.load_torque_scaling, lash::LoadTorqueScaling::physical);
   EXPECT_EQ(c.friction_observer.mu_nominal, lash::MuNominal::consistent);
-  ASSERT_TRUE(lash::control::apply_preset("paper_corrected", p, c));
+  ASSERT_TRUE(lash::apply_preset("paper_corrected", p, c));
   EXPECT_EQ(p.load_torque_scaling, lash::LoadTorqueScaling::paper);
-  EXPECT_FALSE(lash::control::apply_preset("nonsense", p, c));
+  EXPECT_FALSE(lash::apply_preset("nonsense", p, c));
 }
 
 TEST(ScenarioIo, PresetOrderDefaultsThenPresetThenFileThenCaller) {

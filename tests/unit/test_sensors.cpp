@@ -88,10 +88,10 @@ TEST(Sensors, DelayOfWholeSamples) {
 }
 
 TEST(Sensors, Saturation) {
-  EXPECT_EQ(lash::sim::saturate(5.0, 3.0), 3.0);
-  EXPECT_EQ(lash::sim::saturate(-5.0, 3.0), -3.0);
-  EXPECT_EQ(lash::sim::saturate(1.0, 3.0), 1.0);
-  EXPECT_EQ(lash::sim::saturate(1e9, std::numeric_limits<double>::infinity()), 1e9);
+  EXPECT_EQ(lash::clamp_abs(5.0, 3.0), 3.0);
+  EXPECT_EQ(lash::clamp_abs(-5.0, 3.0), -3.0);
+  EXPECT_EQ(lash::clamp_abs(1.0, 3.0), 1.0);
+  EXPECT_EQ(lash::clamp_abs(1e9, std::numeric_limits<double>::infinity()), 1e9);
 }
 
 TEST(Sensors, ValidateNamesTheField) {

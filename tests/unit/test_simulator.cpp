@@ -16,7 +16,7 @@ namespace {
 using lash::sim::Column;
 using lash::sim::Integrator;
 
-/// A linear case: no play (C = K dth), viscous friction only, pure PD with oracle acceleration.
+/// A linear case: no play (C = K dtheta), viscous friction only, pure PD with oracle acceleration.
 /// The plant part of the closed loop is then x' = A x exactly (the controller states do not feed back).
 lash::sim::Scenario linear_case() {
   auto sc = lash::test::paper_simulation(1.0);

@@ -1,4 +1,4 @@
-// SmallLU<N> (lash/sim/small_lu.hpp): solutions against Eigen's PartialPivLU and against known
+// SmallLU<N> (lash/integrators/small_lu.hpp): solutions against Eigen's PartialPivLU and against known
 // solutions, pivoting on matrices that need it, and the singular-matrix contract (false, then NaN).
 #include <gtest/gtest.h>
 
@@ -8,11 +8,11 @@
 
 #include <Eigen/Dense>
 
-#include "lash/sim/small_lu.hpp"
+#include "lash/integrators/small_lu.hpp"
 
 namespace {
 
-using lash::sim::SmallLU;
+using lash::integrators::SmallLU;
 
 template <int N>
 void check_random(unsigned seed, double diag_shift) {

@@ -1,4 +1,4 @@
-// Gain limits (scan + bisection on the Routh verdict) against SPEC §6.5, parameter names, maps, CSV.
+// Gain limits (scan + bisection on the Routh verdict) against docs/model.md §6.5, parameter names, maps, CSV.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,8 +61,8 @@ TEST(StabilityLimits, LiteralSignHasNoStableIntervalAroundTheNominal) {
   const auto L = stability_limits(paper_params(PaperGainSet::simulation, +1.0), Side::positive, Parameter::Gk0);
   EXPECT_EQ(L.nominal_verdict, Verdict::unstable);
   EXPECT_FALSE(L.around_nominal.has_value());
-  EXPECT_TRUE(L.intervals.empty());  // unstable for every G k0 (SPEC §6.5)
-  // dth << 0: unstable for every gain choice
+  EXPECT_TRUE(L.intervals.empty());  // unstable for every G k0 (docs/model.md §6.5)
+  // dtheta << 0: unstable for every gain choice
   const auto N = stability_limits(paper_params(PaperGainSet::simulation, -1.0), Side::negative, Parameter::k2);
   EXPECT_TRUE(N.intervals.empty());
 }

@@ -1,12 +1,12 @@
-// Issue 3, point 4: the analytic error system (40) against a numerical linearisation of the full
+// The analytic error system (40) against a numerical linearisation of the full
 // non-linear simulated closed loop (lash::sim::ClosedLoopSystem, the simulator's own right-hand side).
 //
 // What is compared, and why:
-//  * Plant: paper_dynamic friction (F = G mu + a2 th_s', the model the friction observer copies, so
+//  * Plant: paper_dynamic friction (F = G mu + a2 theta_s', the model the friction observer copies, so
 //    F~ = G mu~ holds exactly), sigmoid dead zone, the same nominal values as the controller.
-//  * Operating point: th_s' = 0.3 rad/s (>> eps = 1e-3, so sgn_eps is saturated) and
-//    dth = th_e - N0 th_s = 8.6 rad (>> 4 j0 = 0.4 rad, so tanh(c dth / 2) = 1 to 1e-18): the side
-//    dth >> 0 of SPEC §4.4, i.e. steady sliding where the link carries the friction torque
+//  * Operating point: theta_s' = 0.3 rad/s (>> eps = 1e-3, so sgn_eps is saturated) and
+//    dtheta = theta_e - N0 theta_s = 8.6 rad (>> 4 j0 = 0.4 rad, so tanh(c dtheta / 2) = 1 to 1e-18): the side
+//    dtheta >> 0 of docs/model.md §4.4, i.e. steady sliding where the link carries the friction torque
 //    a0 + a2 v. In this region every non-linearity of the closed loop is saturated, so the
 //    10-state system [plant 5 | controller 5] is affine and its Jacobian is the same at every such
 //    point (it need not be an equilibrium); we take it by central finite differences of
@@ -39,7 +39,7 @@ namespace {
 struct Linearisation {
   std::vector<cd> full;      // the 10 eigenvalues of the simulator's Jacobian
   std::vector<cd> analytic;  // the 6 eigenvalues of the error system
-  double dth = 0;
+  double dtheta = 0;
 };
 
 std::vector<cd> eig(const Eigen::MatrixXd& A) {
@@ -67,10 +67,10 @@ Linearisation linearise(double s_out, J0ObserverVariant variant, double omega_f)
   const double v = 0.3;
   const double C = pp.friction.a0 + pp.friction.a2 * v;  // transmitted torque of steady sliding
   Plant<double>::State xp{};
-  xp[PlantIndex::th_s] = 0.01;
-  xp[PlantIndex::dth_s] = v;
-  xp[PlantIndex::th_e] = pp.N0 * 0.01 + C / pp.K + 4 * pp.backlash.j0;  // dth >> 4 j0
-  xp[PlantIndex::dth_e] = pp.N0 * v;
+  xp[PlantIndex::theta_s] = 0.01;
+  xp[PlantIndex::dtheta_s] = v;
+  xp[PlantIndex::theta_e] = pp.N0 * 0.01 + C / pp.K + 4 * pp.backlash.j0;  // dtheta >> 4 j0
+  xp[PlantIndex::dtheta_e] = pp.N0 * v;
   xp[PlantIndex::mu] = pp.friction.mu_c();
   sim::ClosedLoopState x0 = sys.initial_state(xp, 0.0);
 
@@ -87,7 +87,7 @@ Linearisation linearise(double s_out, J0ObserverVariant variant, double omega_f)
   }
   Linearisation L;
   L.full = eig(J);
-  L.dth = xp[PlantIndex::th_e] - pp.N0 * xp[PlantIndex::th_s];
+  L.dtheta = xp[PlantIndex::theta_e] - pp.N0 * xp[PlantIndex::theta_s];
   const analysis::ErrorSystem es(cp, analysis::Side::positive);
   L.analytic = eig(es.state_matrix());
   return L;
@@ -121,7 +121,7 @@ TEST(StabilitySimulator, LinearisedSimulatorMatchesErrorSystem) {
     for (auto v : {J0ObserverVariant::A, J0ObserverVariant::B}) {
       SCOPED_TRACE(std::string("s_out ") + std::to_string(s_out) + (v == J0ObserverVariant::A ? " A" : " B"));
       const Linearisation L4 = linearise(s_out, v, 2e4);
-      EXPECT_GT(L4.dth, 20 * 4 * 0.1);  // the dth >> 0 side
+      EXPECT_GT(L4.dtheta, 20 * 4 * 0.1);  // the dtheta >> 0 side
       const double e4 = mismatch(L4, 200.0, 10.0, 2e4);
       EXPECT_LT(e4, 1e-3);
       const double e3 = mismatch(linearise(s_out, v, 2e3), 200.0, 10.0, 2e3);
@@ -133,7 +133,7 @@ TEST(StabilitySimulator, LinearisedSimulatorMatchesErrorSystem) {
 
 TEST(StabilitySimulator, SlowAndOscillatoryModesAgreeClosely) {
   // The modes that decide the verdict: -0.00054 (j0~), -0.0342 +- 3.038j (sim A, s_out = -1), and the
-  // unstable pair at Re +0.0081 with s_out = +1 (SPEC §6.5); the z_d filter at omega_f = 2e4 moves it by ~3e-5.
+  // unstable pair at Re +0.0081 with s_out = +1 (docs/model.md §6.5); the z_d filter at omega_f = 2e4 moves it by ~3e-5.
   for (double s_out : {-1.0, +1.0}) {
     const Linearisation L = linearise(s_out, J0ObserverVariant::A, 2e4);
     double an = -1e300, fu = -1e300;

@@ -1,4 +1,4 @@
-// SPEC §2.2 / §9 acceptance test 4: the paper's sigmoid transmission (15) and the exact dead zone.
+// docs/model.md §2.2 / §9 acceptance test 4: the paper's sigmoid transmission (15) and the exact dead zone.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,14 +29,14 @@ TEST(Transmission, SigmoidIsFlatAtOrigin) {
 }
 
 TEST(Transmission, SigmoidReferenceValuesOfSpec) {
-  // SPEC §2.2: C/(K j0) at dth/j0 = 0.5, 1, 2, 4, 8, 16.
+  // docs/model.md §2.2: C/(K j0) at dtheta/j0 = 0.5, 1, 2, 4, 8, 16.
   const double K = 1.0, j0 = 0.1;
   const auto p = sigmoid(j0);
   const double r[] = {0.5, 1, 2, 4, 8, 16};
   const double expected[] = {0.0026, 0.0203, 0.1515, 0.954, 4.144, 12.00};
   const double tol[] = {5e-5, 5e-5, 5e-5, 5e-4, 5e-4, 5e-3};
   for (int i = 0; i < 6; ++i)
-    EXPECT_NEAR(lash::transmitted_torque(p, K, r[i] * j0) / (K * j0), expected[i], tol[i]) << "dth/j0 = " << r[i];
+    EXPECT_NEAR(lash::transmitted_torque(p, K, r[i] * j0) / (K * j0), expected[i], tol[i]) << "dtheta/j0 = " << r[i];
   // The headline value: C(j0) = 0.0203 K j0, independent of K and j0.
   const auto p2 = sigmoid(0.48);
   EXPECT_NEAR(lash::transmitted_torque(p2, 2.0, 0.48) / (2.0 * 0.48), 0.0203, 5e-5);
@@ -75,7 +75,7 @@ TEST(Transmission, ExactDeadzone) {
   p.deadzone_halfwidth = lash::DeadzoneHalfwidth::four_j0;
   EXPECT_DOUBLE_EQ(lash::transmitted_torque(p, K, 0.3), 0.0);
   EXPECT_NEAR(lash::transmitted_torque(p, K, 0.5), K * 0.1, 1e-15);
-  // SPEC §8.4: far from the zone, the sigmoid equals the 4 j0 dead zone.
+  // docs/model.md §8.4: far from the zone, the sigmoid equals the 4 j0 dead zone.
   const auto s = sigmoid(0.1);
   EXPECT_NEAR(lash::transmitted_torque(s, K, 8.0), lash::transmitted_torque(p, K, 8.0), 1e-12);
 }

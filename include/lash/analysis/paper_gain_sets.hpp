@@ -1,10 +1,10 @@
 #pragma once
 // The paper's two gain sets as ControllerParams, for the stability analysis and its tests.
-//   simulation (SPEC §7.1): the ControllerParams defaults (KP1 15, KD1 0.5, KP2 15, KD2 0.3, K 1,
-//                           j0 0.1, k1 1, k2 0.01, k3 1; j = lambda/v_s = 10, G k0 = 1, SPEC §7.4)
-//   experiment (SPEC §7.2): KP1 1, KD1 0.01, KP2 10, KD2 5, K 2 N m/rad, j0 0.48 rad, k1 1, k2 0.02,
-//                           k3 1; J_m, f_m, J_s, N0 as in the simulation (SPEC §7.2 [A]);
-//                           j0_hat(0) = 0.5 j0 = 0.24 rad (SPEC §7.4).
+//   simulation (docs/model.md §7.1): the ControllerParams defaults (KP1 15, KD1 0.5, KP2 15, KD2 0.3, K 1,
+//                           j0 0.1, k1 1, k2 0.01, k3 1; j = lambda/v_s = 10, G k0 = 1, docs/model.md §7.4)
+//   experiment (docs/model.md §7.2): KP1 1, KD1 0.01, KP2 10, KD2 5, K 2 N m/rad, j0 0.48 rad, k1 1, k2 0.02,
+//                           k3 1; J_m, f_m, J_s, N0 as in the simulation (docs/model.md §7.2 [A]);
+//                           j0_hat(0) = 0.5 j0 = 0.24 rad (docs/model.md §7.4).
 // Only the gains and the nominal model are touched: outer_loop_sign, variant, mode etc. are kept.
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Real polynomials for the stability analysis (SPEC §5.5, §6.2-§6.5).
+// Real polynomials for the stability analysis (docs/model.md §5.5, §6.2-§6.5).
 //
 //   P(p) = c_0 + c_1 p + ... + c_n p^n,   stored ascending (coefficient k multiplies p^k).
 //
@@ -13,7 +13,7 @@
 // characteristic_polynomial(A) is det(pI - A): balancing (exact diagonal similarity), orthogonal
 // Hessenberg reduction, then La Budde's recursion (Rehman & Ipsen, SIAM J. Matrix Anal. Appl. 2011),
 // which is far more accurate than Faddeev-LeVerrier on matrices whose eigenvalues span decades (the
-// 6x6 error system of SPEC §6.1 has roots from -478 to -0.00054; Faddeev-LeVerrier loses 5 digits of
+// 6x6 error system of docs/model.md §6.1 has roots from -478 to -0.00054; Faddeev-LeVerrier loses 5 digits of
 // its constant coefficient there).
 //
 // Not real-time code: functions allocate and may throw std::invalid_argument on bad input.

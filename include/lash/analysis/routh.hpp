@@ -1,5 +1,5 @@
 #pragma once
-// Routh-Hurwitz criterion for any real polynomial P(p) = c_n p^n + ... + c_0 (SPEC §6.2, §6.5).
+// Routh-Hurwitz criterion for any real polynomial P(p) = c_n p^n + ... + c_0 (docs/model.md §6.2, §6.5).
 //
 // The Routh array has rows for p^n, p^(n-1), ..., p^0. Row p^n holds c_n, c_(n-2), ...; row p^(n-1)
 // holds c_(n-1), c_(n-3), ...; each later entry is r(i,k) = r(i-2,k+1) - r(i-2,0) r(i-1,k+1) / r(i-1,0).

@@ -1,7 +1,7 @@
 #pragma once
-// Gain limits and 2-D stability maps of the error system (40) (SPEC §6.5).
+// Gain limits and 2-D stability maps of the error system (40) (docs/model.md §6.5).
 //
-// "Stable" always means: the Routh verdict of the closed-form characteristic polynomial (SPEC §6.2,
+// "Stable" always means: the Routh verdict of the closed-form characteristic polynomial (docs/model.md §6.2,
 // lash/analysis/error_system.hpp) is `stable` (all six roots in Re p < 0). Marginal counts as not
 // stable. The other parameters stay at their values in the ControllerParams given.
 //

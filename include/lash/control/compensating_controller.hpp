@@ -1,25 +1,25 @@
 #pragma once
 // The adaptive friction/backlash compensating controller of Merzouki et al. (2004), in continuous time.
 //
-// Law (31) in the motor-side-reference form of SPEC §5.4 (identical to (31) for any s_out):
-//   U = Jm/K z_f'' + fm/K z_f' + (Jm N0 + Js') th_sd'' + fm N0 th_sd'
-//       - KP1 (th_e - th_eref) - KD1 (th_e' - th_eref') - k1 e_z + F_hat'
-//   th_eref  = N0 th_sd + z_f/K + th_ed,     th_eref' = N0 th_sd' + z_f'/K + th_ed'
-//   th_ed    = s_out (KD2 e_s' + KP2 e_s)    (32),  th_ed' = s_out (KD2 e_s'' + KP2 e_s')
-//   z_d      = Js th_sd'' + F_hat - w_hat    (27)   [physical: (Js th_sd'' + F_hat)/N0 - w_hat, §8.1]
-//   z = K (th_e - N0 th_s),  e_z = z - z_f,  e_s = th_s - th_sd
+// Law (31) in the motor-side-reference form of docs/model.md §5.4 (identical to (31) for any s_out):
+//   U = Jm/K z_f'' + fm/K z_f' + (Jm N0 + Js') theta_sd'' + fm N0 theta_sd'
+//       - KP1 (theta_e - theta_eref) - KD1 (theta_e' - theta_eref') - k1 e_z + F_hat'
+//   theta_eref  = N0 theta_sd + z_f/K + theta_ed,     theta_eref' = N0 theta_sd' + z_f'/K + theta_ed'
+//   theta_ed    = s_out (KD2 e_s' + KP2 e_s)    (32),  theta_ed' = s_out (KD2 e_s'' + KP2 e_s')
+//   z_d      = Js theta_sd'' + F_hat - w_hat    (27)   [physical: (Js theta_sd'' + F_hat)/N0 - w_hat, §8.1]
+//   z = K (theta_e - N0 theta_s),  e_z = z - z_f,  e_s = theta_s - theta_sd
 //   (Js' = Js and F_hat' = F_hat for the paper plant; Js/N0 and F_hat/N0 for the physical plant.)
 // z_f, z_f', z_f'' come from the state-variable filter x1' = x2, x2' = wf^2 (z_d - x1) - 2 zeta wf x2
-// (SPEC §5.6); e_s'' uses th_s'' from the plant (accel_source = oracle) or a dirty derivative
-// a_f = wa (th_s' - y), y' = a_f (accel_source = filter).
-// Observers: friction (11)  mu_hat' = -j mu_hat + j mu_c sgn_eps(th_s') - k0 e_s,  F_hat = G mu_hat + a2 th_s'
+// (docs/model.md §5.6); e_s'' uses theta_s'' from the plant (accel_source = oracle) or a dirty derivative
+// a_f = wa (theta_s' - y), y' = a_f (accel_source = filter).
+// Observers: friction (11)  mu_hat' = -j mu_hat + j mu_c sgn_eps(theta_s') - k0 e_s,  F_hat = G mu_hat + a2 theta_s'
 //            backlash (38)  j0_hat' = -k2 e_s - k3 e_s' (A) | -k2 e_s' - k3 e_s (B),
-//                           w_hat = -4 K j0_hat tanh(c_hat dth / 2)  (35)
+//                           w_hat = -4 K j0_hat tanh(c_hat dtheta / 2)  (35)
 //
 // Controller state xc = [mu_hat, j0_hat, x1 (= z_f), x2 (= z_f'), y (accel filter)].
 // Units: rad, rad/s, rad/s^2, N m. Immutable: the object holds parameters and derived constants only;
 // evaluate() is a pure, noexcept, allocation-free function of (xc, input, reference). C++17.
-// Numerics: tanh in sgn_eps and in (35) is lash::fast_tanh (lash/model/fast_tanh.hpp, <= 1.52 ulp, a
+// Numerics: tanh in sgn_eps and in (35) is lash::fast_tanh (lash/core/fast_tanh.hpp, <= 1.52 ulp, a
 // third to a half of the cost of glibc's tanh); sgn_eps(v) is evaluated as tanh(v * (1/eps)) and z_f/K
 // as z_f * (1/K), with the reciprocals and the other parameter products precomputed by the constructor.
 // The two tanh are nonlinear_terms(), computed once per evaluation (the tanh of (35) is reused by the
@@ -32,7 +32,7 @@
 
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
-#include "lash/model/fast_tanh.hpp"
+#include "lash/core/fast_tanh.hpp"
 #include "lash/model/sign.hpp"
 #include "lash/model/transmission.hpp"
 
@@ -49,12 +49,12 @@ namespace lash {
 /// What the continuous-time controller reads from the plant (measured or estimated).
 template <typename T>
 struct ControllerInput {
-  T th_e = T(0), dth_e = T(0);  ///< motor-side reducer position [rad] and velocity [rad/s]
-  T th_s = T(0), dth_s = T(0);  ///< load position [rad] and velocity [rad/s]
-  T ddth_s = T(0);              ///< load acceleration [rad/s^2], used when accel_source = oracle
+  T theta_e = T(0), dtheta_e = T(0);  ///< motor-side reducer position [rad] and velocity [rad/s]
+  T theta_s = T(0), dtheta_s = T(0);  ///< load position [rad] and velocity [rad/s]
+  T ddtheta_s = T(0);              ///< load acceleration [rad/s^2], used when accel_source = oracle
 };
 
-/// The command and every internal signal of one evaluation (SPEC §7.3 names).
+/// The command and every internal signal of one evaluation (docs/model.md §7.3 names).
 template <typename T>
 struct ControllerOutput {
   T U = T(0);                                   ///< control torque [N m]
@@ -62,9 +62,9 @@ struct ControllerOutput {
   T mu_hat = T(0), j0_hat = T(0), c_hat = T(0); ///< observer states, sigmoid steepness [1/rad]
   T z = T(0), z_d = T(0), z_f = T(0), dz_f = T(0), ddz_f = T(0), e_z = T(0);  ///< [N m, N m/s, N m/s^2]
   T e_s = T(0), de_s = T(0), dde_s = T(0);      ///< load errors
-  T ddth_s = T(0);                              ///< load acceleration used by the law
-  T th_ed = T(0), dth_ed = T(0);                ///< outer-loop output (32)
-  T th_eref = T(0), dth_eref = T(0);            ///< motor-side reference (SPEC §5.4)
+  T ddtheta_s = T(0);                              ///< load acceleration used by the law
+  T theta_ed = T(0), dtheta_ed = T(0);                ///< outer-loop output (32)
+  T theta_eref = T(0), dtheta_eref = T(0);            ///< motor-side reference (docs/model.md §5.4)
 };
 
 struct ControllerIndex {
@@ -106,8 +106,7 @@ class CompensatingController {
     mu_c_ = p.mu_c();
     c_fixed_ = T(1) / (T(2) * p.backlash_observer.j0_hat0);
     c_true_ = T(1) / (T(2) * p.model.j0);
-    const bool phys = p.model.load_torque_scaling == LoadTorqueScaling::physical;
-    inv_scale_ = phys ? T(1) / p.model.N0 : T(1);
+    inv_scale_ = T(1) / load_torque_scale(p.model.load_torque_scaling, p.model.N0);
     sw_.observers = p.mode == ControllerMode::compensated;
     sw_.pure_pd = p.mode == ControllerMode::pure_pd;
     sw_.accel_filter = p.accel_source == AccelSource::filter;
@@ -152,7 +151,7 @@ class CompensatingController {
     x[ControllerIndex::mu_hat] = p_.friction_observer.mu_hat0;
     x[ControllerIndex::j0_hat] = p_.backlash_observer.j0_hat0;
     x[ControllerIndex::dz_f] = T(0);
-    x[ControllerIndex::accel] = in.dth_s;
+    x[ControllerIndex::accel] = in.dtheta_s;
     ControllerOutput<T> o;
     x[ControllerIndex::z_f] = T(0);
     compute_zd(sw_, x, in, ref, nonlinear_terms(sw_, x, in).th, o);
@@ -161,8 +160,8 @@ class CompensatingController {
   }
 
   /// The two transcendental terms of the law, the longest dependency chains of an evaluation:
-  ///   th  = tanh(c_hat dth / 2), dth = th_e - N0 th_s     (35; also the regressor of (38))
-  ///   sgn = sgn_eps(th_s')                                (11)
+  ///   th  = tanh(c_hat dtheta / 2), dtheta = theta_e - N0 theta_s     (35; also the regressor of (38))
+  ///   sgn = sgn_eps(theta_s')                                (11)
   /// Both are 0 when the observers are off. They depend only on xc[j0_hat] and the input, so a
   /// sampled caller can start them before its other bookkeeping (RealtimeCompensator::step does).
   struct Nonlinear {
@@ -177,10 +176,10 @@ class CompensatingController {
       noexcept {
     Nonlinear n;
     if (sw.observers) {
-      // c_hat / 2 (exact: halving) is the factor of dth in (35).
-      n.th = fast_tanh(half_c_hat(sw, x[ControllerIndex::j0_hat]) * (in.th_e - p_.model.N0 * in.th_s));
-      n.sgn = sw.sign_smooth ? fast_tanh(in.dth_s * inv_eps_)
-                             : (in.dth_s > T(0) ? T(1) : (in.dth_s < T(0) ? T(-1) : T(0)));
+      // c_hat / 2 (exact: halving) is the factor of dtheta in (35).
+      n.th = fast_tanh(half_c_hat(sw, x[ControllerIndex::j0_hat]) * (in.theta_e - p_.model.N0 * in.theta_s));
+      n.sgn = sw.sign_smooth ? fast_tanh(in.dtheta_s * inv_eps_)
+                             : sign(in.dtheta_s);
     }
     return n;
   }
@@ -207,11 +206,11 @@ class CompensatingController {
     const T s_out = p_.outer_loop_sign;
 
     // Load errors and the acceleration the law uses.
-    out.e_s = in.th_s - ref.th_sd;
-    out.de_s = in.dth_s - ref.dth_sd;
-    const T a_filt = p_.filters.omega_a * (in.dth_s - x[ControllerIndex::accel]);
-    out.ddth_s = sw.accel_filter ? a_filt : in.ddth_s;
-    out.dde_s = out.ddth_s - ref.ddth_sd;
+    out.e_s = in.theta_s - ref.theta_sd;
+    out.de_s = in.dtheta_s - ref.dtheta_sd;
+    const T a_filt = p_.filters.omega_a * (in.dtheta_s - x[ControllerIndex::accel]);
+    out.ddtheta_s = sw.accel_filter ? a_filt : in.ddtheta_s;
+    out.dde_s = out.ddtheta_s - ref.ddtheta_sd;
 
     // Observers and z_d (27).
     compute_zd(sw, x, in, ref, nl.th, out);
@@ -227,20 +226,20 @@ class CompensatingController {
     }
 
     // Outer loop (32) and motor-side reference (§5.4).
-    out.th_ed = s_out * (g.KD2 * out.de_s + g.KP2 * out.e_s);
-    out.dth_ed = s_out * (g.KD2 * out.dde_s + g.KP2 * out.de_s);
-    out.th_eref = m.N0 * ref.th_sd + out.z_f * inv_K_ + out.th_ed;
-    out.dth_eref = m.N0 * ref.dth_sd + out.dz_f * inv_K_ + out.dth_ed;
-    out.z = m.K * (in.th_e - m.N0 * in.th_s);
+    out.theta_ed = s_out * (g.KD2 * out.de_s + g.KP2 * out.e_s);
+    out.dtheta_ed = s_out * (g.KD2 * out.dde_s + g.KP2 * out.de_s);
+    out.theta_eref = m.N0 * ref.theta_sd + out.z_f * inv_K_ + out.theta_ed;
+    out.dtheta_eref = m.N0 * ref.dtheta_sd + out.dz_f * inv_K_ + out.dtheta_ed;
+    out.z = m.K * (in.theta_e - m.N0 * in.theta_s);
     out.e_z = out.z - out.z_f;
 
-    const T pd = neg_KP1_ * (in.th_e - out.th_eref) - g.KD1 * (in.dth_e - out.dth_eref);
+    const T pd = neg_KP1_ * (in.theta_e - out.theta_eref) - g.KD1 * (in.dtheta_e - out.dtheta_eref);
     if (sw.pure_pd) {
       out.U = pd;
     } else {
       // Summed so that the term on the longest dependency chain (z_f'' <- z_d <- w_hat <- tanh) is
       // added last: one multiply-add after it instead of seven additions (step() latency).
-      const T early = ((fm_K_ * out.dz_f + ff_acc_ * ref.ddth_sd) + (ff_vel_ * ref.dth_sd + pd)) +
+      const T early = ((fm_K_ * out.dz_f + ff_acc_ * ref.ddtheta_sd) + (ff_vel_ * ref.dtheta_sd + pd)) +
                       (out.F_hat * inv_scale_ - g.k1 * out.e_z);
       out.U = early + Jm_K_ * out.ddz_f;
     }
@@ -264,7 +263,7 @@ class CompensatingController {
     dx[ControllerIndex::accel] = a_filt;
   }
 
-  /// Sigmoid steepness c_hat used by the disturbing-torque observer (SPEC §4.2).
+  /// Sigmoid steepness c_hat used by the disturbing-torque observer (docs/model.md §4.2).
   T c_hat(T j0_hat) const noexcept {
     if (sw_.c_online) {
       const T jm = p_.backlash_observer.j0_min;
@@ -273,7 +272,7 @@ class CompensatingController {
     return c_const_;  // oracle: c_true_, fixed_initial (and any other value): c_fixed_
   }
 
-  /// c_hat / 2, the factor of dth in (35): 1 / (4 max(j0_hat, j0_min)) online, else the constant.
+  /// c_hat / 2, the factor of dtheta in (35): 1 / (4 max(j0_hat, j0_min)) online, else the constant.
   template <typename S>
   T half_c_hat(const S& sw, T j0_hat) const noexcept {
     if (sw.c_online) {
@@ -297,7 +296,7 @@ class CompensatingController {
   T mu_c() const noexcept { return mu_c_; }
 
  private:
-  /// F_hat, w_hat (35) and z_d (27) into `out`, with th = tanh(c_hat dth / 2) (nonlinear_terms()).
+  /// F_hat, w_hat (35) and z_d (27) into `out`, with th = tanh(c_hat dtheta / 2) (nonlinear_terms()).
   template <typename S>
   void compute_zd(const S& sw, const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref, T th,
                   ControllerOutput<T>& out) const noexcept {
@@ -306,16 +305,16 @@ class CompensatingController {
     out.j0_hat = x[ControllerIndex::j0_hat];
     out.c_hat = sw.c_online ? c_hat(out.j0_hat) : c_const_;
     if (sw.observers) {
-      out.F_hat = m.G * out.mu_hat + m.a2 * in.dth_s;
+      out.F_hat = m.G * out.mu_hat + m.a2 * in.dtheta_s;
       out.w_hat = neg_4K_ * out.j0_hat * th;  // sigmoid_disturbing_torque (lash/model/transmission.hpp)
     } else {
       out.F_hat = T(0);
       out.w_hat = T(0);
     }
-    out.z_d = (m.Js * ref.ddth_sd + out.F_hat) * inv_scale_ - out.w_hat;
+    out.z_d = (m.Js * ref.ddtheta_sd + out.F_hat) * inv_scale_ - out.w_hat;
   }
 
-  /// (38), optionally times the regressor th = tanh(c_hat dth / 2), with the projection of SPEC §4.4.
+  /// (38), optionally times the regressor th = tanh(c_hat dtheta / 2), with the projection of docs/model.md §4.4.
   template <typename S>
   T j0_hat_rate(const S& sw, const ControllerOutput<T>& out, T th) const noexcept {
     const BacklashObserverParams<T>& b = p_.backlash_observer;

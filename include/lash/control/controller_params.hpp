@@ -1,22 +1,23 @@
 #pragma once
-// Parameters of the compensating controller (SPEC §3-§5, §9). Plain aggregates with a default on every
+// Parameters of the compensating controller (docs/model.md §3-§5, §9). Plain aggregates with a default on every
 // field (the paper_corrected preset with the paper's simulation gains) and validate() naming the field.
 // C++17, no allocation, usable on embedded targets.
-#include "lash/model/param_error.hpp"
+#include "lash/core/math.hpp"
+#include "lash/core/param_error.hpp"
 #include "lash/model/plant.hpp"
 
 namespace lash {
 
-/// Which controller runs (SPEC §5.7).
+/// Which controller runs (docs/model.md §5.7).
 enum class ControllerMode {
   compensated = 0,    ///< law (31) with both observers
   observers_off = 1,  ///< "before compensation": same law with F_hat = w_hat = 0
-  pure_pd = 2         ///< U = -KP1 (th_e - th_eref) - KD1 (th_e' - th_eref'), z_d = 0
+  pure_pd = 2         ///< U = -KP1 (theta_e - theta_eref) - KD1 (theta_e' - theta_eref'), z_d = 0
 };
-enum class MuNominal { printed = 0, consistent = 1 };        ///< SPEC §3.3
-enum class J0ObserverVariant { A = 0, B = 1 };               ///< SPEC §4.3
-enum class CMode { fixed_initial = 0, online = 1, oracle = 2 };  ///< SPEC §4.2 (`true` in TOML = oracle)
-enum class AccelSource { oracle = 0, filter = 1 };           ///< SPEC §5.6
+enum class MuNominal { printed = 0, consistent = 1 };        ///< docs/model.md §3.3
+enum class J0ObserverVariant { A = 0, B = 1 };               ///< docs/model.md §4.3
+enum class CMode { fixed_initial = 0, online = 1, oracle = 2 };  ///< docs/model.md §4.2 (`true` in TOML = oracle)
+enum class AccelSource { oracle = 0, filter = 1 };           ///< docs/model.md §5.6
 
 /// The model the controller believes in ("supposed known" quantities). Defaults equal the plant's.
 template <typename T>
@@ -52,7 +53,7 @@ struct NominalModel {
   }
 };
 
-/// PD gains of the inner (C1, motor) and outer (C2, load) blocks and k1 (SPEC §5.3, §7.1).
+/// PD gains of the inner (C1, motor) and outer (C2, load) blocks and k1 (docs/model.md §5.3, §7.1).
 template <typename T>
 struct Gains {
   T KP1 = T(15), KD1 = T(0.5), KP2 = T(15), KD2 = T(0.3), k1 = T(1);
@@ -66,10 +67,10 @@ struct Gains {
   }
 };
 
-/// Friction observer, eq. (11): mu_hat' = -j mu_hat + j mu_c sgn_eps(th_s') - k0 e_s.
+/// Friction observer, eq. (11): mu_hat' = -j mu_hat + j mu_c sgn_eps(theta_s') - k0 e_s.
 template <typename T>
 struct FrictionObserverParams {
-  T k0 = T(0.0625);    ///< observer gain [1/(rad s)] (SPEC §7.4: G k0 = 1)
+  T k0 = T(0.0625);    ///< observer gain [1/(rad s)] (docs/model.md §7.4: G k0 = 1)
   T lambda = T(1);     ///< filter constant [rad/s^2]; j = lambda / v_s
   MuNominal mu_nominal = MuNominal::consistent;
   T mu_hat0 = T(0);    ///< initial estimate
@@ -89,12 +90,12 @@ struct BacklashObserverParams {
   J0ObserverVariant variant = J0ObserverVariant::A;
   T k2 = T(0.01);
   T k3 = T(1);
-  T j0_hat0 = T(0.05);       ///< initial estimate [rad] (SPEC §7.4: 0.5 j0)
+  T j0_hat0 = T(0.05);       ///< initial estimate [rad] (docs/model.md §7.4: 0.5 j0)
   CMode c_mode = CMode::fixed_initial;
   T j0_min = T(1e-3);        ///< c_mode = online: c_hat = 1/(2 max(j0_hat, j0_min)) [rad]
-  bool projection = false;   ///< keep j0_hat in [0, j0_max] (SPEC §4.4)
+  bool projection = false;   ///< keep j0_hat in [0, j0_max] (docs/model.md §4.4)
   T j0_max = T(1);           ///< [rad]
-  bool regressor = false;    ///< multiply (38) by tanh(c_hat dth / 2) (SPEC §4.4)
+  bool regressor = false;    ///< multiply (38) by tanh(c_hat dtheta / 2) (docs/model.md §4.4)
   ParamError validate() const noexcept {
     LASH_RETURN_IF_INVALID(detail::require_nonnegative("backlash_observer.k2", k2));
     LASH_RETURN_IF_INVALID(detail::require_nonnegative("backlash_observer.k3", k3));
@@ -107,7 +108,7 @@ struct BacklashObserverParams {
   }
 };
 
-/// Derivative filters (SPEC §5.6): state-variable filter on z_d and the dirty derivative of th_s'.
+/// Derivative filters (docs/model.md §5.6): state-variable filter on z_d and the dirty derivative of theta_s'.
 template <typename T>
 struct FilterParams {
   T omega_f = T(200);  ///< z_d filter natural frequency [rad/s]
@@ -124,7 +125,7 @@ struct FilterParams {
 template <typename T>
 struct ControllerParams {
   ControllerMode mode = ControllerMode::compensated;
-  T outer_loop_sign = T(-1);   ///< s_out of eq. (32): +1 printed, -1 corrected (SPEC §5.5)
+  T outer_loop_sign = T(-1);   ///< s_out of eq. (32): +1 printed, -1 corrected (docs/model.md §5.5)
   AccelSource accel_source = AccelSource::oracle;
   NominalModel<T> model{};
   Gains<T> gains{};
@@ -144,13 +145,12 @@ struct ControllerParams {
     return {};
   }
 
-  /// Friction-filter pole j = lambda / |v_s| [1/s] (SPEC §3.2).
+  /// Friction-filter pole j = lambda / |v_s| [1/s] (docs/model.md §3.2).
   T friction_pole() const noexcept { return friction_observer.lambda / model.v_s; }
-  /// Nominal friction coefficient mu_c (SPEC §3.3): a0/G (consistent) or pi^2 a0 / (4 G) (printed,
+  /// Nominal friction coefficient mu_c (docs/model.md §3.3): a0/G (consistent) or pi^2 a0 / (4 G) (printed,
   /// i.e. pi a0 / (2 a^2 P0) with a^2 P0 = 2 G / pi).
   T mu_c() const noexcept {
-    const T pi = T(3.14159265358979323846);
-    return friction_observer.mu_nominal == MuNominal::printed ? pi * pi * model.a0 / (T(4) * model.G)
+    return friction_observer.mu_nominal == MuNominal::printed ? pi_v<T> * pi_v<T> * model.a0 / (T(4) * model.G)
                                                               : model.a0 / model.G;
   }
 };

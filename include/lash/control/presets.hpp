@@ -1,5 +1,5 @@
 #pragma once
-// Configuration presets (SPEC §9). A preset is a set of values applied to the parameter structs
+// Configuration presets (docs/model.md §9). A preset is a set of values applied to the parameter structs
 // AFTER their defaults and BEFORE any key of a scenario file, so every key stays overridable.
 //
 // | key                                   | paper_literal  | paper_corrected (default) | physical      |
@@ -12,8 +12,8 @@
 // | plant: friction tustin_level, backlash sigmoid                                     (all three)   |
 // | filters.omega_f = 200 rad/s, accel_source = oracle                                 (all three)   |
 //
-// With paper_literal the outer loop has the printed sign and the base loop is unstable (SPEC §5.5):
-// simulations show a growing oscillation. `physical` uses the paper's gains, which SPEC §8.1 shows
+// With paper_literal the outer loop has the printed sign and the base loop is unstable (docs/model.md §5.5):
+// simulations show a growing oscillation. `physical` uses the paper's gains, which docs/model.md §8.1 shows
 // need retuning for that plant.
 //
 // Header only, C++17, no exceptions, no allocation: failure is a return value (the io layer turns it
@@ -24,7 +24,7 @@
 #include "lash/control/controller_params.hpp"
 #include "lash/model/plant.hpp"
 
-namespace lash::control {
+namespace lash {
 
 enum class Preset { paper_literal = 0, paper_corrected = 1, physical = 2 };
 
@@ -55,7 +55,7 @@ inline void apply_preset(Preset p, PlantParams<T>& plant, ControllerParams<T>& c
   ctrl.model.load_torque_scaling = s;
   ctrl.outer_loop_sign = (p == Preset::paper_literal) ? T(1) : T(-1);
   ctrl.friction_observer.mu_nominal = (p == Preset::paper_literal) ? MuNominal::printed : MuNominal::consistent;
-  // Rows common to all three presets (SPEC §9).
+  // Rows common to all three presets (docs/model.md §9).
   ctrl.backlash_observer.variant = J0ObserverVariant::A;
   ctrl.backlash_observer.c_mode = CMode::fixed_initial;
   ctrl.backlash_observer.projection = false;
@@ -75,4 +75,4 @@ inline bool apply_preset(std::string_view name, PlantParams<T>& plant, Controlle
   return true;
 }
 
-}  // namespace lash::control
+}  // namespace lash

@@ -1,20 +1,21 @@
 #pragma once
-// Desired load trajectory th_s^d(t) with its first two derivatives (SPEC §7.1, §7.2).
-//   sine:  th_sd = offset + A sin(2 pi f t + phase)
-//   step:  th_sd = offset + A for t >= t0 (regulation: offset 0, A 0 gives th_sd = 0 for t >= 0)
+// Desired load trajectory theta_s^d(t) with its first two derivatives (docs/model.md §7.1, §7.2).
+//   sine:  theta_sd = offset + A sin(2 pi f t + phase)
+//   step:  theta_sd = offset + A for t >= t0 (regulation: offset 0, A 0 gives theta_sd = 0 for t >= 0)
 //   constant is a step with t0 = 0.
 // Real-time safe, noexcept, C++17.
 #include <cmath>
 
-#include "lash/model/param_error.hpp"
+#include "lash/core/math.hpp"
+#include "lash/core/param_error.hpp"
 
 namespace lash {
 
 template <typename T>
 struct ReferenceSample {
-  T th_sd = T(0);    ///< desired load position [rad]
-  T dth_sd = T(0);   ///< desired load velocity [rad/s]
-  T ddth_sd = T(0);  ///< desired load acceleration [rad/s^2]
+  T theta_sd = T(0);    ///< desired load position [rad]
+  T dtheta_sd = T(0);   ///< desired load velocity [rad/s]
+  T ddtheta_sd = T(0);  ///< desired load acceleration [rad/s^2]
 };
 
 enum class ReferenceKind { sine = 0, step = 1 };
@@ -23,7 +24,7 @@ template <typename T>
 struct ReferenceParams {
   ReferenceKind kind = ReferenceKind::sine;
   T amplitude = T(0.5);   ///< [rad]
-  T frequency = T(0.1);   ///< sine frequency [Hz] (0.1 Hz = 0.2 pi rad/s, SPEC §7.1)
+  T frequency = T(0.1);   ///< sine frequency [Hz] (0.1 Hz = 0.2 pi rad/s, docs/model.md §7.1)
   T phase = T(0);         ///< [rad]
   T offset = T(0);        ///< [rad]
   T t0 = T(0);            ///< step time [s]
@@ -46,13 +47,13 @@ template <typename T>
 inline ReferenceSample<T> sample_reference(const ReferenceParams<T>& r, T t) noexcept {
   ReferenceSample<T> s;
   if (r.kind == ReferenceKind::sine) {
-    const T w = T(2) * T(3.14159265358979323846) * r.frequency;
+    const T w = T(2) * pi_v<T> * r.frequency;
     const T ph = w * t + r.phase;
-    s.th_sd = r.offset + r.amplitude * std::sin(ph);
-    s.dth_sd = r.amplitude * w * std::cos(ph);
-    s.ddth_sd = -r.amplitude * w * w * std::sin(ph);
+    s.theta_sd = r.offset + r.amplitude * std::sin(ph);
+    s.dtheta_sd = r.amplitude * w * std::cos(ph);
+    s.ddtheta_sd = -r.amplitude * w * w * std::sin(ph);
   } else {
-    s.th_sd = r.offset + (t >= r.t0 ? r.amplitude : T(0));
+    s.theta_sd = r.offset + (t >= r.t0 ? r.amplitude : T(0));
   }
   return s;
 }

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "lash/model/param_error.hpp"
+#include "lash/core/param_error.hpp"
 
 namespace lash {
 

@@ -44,7 +44,7 @@ std::string trajectory_csv(const sim::Trajectory& traj, int significant_digits =
 /// Format one number as the CSV writer does.
 std::string format_csv_number(double v, int significant_digits = 10);
 
-/// Transmitted torque curves for Fig. 3 (SPEC §7.3): columns dtheta_over_j0, C_sigmoid_over_Kj0,
+/// Transmitted torque curves for Fig. 3 (docs/model.md §7.3): columns dtheta_over_j0, C_sigmoid_over_Kj0,
 /// C_deadzone_j0_over_Kj0, C_deadzone_4j0_over_Kj0 over dtheta/j0 in [-range, range], computed with
 /// lash::transmitted_torque (K = 1, j0 = 1, so values are already normalised).
 std::string transmission_csv(double range = 16.0, int points = 1601);

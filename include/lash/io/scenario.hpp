@@ -2,7 +2,7 @@
 // Scenario files (TOML): load, override, validate, and write back. The format is documented in
 // docs/scenarios.md; every key maps one to one onto a field of lash::sim::Scenario.
 //
-// Order of application:  struct defaults -> preset (SPEC §9) -> keys of the file -> --set overrides.
+// Order of application:  struct defaults -> preset (docs/model.md §9) -> keys of the file -> --set overrides.
 // The preset is the file's top-level `preset` key unless the caller passes one (a CLI --preset wins).
 // [controller.model] fields that the file does not give default to the plant's values as read.
 //
@@ -25,7 +25,7 @@
 
 namespace lash::io {
 
-/// Which runs a scenario file asks for ([runs] table) and the baseline controller (SPEC §5.7).
+/// Which runs a scenario file asks for ([runs] table) and the baseline controller (docs/model.md §5.7).
 struct RunPlan {
   bool baseline = true;
   bool compensated = true;

@@ -1,20 +1,21 @@
 #pragma once
-// Load-side friction models of the plant (the "truth"), SPEC §2.3.
+// Load-side friction models of the plant (the "truth"), docs/model.md §2.3.
 //
 //   tustin_level  (default) F = [a0 + (a1 - a0) exp(-|v|/v_s)] sgn_eps(v) + a2 v      static level a1
 //   tustin_excess           F = [a0 + a1 exp(-|v|/v_s)] sgn_eps(v) + a2 v             static level a0 + a1
 //   tustin_gauss            F = [a0 + (a1 - a0) exp(-(v/v_s)^2)] sgn_eps(v) + a2 v    static level a1
 //   paper_dynamic           F = G mu + a2 v,  dmu/dt = -j mu + j mu_c sgn_eps(v),  j = lambda/v_s,
-//                           mu_c = a0/G (SPEC §2.3.2; the model the friction observer copies)
+//                           mu_c = a0/G (docs/model.md §2.3.2; the model the friction observer copies)
 //
 // v = dtheta_s/dt [rad/s]; a0, a1 [N m]; a2 [N m s/rad]; v_s [rad/s]; G [N m]; lambda [rad/s^2].
 // Optional Karnopp stick band (stick_band > 0): while |v| < stick_band, friction balances the applied
-// torque up to the static level, so a load at rest stays at rest (SPEC §7.4).
+// torque up to the static level, so a load at rest stays at rest (docs/model.md §7.4).
 //
 // Real-time safe, noexcept, C++17; T = float or double.
 #include <cmath>
 
-#include "lash/model/param_error.hpp"
+#include "lash/core/math.hpp"
+#include "lash/core/param_error.hpp"
 #include "lash/model/sign.hpp"
 
 namespace lash {
@@ -27,7 +28,7 @@ struct FrictionParams {
   T a0 = T(8);        ///< Coulomb torque [N m]
   T a1 = T(10.5);     ///< stiction torque [N m]
   T a2 = T(16);       ///< viscous coefficient [N m s/rad]
-  T v_s = T(0.1);     ///< Stribeck velocity [rad/s] (SPEC §7.4 assumption)
+  T v_s = T(0.1);     ///< Stribeck velocity [rad/s] (docs/model.md §7.4 assumption)
   T eps = T(1e-3);    ///< sign smoothing [rad/s]; 0 = exact sign
   T stick_band = T(0);  ///< Karnopp band [rad/s]; 0 = off
   T G = T(16);        ///< paper_dynamic: torque per unit mu, G = pi P0 a^2 / 2 [N m]
@@ -96,10 +97,10 @@ inline T friction_state_derivative(const FrictionParams<T>& p, T v, T mu) noexce
   return -j * mu + j * p.mu_c() * sgn_eps(v, p.eps);
 }
 
-/// Contact-model friction, SPEC §2.3.1, eq. (7): F1 = pi P0 a^2 mu / 2 (nearly static mode).
+/// Contact-model friction, docs/model.md §2.3.1, eq. (7): F1 = pi P0 a^2 mu / 2 (nearly static mode).
 template <typename T>
 inline T contact_friction_F1(T P0, T a, T mu) noexcept {
-  return T(3.14159265358979323846) * P0 * a * a * mu / T(2);
+  return pi_v<T> * P0 * a * a * mu / T(2);
 }
 
 /// Half-ellipse pressure distribution, eq. (1): P(x) = P0 sqrt(1 - x^2/a^2) on [-a, a], 0 outside.

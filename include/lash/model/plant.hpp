@@ -1,12 +1,12 @@
 #pragma once
-// Two-mass actuator with a flexible link, a dead zone and load friction: SPEC §2.1, eqs (20)-(23).
+// Two-mass actuator with a flexible link, a dead zone and load friction: docs/model.md §2.1, eqs (20)-(23).
 //
-//   load   J_s th_s'' + F = S C          S = 1 (load_torque_scaling = paper, eq. 20a as printed)
-//                                        S = N0 (physical, SPEC §8.1: the gear delivers N0 C)
-//   motor  J_m th_e'' + f_m th_e' + C = U
-//   link   C = K dth + w,  dth = th_e - N0 th_s          (21), (22); C from lash/model/transmission.hpp
+//   load   J_s theta_s'' + F = S C          S = 1 (load_torque_scaling = paper, eq. 20a as printed)
+//                                        S = N0 (physical, docs/model.md §8.1: the gear delivers N0 C)
+//   motor  J_m theta_e'' + f_m theta_e' + C = U
+//   link   C = K dtheta + w,  dtheta = theta_e - N0 theta_s          (21), (22); C from lash/model/transmission.hpp
 //
-// State x = [th_e, th_e', th_s, th_s', mu] (rad, rad/s, rad, rad/s, -); mu is the internal state of the
+// State x = [theta_e, theta_e', theta_s, theta_s', mu] (rad, rad/s, rad, rad/s, -); mu is the internal state of the
 // paper_dynamic friction model (its derivative is 0 for the static models). U [N m].
 // Immutable model: Plant holds only parameters; derivatives() is a pure function of (x, U).
 // Real-time safe, noexcept, C++17.
@@ -14,11 +14,10 @@
 #include <cmath>
 
 #include "lash/model/friction.hpp"
+#include "lash/model/load_torque_scaling.hpp"
 #include "lash/model/transmission.hpp"
 
 namespace lash {
-
-enum class LoadTorqueScaling { paper = 0, physical = 1 };
 
 template <typename T>
 struct PlantParams {
@@ -42,22 +41,22 @@ struct PlantParams {
     return {};
   }
   /// Factor S on C in the load equation.
-  T load_scale() const noexcept { return load_torque_scaling == LoadTorqueScaling::physical ? N0 : T(1); }
+  T load_scale() const noexcept { return load_torque_scale(load_torque_scaling, N0); }
 };
 
 /// Indices of the plant state vector.
 struct PlantIndex {
-  static constexpr int th_e = 0, dth_e = 1, th_s = 2, dth_s = 3, mu = 4, size = 5;
+  static constexpr int theta_e = 0, dtheta_e = 1, theta_s = 2, dtheta_s = 3, mu = 4, size = 5;
 };
 
 /// Torques inside the plant at one state (for recording and for the oracle acceleration).
 template <typename T>
 struct PlantForces {
-  T dth = T(0);      ///< th_e - N0 th_s [rad]
+  T dtheta = T(0);      ///< theta_e - N0 theta_s [rad]
   T C = T(0);        ///< transmitted torque [N m]
-  T w = T(0);        ///< C - K dth [N m]
+  T w = T(0);        ///< C - K dtheta [N m]
   T F = T(0);        ///< load friction actually applied (after stick handling) [N m]
-  T ddth_s = T(0);   ///< load acceleration (S C - F)/Js [rad/s^2]
+  T ddtheta_s = T(0);   ///< load acceleration (S C - F)/Js [rad/s^2]
 };
 
 template <typename T>
@@ -71,15 +70,15 @@ class Plant {
   const PlantParams<T>& params() const noexcept { return p_; }
 
   /// Torques at state x. Does not depend on U (so the load acceleration is available without an
-  /// algebraic loop, SPEC §5.6).
+  /// algebraic loop, docs/model.md §5.6).
   PlantForces<T> forces(const State& x) const noexcept {
     PlantForces<T> f;
-    f.dth = x[PlantIndex::th_e] - p_.N0 * x[PlantIndex::th_s];
-    f.C = transmitted_torque(p_.backlash, p_.K, f.dth);
-    f.w = f.C - p_.K * f.dth;
+    f.dtheta = x[PlantIndex::theta_e] - p_.N0 * x[PlantIndex::theta_s];
+    f.C = transmitted_torque(p_.backlash, p_.K, f.dtheta);
+    f.w = f.C - p_.K * f.dtheta;
     const T applied = S_ * f.C;
-    f.F = friction_with_stick(p_.friction, x[PlantIndex::dth_s], applied, x[PlantIndex::mu]);
-    f.ddth_s = (applied - f.F) / p_.Js;
+    f.F = friction_with_stick(p_.friction, x[PlantIndex::dtheta_s], applied, x[PlantIndex::mu]);
+    f.ddtheta_s = (applied - f.F) / p_.Js;
     return f;
   }
 
@@ -88,11 +87,11 @@ class Plant {
 
   /// dx/dt for control torque U, with the forces of this state already computed (f = forces(x)).
   void derivatives(const State& x, T U, const PlantForces<T>& f, State& dx) const noexcept {
-    dx[PlantIndex::th_e] = x[PlantIndex::dth_e];
-    dx[PlantIndex::dth_e] = (U - p_.fm * x[PlantIndex::dth_e] - f.C) / p_.Jm;
-    dx[PlantIndex::th_s] = x[PlantIndex::dth_s];
-    dx[PlantIndex::dth_s] = f.ddth_s;
-    dx[PlantIndex::mu] = friction_state_derivative(p_.friction, x[PlantIndex::dth_s], x[PlantIndex::mu]);
+    dx[PlantIndex::theta_e] = x[PlantIndex::dtheta_e];
+    dx[PlantIndex::dtheta_e] = (U - p_.fm * x[PlantIndex::dtheta_e] - f.C) / p_.Jm;
+    dx[PlantIndex::theta_s] = x[PlantIndex::dtheta_s];
+    dx[PlantIndex::dtheta_s] = f.ddtheta_s;
+    dx[PlantIndex::mu] = friction_state_derivative(p_.friction, x[PlantIndex::dtheta_s], x[PlantIndex::mu]);
   }
 
  private:

@@ -3,7 +3,7 @@
 //   sys(x, dxdt, t)  with  x = [plant state (5) | controller state (5)].
 // Used by the simulator in continuous-controller mode and by the analysis layer to linearise the
 // closed loop numerically. The reference is sampled at t; the controller sees the true plant state
-// and the oracle load acceleration (PlantForces::ddth_s).
+// and the oracle load acceleration (PlantForces::ddtheta_s).
 #include <array>
 
 #include "lash/control/compensating_controller.hpp"
@@ -48,13 +48,13 @@ class ClosedLoopSystem {
     for (int i = 0; i < kControllerStates; ++i) c[i] = x[kPlantStates + i];
     return c;
   }
-  static ControllerInput<double> input_from(const Plant<double>::State& xp, double ddth_s) noexcept {
+  static ControllerInput<double> input_from(const Plant<double>::State& xp, double ddtheta_s) noexcept {
     ControllerInput<double> in;
-    in.th_e = xp[PlantIndex::th_e];
-    in.dth_e = xp[PlantIndex::dth_e];
-    in.th_s = xp[PlantIndex::th_s];
-    in.dth_s = xp[PlantIndex::dth_s];
-    in.ddth_s = ddth_s;
+    in.theta_e = xp[PlantIndex::theta_e];
+    in.dtheta_e = xp[PlantIndex::dtheta_e];
+    in.theta_s = xp[PlantIndex::theta_s];
+    in.dtheta_s = xp[PlantIndex::dtheta_s];
+    in.ddtheta_s = ddtheta_s;
     return in;
   }
 
@@ -66,7 +66,7 @@ class ClosedLoopSystem {
     const auto xc = controller_part(x);
     e.ref = sample_reference(ref_, t);
     e.forces = plant_.forces(xp);
-    e.input = input_from(xp, e.forces.ddth_s);
+    e.input = input_from(xp, e.forces.ddtheta_s);
     CompensatingController<double>::State dxc{};
     ctrl_.evaluate(xc, e.input, e.ref, e.out, dxc);
     Plant<double>::State dxp{};
@@ -86,7 +86,7 @@ class ClosedLoopSystem {
     ClosedLoopState x{};
     for (int i = 0; i < kPlantStates; ++i) x[i] = xp[i];
     const auto f = plant_.forces(xp);
-    const auto xc = ctrl_.initial_state(input_from(xp, f.ddth_s), sample_reference(ref_, t));
+    const auto xc = ctrl_.initial_state(input_from(xp, f.ddtheta_s), sample_reference(ref_, t));
     for (int i = 0; i < kControllerStates; ++i) x[kPlantStates + i] = xc[i];
     return x;
   }

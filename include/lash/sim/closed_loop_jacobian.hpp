@@ -1,12 +1,12 @@
 #pragma once
 // Analytic Jacobian d(dx/dt)/dx of the stacked closed loop of lash/sim/closed_loop.hpp (10 states:
-// plant th_e, th_e', th_s, th_s', mu | controller mu_hat, j0_hat, z_f, z_f', accel filter y), for the
-// stiff integrator (lash/sim/stiff_integrator.hpp). It differentiates, term by term, exactly what
+// plant theta_e, theta_e', theta_s, theta_s', mu | controller mu_hat, j0_hat, z_f, z_f', accel filter y), for the
+// stiff integrator (lash/integrators/rodas4.hpp). It differentiates, term by term, exactly what
 // Plant<double>::derivatives and CompensatingController<double>::evaluate compute:
-//   plant   C(dth) (sigmoid: C' = K tanh^2(dth / 4 j0); deadzone: K outside the zone),
+//   plant   C(dtheta) (sigmoid: C' = K tanh^2(dtheta / 4 j0); deadzone: K outside the zone),
 //           F(v, mu) of every friction model (d/dv of [level(v)] sgn_eps(v) + a2 v), S C - F over Js
 //   law     e_s, e_s', the oracle or filtered load acceleration, F_hat, w_hat (with d c_hat/d j0_hat for
-//           c_mode = online), z_d, the z_d filter, th_ed, th_eref and U of (31) (SPEC §5.4 form)
+//           c_mode = online), z_d, the z_d filter, theta_ed, theta_eref and U of (31) (docs/model.md §5.4 form)
 //   rates   observers (11), (38) incl. projection, the filters.
 // Not covered (supported() returns false; the integrator then uses finite differences): the Karnopp
 // stick band (friction.stick_band > 0) and the regressor variant of (38).
@@ -41,7 +41,7 @@ class ClosedLoopJacobian {
       for (std::size_t i = 0; i < y.size(); ++i) y[i] += a * v[i];
     };
     for (auto& row : J) row.fill(0.0);
-    constexpr int th_e = 0, dth_e = 1, th_s = 2, dth_s = 3, mu = 4;
+    constexpr int theta_e = 0, dtheta_e = 1, theta_s = 2, dtheta_s = 3, mu = 4;
     constexpr int mu_hat = kPlantStates + ControllerIndex::mu_hat, j0_hat = kPlantStates + ControllerIndex::j0_hat,
                   z_f = kPlantStates + ControllerIndex::z_f, dz_f = kPlantStates + ControllerIndex::dz_f,
                   accel = kPlantStates + ControllerIndex::accel;
@@ -49,18 +49,18 @@ class ClosedLoopJacobian {
     // ---- plant ----
     const PlantParams<double>& pp = sys_.plant().params();
     const double S = pp.load_scale();
-    const double v = x[dth_s];
-    const double dth = x[th_e] - pp.N0 * x[th_s];
-    double dC = 0.0;  // dC/d dth
+    const double v = x[dtheta_s];
+    const double dtheta = x[theta_e] - pp.N0 * x[theta_s];
+    double dC = 0.0;  // dC/d dtheta
     if (pp.backlash.model == BacklashModel::deadzone) {
-      dC = std::fabs(dth) > pp.backlash.halfwidth() ? pp.K : 0.0;
+      dC = std::fabs(dtheta) > pp.backlash.halfwidth() ? pp.K : 0.0;
     } else {
-      const double th = std::tanh(dth / (4.0 * pp.backlash.j0));
+      const double th = std::tanh(dtheta / (4.0 * pp.backlash.j0));
       dC = pp.K * th * th;
     }
     Grad gC{};
-    gC[th_e] = dC;
-    gC[th_s] = -pp.N0 * dC;
+    gC[theta_e] = dC;
+    gC[theta_s] = -pp.N0 * dC;
     const FrictionParams<double>& fp = pp.friction;
     double dF_dv = fp.a2, dF_dmu = 0.0;
     {
@@ -90,7 +90,7 @@ class ClosedLoopJacobian {
     }
     Grad gA{};  // load acceleration (S C - F) / Js, the oracle input of the law
     for (std::size_t i = 0; i < gA.size(); ++i) gA[i] = S * gC[i] / pp.Js;
-    gA[dth_s] -= dF_dv / pp.Js;
+    gA[dtheta_s] -= dF_dv / pp.Js;
     gA[mu] -= dF_dmu / pp.Js;
 
     // ---- controller ----
@@ -100,28 +100,28 @@ class ClosedLoopJacobian {
     const Gains<double>& g = cp.gains;
     const bool pure_pd = cp.mode == ControllerMode::pure_pd;
     const bool observers = cp.mode == ControllerMode::compensated;
-    const double inv_scale = m.load_torque_scaling == LoadTorqueScaling::physical ? 1.0 / m.N0 : 1.0;
+    const double inv_scale = 1.0 / load_torque_scale(m.load_torque_scaling, m.N0);
     const ReferenceSample<double> ref = sample_reference(sys_.reference(), t);
 
-    const Grad ges = unit(th_s), gdes = unit(dth_s);
+    const Grad ges = unit(theta_s), gdes = unit(dtheta_s);
     Grad gafilt{};
-    gafilt[dth_s] = cp.filters.omega_a;
+    gafilt[dtheta_s] = cp.filters.omega_a;
     gafilt[accel] = -cp.filters.omega_a;
-    const Grad& gdd = cp.accel_source == AccelSource::filter ? gafilt : gA;  // d(dde_s) = d(ddth_s used)
+    const Grad& gdd = cp.accel_source == AccelSource::filter ? gafilt : gA;  // d(dde_s) = d(ddtheta_s used)
 
     Grad gFhat{}, gwhat{};
     if (observers) {
       gFhat[mu_hat] = m.G;
-      gFhat[dth_s] = m.a2;
+      gFhat[dtheta_s] = m.a2;
       const double j0h = x[j0_hat];
       const double c = ctrl.c_hat(j0h);
       double dc = 0.0;
       if (cp.backlash_observer.c_mode == CMode::online && j0h > cp.backlash_observer.j0_min) dc = -1.0 / (2.0 * j0h * j0h);
-      const double dthc = x[th_e] - m.N0 * x[th_s];
+      const double dthc = x[theta_e] - m.N0 * x[theta_s];
       const double q = std::tanh(c * dthc / 2.0), sech2 = 1.0 - q * q;
       const double dw_ddth = -4.0 * m.K * j0h * sech2 * c / 2.0;
-      gwhat[th_e] = dw_ddth;
-      gwhat[th_s] = -m.N0 * dw_ddth;
+      gwhat[theta_e] = dw_ddth;
+      gwhat[theta_s] = -m.N0 * dw_ddth;
       gwhat[j0_hat] = -4.0 * m.K * q - 4.0 * m.K * j0h * sech2 * (dthc / 2.0) * dc;
     }
     Grad gzd{};
@@ -148,13 +148,13 @@ class ClosedLoopJacobian {
       gdtheref[dz_f] += 1.0 / m.K;
     }
     Grad gez{};
-    gez[th_e] = m.K;
-    gez[th_s] = -m.K * m.N0;
+    gez[theta_e] = m.K;
+    gez[theta_s] = -m.K * m.N0;
     if (!pure_pd) gez[z_f] -= 1.0;
     Grad gU{};
-    gU[th_e] -= g.KP1;
+    gU[theta_e] -= g.KP1;
     axpy(gU, g.KP1, gtheref);
-    gU[dth_e] -= g.KD1;
+    gU[dtheta_e] -= g.KD1;
     axpy(gU, g.KD1, gdtheref);
     if (!pure_pd) {
       axpy(gU, m.Jm / m.K, gddzf);
@@ -164,39 +164,39 @@ class ClosedLoopJacobian {
     }
 
     // ---- rows ----
-    J[th_e][dth_e] = 1.0;
+    J[theta_e][dtheta_e] = 1.0;
     for (int j = 0; j < kClosedLoopStates; ++j) {
       const auto jj = static_cast<std::size_t>(j);
-      J[dth_e][jj] = (gU[jj] - gC[jj]) / pp.Jm;
-      J[dth_s][jj] = gA[jj];
+      J[dtheta_e][jj] = (gU[jj] - gC[jj]) / pp.Jm;
+      J[dtheta_s][jj] = gA[jj];
     }
-    J[dth_e][dth_e] -= pp.fm / pp.Jm;
-    J[th_s][dth_s] = 1.0;
+    J[dtheta_e][dtheta_e] -= pp.fm / pp.Jm;
+    J[theta_s][dtheta_s] = 1.0;
     if (fp.model == FrictionModel::paper_dynamic) {
       const double jp = fp.pole();
       J[mu][mu] = -jp;
-      J[mu][dth_s] = jp * fp.mu_c() * sgn_eps_derivative(v, fp.eps);
+      J[mu][dtheta_s] = jp * fp.mu_c() * sgn_eps_derivative(v, fp.eps);
     }
     if (observers) {
       const double jo = ctrl.friction_pole();
       J[mu_hat][mu_hat] = -jo;
-      J[mu_hat][dth_s] = jo * ctrl.mu_c() * sgn_eps_derivative(v, cp.friction_observer.eps);
-      J[mu_hat][th_s] = -cp.friction_observer.k0;
+      J[mu_hat][dtheta_s] = jo * ctrl.mu_c() * sgn_eps_derivative(v, cp.friction_observer.eps);
+      J[mu_hat][theta_s] = -cp.friction_observer.k0;
       const BacklashObserverParams<double>& b = cp.backlash_observer;
-      const double es = x[th_s] - ref.th_sd, des = v - ref.dth_sd;
+      const double es = x[theta_s] - ref.theta_sd, des = v - ref.dtheta_sd;
       const bool a = b.variant == J0ObserverVariant::A;
       const double r = a ? -b.k2 * es - b.k3 * des : -b.k2 * des - b.k3 * es;
       const bool frozen = b.projection && ((x[j0_hat] <= 0.0 && r < 0.0) || (x[j0_hat] >= b.j0_max && r > 0.0));
       if (!frozen) {
-        J[j0_hat][th_s] = a ? -b.k2 : -b.k3;
-        J[j0_hat][dth_s] = a ? -b.k3 : -b.k2;
+        J[j0_hat][theta_s] = a ? -b.k2 : -b.k3;
+        J[j0_hat][dtheta_s] = a ? -b.k3 : -b.k2;
       }
     }
     if (!pure_pd) {
       J[z_f][dz_f] = 1.0;
       for (int j = 0; j < kClosedLoopStates; ++j) J[dz_f][static_cast<std::size_t>(j)] = gddzf[static_cast<std::size_t>(j)];
     }
-    J[accel][dth_s] = cp.filters.omega_a;
+    J[accel][dtheta_s] = cp.filters.omega_a;
     J[accel][accel] = -cp.filters.omega_a;
   }
 

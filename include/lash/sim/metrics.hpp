@@ -1,5 +1,5 @@
 #pragma once
-// Performance metrics of one run (issue 2 §8), computed from the recorded trajectory.
+// Performance metrics of one run, computed from the recorded trajectory.
 //
 //   tracking (sine reference), window = the last two reference periods:
 //     max_abs_e_s = max |e_s|,  rms_e_s = sqrt(mean e_s^2)

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's claims (issue 2 "How it is checked", SPEC §7.1-§7.3) checked against the metrics of a
+// The paper's claims (docs/model.md §7.1-§7.3) checked against the metrics of a
 // reproduction: the same logic serves `lash reproduce` (its table and metrics.json "claims") and the
 // scenario test.
 //
@@ -14,7 +14,7 @@
 //   U total variation per second over the final 2 s (paper-experiment, Fig. 14): the control signal is
 //       "clearer" at steady state (the paper means bench noise; the whole-run value is given in the note).
 //       pass: compensated < baseline
-//   closed-loop stability (SPEC §5.5): every run completes and its error envelope does not grow
+//   closed-loop stability (docs/model.md §5.5): every run completes and its error envelope does not grow
 //       (envelope_growth <= 1.05); a larger growth is reported as "growing oscillation".
 // A claim involving a run that diverged or shows a growing oscillation fails, and its note says
 // "diverged at t = ... s in state ..." or "growing oscillation (envelope x...)".

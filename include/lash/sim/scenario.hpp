@@ -15,10 +15,10 @@ namespace lash::sim {
 /// Fixed-step integrators (Boost.Odeint steppers): explicit Euler (order 1), classic Runge-Kutta
 /// (order 4), Dormand-Prince 5(4) used at a fixed step (order 5).
 /// rosenbrock4: adaptive, L-stable RODAS4 Rosenbrock method for the stiff sticking phase
-/// (lash/sim/stiff_integrator.hpp): steps chosen by rtol/atol, rows still recorded every
+/// (lash/integrators/rodas4.hpp): steps chosen by rtol/atol, rows still recorded every
 /// dt * decimation (dense output); continuous-time controller only (sample_rate = 0).
 /// auto_switch ("auto" in TOML): adaptive Dormand-Prince 5(4) while the closed loop is not stiff,
-/// RODAS4 while it is, switched on a spectral-radius test (lash/sim/auto_integrator.hpp); same
+/// RODAS4 while it is, switched on a spectral-radius test (lash/integrators/auto_switch.hpp); same
 /// tolerances, rows and restrictions as rosenbrock4.
 enum class Integrator { euler = 0, rk4 = 1, dopri5 = 2, rosenbrock4 = 3, auto_switch = 4 };
 
@@ -70,10 +70,10 @@ struct Scenario {
   /// The plant state at t = 0 from `initial` (theta_e defaults to N0 theta_s: no link deflection).
   Plant<double>::State initial_plant_state() const noexcept {
     Plant<double>::State x{};
-    x[PlantIndex::th_s] = initial.theta_s;
-    x[PlantIndex::dth_s] = initial.dtheta_s;
-    x[PlantIndex::th_e] = initial.theta_e.value_or(plant.N0 * initial.theta_s);
-    x[PlantIndex::dth_e] = initial.dtheta_e;
+    x[PlantIndex::theta_s] = initial.theta_s;
+    x[PlantIndex::dtheta_s] = initial.dtheta_s;
+    x[PlantIndex::theta_e] = initial.theta_e.value_or(plant.N0 * initial.theta_s);
+    x[PlantIndex::dtheta_e] = initial.dtheta_e;
     x[PlantIndex::mu] = initial.mu;
     return x;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Sensor and actuator realism for the simulator's sampled mode (issue 4, point 2; docs/realtime.md).
+// Sensor and actuator realism for the simulator's sampled mode (docs/realtime.md).
 //
 // At each controller sample k the bench "reads" the two encoders:
 //   theta_meas = q floor((theta + n) / q),   q = 2 pi / counts_per_rev,   n ~ N(0, noise_std^2)
@@ -20,8 +20,9 @@
 #include <random>
 #include <vector>
 
-#include "lash/control/realtime_compensator.hpp"
-#include "lash/model/param_error.hpp"
+#include "lash/realtime/compensator.hpp"
+#include "lash/core/math.hpp"
+#include "lash/core/param_error.hpp"
 
 namespace lash::sim {
 
@@ -37,7 +38,7 @@ struct EncoderParams {
     return {};
   }
   bool ideal() const noexcept { return counts_per_rev == 0.0 && noise_std == 0.0; }
-  double quantum() const noexcept { return counts_per_rev > 0.0 ? 2.0 * 3.14159265358979323846 / counts_per_rev : 0.0; }
+  double quantum() const noexcept { return counts_per_rev > 0.0 ? 2.0 * pi / counts_per_rev : 0.0; }
 };
 
 struct SensorParams {
@@ -47,7 +48,7 @@ struct SensorParams {
   int seed = 1;            ///< noise generator seed (>= 0; an int so that TOML/JSON carry it exactly)
   double torque_limit = std::numeric_limits<double>::infinity();  ///< actuator |U| limit [N m]
   bool realtime = false;   ///< run the RealtimeCompensator even with ideal sensors
-  // RealtimeCompensator estimator settings used by the simulator (lash/control/realtime_compensator.hpp).
+  // RealtimeCompensator estimator settings used by the simulator (lash/realtime/compensator.hpp).
   double motor_filter_bandwidth = 300.0;  ///< tracking-loop bandwidth on theta_e [rad/s]
   double load_filter_bandwidth = 300.0;   ///< tracking-loop bandwidth on theta_s [rad/s]
 
@@ -82,12 +83,6 @@ struct SensorParams {
 
 };
 
-/// Actuator saturation.
-inline double saturate(double U, double limit) noexcept {
-  if (U > limit) return limit;
-  if (U < -limit) return -limit;
-  return U;
-}
 
 /// The two encoders of the simulated bench (not real-time code: it lives on the simulator side).
 class SensorModel {

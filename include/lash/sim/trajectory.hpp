@@ -1,5 +1,5 @@
 #pragma once
-// Recorded time series of one run: a fixed set of named columns (SPEC §7.3 signals; units in
+// Recorded time series of one run: a fixed set of named columns (docs/model.md §7.3 signals; units in
 // docs/signals.md). Rows are appended by the simulator at its decimation.
 #include <array>
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
 // RealtimeCompensator<T>: the compensating controller of Merzouki et al. (2004) as a fixed-rate,
-// discrete-time component for a hardware control loop (issue 4, docs/realtime.md).
+// discrete-time component for a hardware control loop (docs/realtime.md).
 //
 //   configure(params)            non-real-time: validates (ParamError "field: reason (got value)"),
 //                                precomputes the discretisation. Never allocates either.
@@ -30,18 +30,7 @@
 //                           x1' = x2, x2' = wf^2 (z_d - x1) - 2 zeta wf x2 with z_d held over the sample:
 //                           [x1 x2]_k+1 = Phi [x1 x2]_k + Gamma z_d,k  (Phi = e^(A Ts), computed at
 //                           configure; stable for every Ts).
-// Velocities from encoder positions (per encoder, VelocityFilterParams):
-//   tracking         : discrete type-2 tracking loop (the "PLL" of ODrive-style encoder estimators,
-//                      the discrete counterpart of the state-variable differentiator
-//                      v/theta = w^2 s / (s^2 + 2 zeta w s + w^2)):
-//                        p_pred = p + n Ts v;  e = theta - p_pred;  p = p_pred + Ts kp e;  v += Ts ki e
-//                        kp = 2 zeta w, ki = w^2, acceleration estimate a = ki e,
-//                      n = samples since the last accepted reading. Exact in steady state for position
-//                      ramps (velocity) and parabolas (acceleration). Stable iff
-//                      0 < 2 zeta w Ts < 2 and 4 - 4 zeta w Ts - (w Ts)^2 > 0 (checked by validate).
-//   dirty_derivative : p += w Ts (theta - p) with v = (p_new - p_old)/Ts (first-order lag w, exact for
-//                      ramps), acceleration = backward difference of v. Requires w Ts <= 1.
-// The load acceleration the law needs (e_s'' in th_ed', SPEC §5.6) is chosen by `acceleration`, which
+// The load acceleration the law needs (e_s'' in theta_ed', docs/model.md §5.6) is chosen by `acceleration`, which
 // overrides law.accel_source:
 //   estimated (default): the law's own dirty derivative (omega_a, state `accel`) of the load velocity
 //                        the law is given (law.accel_source := filter);
@@ -65,7 +54,7 @@
 //   (safe command, state not committed); not configured -> not_configured, U = 0.
 // Saturation |U| <= U_max (status saturated): conditional-integration anti-wind-up: mu_hat is not
 // integrated when its rate has the sign of the saturation (dU/dmu_hat > 0), j0_hat not when its rate
-// times sgn(dth) has it (dU/dj0_hat has the sign of tanh(c_hat dth/2)).
+// times sgn(dtheta) has it (dU/dj0_hat has the sign of tanh(c_hat dtheta/2)).
 //
 // Subnormals: the encoder estimates (d, v, a) and the controller state are flushed to zero when their
 // magnitude drops below the smallest normal number (1.2e-38 float, 2.2e-308 double). A load at rest
@@ -86,18 +75,20 @@
 // are bit-identical (test realtime.profile_identity). Define LASH_RT_GENERIC_ONLY to compile only the
 // generic copy (about 1.4 KB less at -Os on Cortex-M4F, slower on the default configuration).
 //
-// C++17, header-only, no exceptions, no RTTI, no heap, no I/O in step(). T = float or double.
 #include <array>
 #include <cmath>
-#include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 
 #include "lash/control/compensating_controller.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
-#include "lash/model/param_error.hpp"
+#include "lash/core/math.hpp"
+#include "lash/realtime/command.hpp"
+#include "lash/realtime/measurement.hpp"
+#include "lash/realtime/params.hpp"
+#include "lash/realtime/status.hpp"
+#include "lash/realtime/zoh.hpp"
 
 // Branch hints and out-of-line fault paths (GCC/Clang; no-ops elsewhere). #undef'd at the end.
 #if defined(__GNUC__) || defined(__clang__)
@@ -117,343 +108,6 @@
 #endif
 
 namespace lash {
-
-/// Outcome of one step() (SPEC-style outcome, not an error). Ordered by increasing severity.
-enum class CompensatorStatus : std::uint8_t {
-  ok = 0,                   ///< normal operation
-  saturated = 1,            ///< |U| clipped to U_max; observers protected from wind-up
-  load_encoder_lost = 2,    ///< load reading unusable this sample; `on_load_lost` policy applied
-  invalid_measurement = 3,  ///< motor reading unusable; safe command `on_invalid`
-  invalid_reference = 4,    ///< reference sample non-finite; safe command `on_invalid`
-  numerical_fault = 5,      ///< the law produced a non-finite value; safe command, state not committed
-  not_configured = 6        ///< configure() has not succeeded; U = 0
-};
-
-inline constexpr const char* to_string(CompensatorStatus s) noexcept {
-  switch (s) {
-    case CompensatorStatus::ok: return "ok";
-    case CompensatorStatus::saturated: return "saturated";
-    case CompensatorStatus::load_encoder_lost: return "load_encoder_lost";
-    case CompensatorStatus::invalid_measurement: return "invalid_measurement";
-    case CompensatorStatus::invalid_reference: return "invalid_reference";
-    case CompensatorStatus::numerical_fault: return "numerical_fault";
-    case CompensatorStatus::not_configured: return "not_configured";
-  }
-  return "?";
-}
-
-/// Fault bits in Diagnostics::faults (why a reading was rejected).
-namespace fault {
-constexpr std::uint16_t motor_flag = 1u << 0;         ///< theta_e_valid == false
-constexpr std::uint16_t motor_nonfinite = 1u << 1;    ///< theta_e NaN/inf
-constexpr std::uint16_t motor_jump = 1u << 2;         ///< |theta_e - last| > n max_jump_e
-constexpr std::uint16_t load_flag = 1u << 3;
-constexpr std::uint16_t load_nonfinite = 1u << 4;
-constexpr std::uint16_t load_jump = 1u << 5;
-constexpr std::uint16_t velocity_nonfinite = 1u << 6; ///< a supplied velocity was non-finite (estimate used)
-constexpr std::uint16_t accel_nonfinite = 1u << 7;    ///< the supplied acceleration was non-finite (estimate used)
-constexpr std::uint16_t reference_nonfinite = 1u << 8;
-constexpr std::uint16_t output_nonfinite = 1u << 9;
-constexpr std::uint16_t hold_expired = 1u << 10;      ///< hold lasted max_hold_samples: zero torque
-constexpr std::uint16_t motor_resync = 1u << 11;      ///< motor estimator re-seeded after a gap (> 4 samples)
-constexpr std::uint16_t load_resync = 1u << 12;       ///< load estimator re-seeded after a gap
-}  // namespace fault
-
-/// Safe command when the motor reading (or the reference) is unusable.
-enum class SafeCommand : std::uint8_t { hold = 0, zero = 1 };
-/// What to do while the load encoder is unusable.
-enum class LoadLossPolicy : std::uint8_t { dead_reckoning = 0, hold = 1, zero = 2 };
-enum class VelocityFilterKind : std::uint8_t { tracking = 0, dirty_derivative = 1 };
-/// Where a derivative comes from: the filters (estimated) or the Measurement (measured / simulator oracle).
-enum class SignalSource : std::uint8_t { estimated = 0, measured = 1 };
-
-/// One sample from the hardware. Positions are the encoder positions (reducer input theta_e and load
-/// theta_s) in rad. Velocities and the load acceleration are optional (tachometer, simulator oracle)
-/// and used only when the corresponding SignalSource is `measured`.
-template <typename T>
-struct Measurement {
-  T theta_e = T(0);           ///< motor-side (reducer input) position [rad]
-  T theta_s = T(0);           ///< load position [rad]
-  bool theta_e_valid = true;  ///< false: encoder fault / no new reading
-  bool theta_s_valid = true;
-  T dtheta_e = T(0), dtheta_s = T(0);  ///< optional velocities [rad/s]
-  bool has_dtheta_e = false, has_dtheta_s = false;
-  T ddtheta_s = T(0);                  ///< optional load acceleration [rad/s^2]
-  bool has_ddtheta_s = false;
-};
-
-template <typename T>
-struct VelocityFilterParams {
-  VelocityFilterKind kind = VelocityFilterKind::tracking;
-  T bandwidth = T(300);  ///< w [rad/s]
-  T zeta = T(1);         ///< tracking loop damping [-]
-
-  ParamError validate(T Ts) const noexcept {
-    if (static_cast<int>(kind) > 1)
-      return {"kind", "unknown velocity filter kind", static_cast<double>(static_cast<int>(kind))};
-    LASH_RETURN_IF_INVALID(detail::require_positive("bandwidth", bandwidth));
-    LASH_RETURN_IF_INVALID(detail::require_positive("zeta", zeta));
-    const T x = bandwidth * Ts;
-    if (kind == VelocityFilterKind::dirty_derivative) {
-      if (x > T(1)) return {"bandwidth", "must satisfy bandwidth * sample_period <= 1", static_cast<double>(bandwidth)};
-    } else {
-      const T alpha = T(2) * zeta * x;
-      if (!(alpha < T(2)) || !(T(4) - T(2) * alpha - x * x > T(0)))
-        return {"bandwidth",
-                "is too high for the sample period (tracking loop unstable: needs 4 - 4 zeta w Ts - (w Ts)^2 > 0)",
-                static_cast<double>(bandwidth)};
-    }
-    return {};
-  }
-};
-
-template <typename T>
-struct RealtimeParams {
-  ControllerParams<T> law{};       ///< the continuous-time law and observers (SPEC §3-§5)
-  T sample_period = T(1e-3);       ///< Ts [s], fixed
-  VelocityFilterParams<T> motor_filter{};
-  VelocityFilterParams<T> load_filter{};
-  SignalSource velocity = SignalSource::estimated;      ///< measured: Measurement velocities when present
-  SignalSource acceleration = SignalSource::estimated;  ///< overrides law.accel_source (see above)
-  T U_max = std::numeric_limits<T>::infinity();         ///< torque limit [N m]
-  T max_jump_e = std::numeric_limits<T>::infinity();    ///< plausibility bound per sample [rad]
-  T max_jump_s = std::numeric_limits<T>::infinity();    ///< [rad]
-  SafeCommand on_invalid = SafeCommand::hold;
-  std::uint32_t max_hold_samples = 100;                 ///< hold at most this many samples, then zero
-  LoadLossPolicy on_load_lost = LoadLossPolicy::dead_reckoning;
-
-  ParamError validate() const noexcept {
-    LASH_RETURN_IF_INVALID(detail::require_positive("sample_period", sample_period));
-    if (!(U_max > T(0))) return {"U_max", "must be > 0 (infinity = no limit)", static_cast<double>(U_max)};
-    if (!(max_jump_e > T(0))) return {"max_jump_e", "must be > 0 (infinity = off)", static_cast<double>(max_jump_e)};
-    if (!(max_jump_s > T(0))) return {"max_jump_s", "must be > 0 (infinity = off)", static_cast<double>(max_jump_s)};
-    if (static_cast<int>(velocity) > 1)
-      return {"velocity", "unknown signal source", static_cast<double>(static_cast<int>(velocity))};
-    if (static_cast<int>(acceleration) > 1)
-      return {"acceleration", "unknown signal source", static_cast<double>(static_cast<int>(acceleration))};
-    if (static_cast<int>(on_invalid) > 1)
-      return {"on_invalid", "unknown safe command", static_cast<double>(static_cast<int>(on_invalid))};
-    if (static_cast<int>(on_load_lost) > 2)
-      return {"on_load_lost", "unknown load-loss policy", static_cast<double>(static_cast<int>(on_load_lost))};
-    const T Ts = sample_period;
-    const T jTs = law.friction_pole() * Ts;
-    if (law.mode != ControllerMode::pure_pd && law.friction_observer.lambda > T(0) && law.model.v_s > T(0) &&
-        jTs > T(1))
-      return {"sample_period", "too long for the friction observer (needs lambda / v_s * Ts <= 1)",
-              static_cast<double>(Ts)};
-    if (acceleration == SignalSource::estimated && law.filters.omega_a * Ts > T(1))
-      return {"sample_period", "too long for the acceleration filter (needs omega_a * Ts <= 1)",
-              static_cast<double>(Ts)};
-    return {};
-  }
-};
-
-/// ParamError plus the prefix of the struct it came from ("law", "motor_filter", ...).
-struct ConfigureResult {
-  ParamError error{};
-  const char* prefix = nullptr;  ///< nullptr: field is relative to RealtimeParams itself
-  constexpr bool ok() const noexcept { return error.ok(); }
-  /// "prefix.field: reason (got value)", the format of lash::ConfigError. Returns snprintf's result.
-  int format(char* buf, std::size_t n) const noexcept {
-    if (error.ok()) return std::snprintf(buf, n, "ok");
-    if (prefix != nullptr)
-      return std::snprintf(buf, n, "%s.%s: %s (got %.12g)", prefix, error.field, error.reason, error.value);
-    return std::snprintf(buf, n, "%s: %s (got %.12g)", error.field, error.reason, error.value);
-  }
-};
-
-template <typename T>
-struct Diagnostics {
-  ControllerOutput<T> law{};   ///< every signal of the law at this sample (law.U is before saturation)
-  T theta_s = T(0);            ///< load position the law used (measured or dead-reckoned) [rad]
-  T dtheta_e = T(0);           ///< motor velocity the law used [rad/s]
-  T dtheta_s = T(0);           ///< load velocity the law used [rad/s]
-  T ddtheta_s = T(0);          ///< load acceleration supplied to the law (oracle input) [rad/s^2]
-  T dtheta_e_est = T(0), dtheta_s_est = T(0);  ///< filter estimates (even when measured ones are used)
-  std::uint16_t faults = 0;    ///< fault:: bits
-  bool mu_frozen = false;      ///< mu_hat not integrated this sample (saturation, load loss, fault)
-  bool j0_frozen = false;
-  std::uint32_t sample = 0;    ///< samples since reset()
-};
-
-template <typename T>
-struct Command {
-  T U = T(0);                                             ///< torque to apply [N m], always finite
-  CompensatorStatus status = CompensatorStatus::not_configured;
-  bool saturated = false;                                 ///< |U| was clipped (also with other statuses)
-  Diagnostics<T> diag{};
-  constexpr bool ok() const noexcept { return status == CompensatorStatus::ok; }
-};
-
-namespace detail {
-
-template <typename T>
-inline bool all_finite(T a, T b, T c) noexcept {
-  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
-}
-
-/// x, or 0 when |x| is below the smallest normal number (NaN and inf pass). See "Subnormals" in the
-/// header comment.
-template <typename T>
-inline T flush_subnormal(T x) noexcept {
-  return std::fabs(x) < std::numeric_limits<T>::min() ? T(0) : x;
-}
-
-/// Exact ZOH discretisation of x1' = x2, x2' = w^2 (u - x1) - 2 zeta w x2 over Ts:
-/// x_k+1 = Phi x_k + Gamma u_k. Computed in normalised coordinates (x2 / w) by scaling and squaring
-/// of the augmented 3x3 matrix exponential (Taylor order 12). Non-real-time (configure) helper.
-template <typename T>
-inline void zoh_second_order(T w, T zeta, T Ts, std::array<T, 4>& Phi, std::array<T, 2>& Gamma) noexcept {
-  using M3 = std::array<T, 9>;
-  // Augmented M = Ts * [[0, w, 0], [-w, -2 zeta w, w], [0, 0, 0]] for y = [x1, x2/w, u].
-  M3 M{};
-  M[1] = Ts * w;
-  M[3] = -Ts * w;
-  M[4] = -T(2) * zeta * w * Ts;
-  M[5] = Ts * w;
-  T norm = T(0);
-  for (int i = 0; i < 9; ++i) norm += std::fabs(M[static_cast<std::size_t>(i)]);
-  int s = 0;
-  while (norm > T(0.25) && s < 60) {
-    norm /= T(2);
-    ++s;
-  }
-  T scale = T(1);
-  for (int i = 0; i < s; ++i) scale /= T(2);
-  for (auto& v : M) v *= scale;
-  auto mul = [](const M3& a, const M3& b) {
-    M3 c{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        T acc = T(0);
-        for (int k = 0; k < 3; ++k) acc += a[static_cast<std::size_t>(3 * i + k)] * b[static_cast<std::size_t>(3 * k + j)];
-        c[static_cast<std::size_t>(3 * i + j)] = acc;
-      }
-    return c;
-  };
-  M3 E{};  // Taylor series
-  M3 term{};
-  for (int i = 0; i < 3; ++i) E[static_cast<std::size_t>(4 * i)] = term[static_cast<std::size_t>(4 * i)] = T(1);
-  for (int k = 1; k <= 12; ++k) {
-    term = mul(term, M);
-    for (auto& v : term) v /= T(k);
-    for (std::size_t i = 0; i < 9; ++i) E[i] += term[i];
-  }
-  for (int i = 0; i < s; ++i) E = mul(E, E);
-  // Back to x2 = w y2.
-  Phi = {E[0], E[1] / w, E[3] * w, E[4]};
-  Gamma = {E[2], E[5] * w};
-}
-
-/// Velocity (and acceleration) estimator from one encoder's positions (see the header comment).
-/// `last`/`gap`: the last accepted reading and the samples since (plausibility, dead reckoning).
-/// Numerics: the position estimate is stored as an offset d from the last accepted reading, the
-/// position it was last advanced on (p = last + d), and innovations are formed from the increment
-/// theta - last, which is exact in floating point for nearby values. A float filter on a 30 rad motor
-/// angle therefore resolves 1e-9 rad innovations instead of the 2e-6 rad spacing of floats near 30.
-/// The loop constants -(1 - Ts kp), Ts ki and 1 - w Ts are products formed once by configure(), in
-/// the same order as the formulas above (same roundings).
-template <typename T>
-class PositionDifferentiator {
- public:
-  void configure(const VelocityFilterParams<T>& p, T Ts, T max_jump = std::numeric_limits<T>::infinity()) noexcept {
-    max_jump_ = max_jump;
-    jump_check_ = std::isfinite(max_jump);
-    kind_ = p.kind;
-    Ts_ = Ts;
-    kp_ = T(2) * p.zeta * p.bandwidth;
-    ki_ = p.bandwidth * p.bandwidth;
-    alpha_ = p.bandwidth * Ts;
-    neg_decay_ = -(T(1) - Ts_ * kp_);
-    Ts_ki_ = Ts_ * ki_;
-    lag_ = T(1) - alpha_;
-  }
-  void reset(T theta, T velocity) noexcept {
-    d_ = T(0);
-    v_ = velocity;
-    a_ = T(0);
-    last_ = theta;
-    gap_ = 0;
-  }
-  /// Plausibility of a finite reading: |theta - (last + n Ts v)| <= n max_jump, n = samples since the
-  /// last accepted reading (a fast but smooth motion passes; the bound grows over a gap).
-  /// After more than kLockoutGap samples without an accepted reading any finite reading is accepted
-  /// (and re-seeds the estimator): a wrong prediction cannot lock an encoder out for good.
-  static constexpr std::uint32_t kLockoutGap = 8;
-  /// The bound max_jump [rad per sample] (infinity: no check), set by configure().
-  bool plausible(T theta) const noexcept {
-    if (!jump_check_ || gap_ > kLockoutGap) return true;
-    const T n = static_cast<T>(gap_ + 1u);
-    return std::fabs((theta - last_) - n * Ts_ * v_) <= max_jump_ * n;
-  }
-  /// Dead-reckoned position now: last accepted reading advanced at the held velocity.
-  T extrapolate() const noexcept { return last_ + static_cast<T>(gap_) * Ts_ * v_; }
-  /// Accept a real reading and update the estimates. After a gap of more than kResyncGap samples the
-  /// estimator is re-seeded (position = reading, velocity = mean velocity over the gap) instead of
-  /// feeding the whole dead-reckoning error into the loop as one innovation.
-  static constexpr std::uint32_t kResyncGap = 4;
-  bool resyncs_next() const noexcept { return gap_ > kResyncGap; }
-  /// The estimates after accepting `theta` (position offset d, velocity, acceleration; base = theta).
-  struct Next {
-    T d, v, a;
-  };
-  Next next(T theta) const noexcept { return next(theta, kind_ == VelocityFilterKind::tracking); }
-  /// The same, with `tracking` == (kind is tracking) given: a constant folds the kind test away.
-  Next next(T theta, bool tracking) const noexcept {
-    if (gap_ > kResyncGap) {
-      const T n = static_cast<T>(gap_ + 1u);
-      return {T(0), (theta - last_) / (n * Ts_), T(0)};
-    }
-    const std::uint32_t steps = gap_ + 1u;
-    // n Ts, no int->float conversion (and n * Ts = Ts exactly) in the usual one-sample case.
-    const T nTs = gap_ == 0 ? Ts_ : static_cast<T>(steps) * Ts_;
-    const T inc = theta - last_;  // exact for nearby floats
-    if (tracking) {
-      // pred = last + d + n Ts v;  e = theta - pred;  p_new = pred + Ts kp e  =>  d_new = p_new - theta.
-      const T e = inc - d_ - nTs * v_;
-      return {flush_subnormal(neg_decay_ * e), flush_subnormal(v_ + Ts_ki_ * e), flush_subnormal(ki_ * e)};
-    }
-    // p_new = theta + k (p_old - theta), k = (1 - w Ts)^steps; v = (p_new - p_old) / (n Ts).
-    T k = T(1);
-    for (std::uint32_t i = 0; i < steps && i < 64u; ++i) k *= lag_;
-    const T d_new = k * (d_ - inc);
-    const T v_new = (inc + d_new - d_) / nTs;
-    return {flush_subnormal(d_new), flush_subnormal(v_new), flush_subnormal((v_new - v_) / nTs)};
-  }
-  /// Accept the reading `theta` with the estimates next(theta) computed for it.
-  void commit(const Next& x, T theta) noexcept {
-    d_ = x.d;
-    v_ = x.v;
-    a_ = x.a;
-    last_ = theta;
-    gap_ = 0;
-  }
-  void update(T theta) noexcept { commit(next(theta), theta); }
-  /// No usable reading this sample: estimates kept (not poisoned), the gap grows.
-  void skip() noexcept {
-    if (gap_ < 0xFFFFFFF0u) ++gap_;
-  }
-  T velocity() const noexcept { return v_; }
-  T acceleration() const noexcept { return a_; }
-  T position() const noexcept { return last_ + d_; }
-  T last() const noexcept { return last_; }
-  std::uint32_t gap() const noexcept { return gap_; }
-  bool tracking() const noexcept { return kind_ == VelocityFilterKind::tracking; }
-
- private:
-  VelocityFilterKind kind_ = VelocityFilterKind::tracking;
-  bool jump_check_ = false;
-  T max_jump_ = std::numeric_limits<T>::infinity();
-  T Ts_ = T(1e-3), kp_ = T(0), ki_ = T(0), alpha_ = T(0);
-  T neg_decay_ = T(-1), Ts_ki_ = T(0), lag_ = T(1);  // -(1 - Ts kp), Ts ki, 1 - w Ts (configure)
-  // Estimates: position offset from last_, velocity, acceleration; the last accepted reading. The
-  // estimator is advanced exactly when a reading is accepted, so one counter (gap_) serves both the
-  // plausibility bound and the n of the next update.
-  T d_ = T(0), v_ = T(0), a_ = T(0), last_ = T(0);
-  std::uint32_t gap_ = 0;
-};
-
-}  // namespace detail
 
 template <typename T>
 class RealtimeCompensator {
@@ -483,7 +137,7 @@ class RealtimeCompensator {
     law_ = Law(p_.law);
     motor_.configure(p.motor_filter, p.sample_period, p.max_jump_e);
     load_.configure(p.load_filter, p.sample_period, p.max_jump_s);
-    detail::zoh_second_order(p.law.filters.omega_f, p.law.filters.zeta, p.sample_period, Phi_, Gamma_);
+    zoh_second_order(p.law.filters.omega_f, p.law.filters.zeta, p.sample_period, Phi_, Gamma_);
     default_profile_ = law_.template has_switches<DefaultSampledSwitches>() &&
                        p.velocity == SignalSource::estimated && p.acceleration == SignalSource::estimated &&
                        motor_.tracking() && load_.tracking();
@@ -496,7 +150,7 @@ class RealtimeCompensator {
   /// invalid_reference or not_configured (then the compensator stays uninitialised).
   CompensatorStatus reset(const Measurement<T>& m, const ReferenceSample<T>& ref = {}) noexcept {
     if (!configured_) return CompensatorStatus::not_configured;
-    if (!detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) return CompensatorStatus::invalid_reference;
+    if (!all_finite(ref.theta_sd, ref.dtheta_sd, ref.ddtheta_sd)) return CompensatorStatus::invalid_reference;
     if (!m.theta_e_valid || !std::isfinite(m.theta_e)) return CompensatorStatus::invalid_measurement;
     if (!m.theta_s_valid || !std::isfinite(m.theta_s)) return CompensatorStatus::load_encoder_lost;
     const T ve = (m.has_dtheta_e && std::isfinite(m.dtheta_e)) ? m.dtheta_e : T(0);
@@ -504,11 +158,11 @@ class RealtimeCompensator {
     motor_.reset(m.theta_e, ve);
     load_.reset(m.theta_s, vs);
     ControllerInput<T> in;
-    in.th_e = m.theta_e;
-    in.dth_e = ve;
-    in.th_s = m.theta_s;
-    in.dth_s = vs;
-    in.ddth_s = T(0);
+    in.theta_e = m.theta_e;
+    in.dtheta_e = ve;
+    in.theta_s = m.theta_s;
+    in.dtheta_s = vs;
+    in.ddtheta_s = T(0);
     x_ = law_.initial_state(in, ref);
     in_reset_ = in;
     U_last_ = T(0);
@@ -534,7 +188,7 @@ class RealtimeCompensator {
     law_.evaluate(x1, in_reset_, ref, o1, dx);
     const T slope = o1.U - o0.U;
     if (std::isfinite(slope) && std::fabs(slope) > T(1e-6)) {
-      const T U_target = U_now > p_.U_max ? p_.U_max : (U_now < -p_.U_max ? -p_.U_max : U_now);
+      const T U_target = clamp_abs(U_now, p_.U_max);
       x_[ControllerIndex::z_f] += (U_target - o0.U) / slope;
     }
     U_last_ = U_now;
@@ -614,23 +268,23 @@ class RealtimeCompensator {
     // law are formed first, from the readings as they came, so the two longest dependency chains (the
     // tanh) start at the top of the call and overlap the checks below; a rejected reading is never
     // committed, and with a lost load encoder the law inputs (and the terms) are recomputed.
-    using Diff = detail::PositionDifferentiator<T>;
+    using Diff = EncoderVelocityEstimator<T>;
     const typename Diff::Next mn = motor_.next(m.theta_e, Profile::tracking_known || motor_.tracking());
     const typename Diff::Next ln = load_.next(m.theta_s, Profile::tracking_known || load_.tracking());
     const bool use_meas_v = pf.measured_velocity;
     bool vnf_e = false, vnf_s = false, accel_nonfinite = false;
     ControllerInput<T> in;
-    in.th_e = m.theta_e;
-    in.dth_e = mn.v;
-    in.th_s = m.theta_s;
-    in.dth_s = ln.v;
-    in.ddth_s = ln.a;
+    in.theta_e = m.theta_e;
+    in.dtheta_e = mn.v;
+    in.theta_s = m.theta_s;
+    in.dtheta_s = ln.v;
+    in.ddtheta_s = ln.a;
     if (use_meas_v) {
-      if (m.has_dtheta_e) { if (std::isfinite(m.dtheta_e)) in.dth_e = m.dtheta_e; else vnf_e = true; }
-      if (m.has_dtheta_s) { if (std::isfinite(m.dtheta_s)) in.dth_s = m.dtheta_s; else vnf_s = true; }
+      if (m.has_dtheta_e) { if (std::isfinite(m.dtheta_e)) in.dtheta_e = m.dtheta_e; else vnf_e = true; }
+      if (m.has_dtheta_s) { if (std::isfinite(m.dtheta_s)) in.dtheta_s = m.dtheta_s; else vnf_s = true; }
     }
     if (pf.measured_acceleration && m.has_ddtheta_s) {
-      if (std::isfinite(m.ddtheta_s)) in.ddth_s = m.ddtheta_s; else accel_nonfinite = true;
+      if (std::isfinite(m.ddtheta_s)) in.ddtheta_s = m.ddtheta_s; else accel_nonfinite = true;
     }
     typename Law::Nonlinear nl = law_.nonlinear_terms(pf.law, x_, in);
 
@@ -692,8 +346,8 @@ class RealtimeCompensator {
     const T rate_j0 = dx[I::j0_hat];
     bool mu_frozen = freeze_obs, j0_frozen = freeze_obs;
     if (sat != 0) {  // conditional integration (anti-wind-up)
-      const T dth = in.th_e - p_.law.model.N0 * in.th_s;
-      const T sdth = dth > T(0) ? T(1) : (dth < T(0) ? T(-1) : T(0));
+      const T dtheta = in.theta_e - p_.law.model.N0 * in.theta_s;
+      const T sdth = sign(dtheta);
       const T s = static_cast<T>(sat);
       mu_frozen = mu_frozen || s * rate_mu > T(0);
       j0_frozen = j0_frozen || s * rate_j0 * sdth > T(0);
@@ -721,11 +375,11 @@ class RealtimeCompensator {
       nonfinite(c, ref, faults);
       return;
     }
-    x_[I::mu_hat] = detail::flush_subnormal(mu);
-    x_[I::j0_hat] = detail::flush_subnormal(j0);
-    x_[I::z_f] = detail::flush_subnormal(zf);
-    x_[I::dz_f] = detail::flush_subnormal(dzf);
-    x_[I::accel] = detail::flush_subnormal(acc);
+    x_[I::mu_hat] = flush_subnormal(mu);
+    x_[I::j0_hat] = flush_subnormal(j0);
+    x_[I::z_f] = flush_subnormal(zf);
+    x_[I::dz_f] = flush_subnormal(dzf);
+    x_[I::accel] = flush_subnormal(acc);
     motor_.commit(mn, m.theta_e);
     if (LASH_RT_LIKELY(s_ok)) load_.commit(ln, m.theta_s); else load_.skip();
     U_last_ = U;
@@ -740,7 +394,7 @@ class RealtimeCompensator {
   }
 
   /// 0 when the reading is usable, else the one fault bit saying why.
-  static std::uint16_t check_bits(T theta, bool valid, const detail::PositionDifferentiator<T>& f,
+  static std::uint16_t check_bits(T theta, bool valid, const EncoderVelocityEstimator<T>& f,
                                   std::uint16_t b_flag, std::uint16_t b_nonfinite, std::uint16_t b_jump) noexcept {
     if (!valid) return b_flag;
     if (!std::isfinite(theta)) return b_nonfinite;
@@ -754,7 +408,7 @@ class RealtimeCompensator {
   /// estimates `*motor` when that is given (load lost, hold / zero). Out of line.
   LASH_RT_COLD void rejected(Command<T>& c, const ReferenceSample<T>& ref, CompensatorStatus st,
                              std::uint16_t faults, SafeCommand sc,
-                             const typename detail::PositionDifferentiator<T>::Next* motor, T theta_e) noexcept {
+                             const typename EncoderVelocityEstimator<T>::Next* motor, T theta_e) noexcept {
     load_.skip();
     if (reference_rejected(c, ref)) {
       motor_.skip();
@@ -767,7 +421,7 @@ class RealtimeCompensator {
   /// A non-finite reference: the safe command with invalid_reference and fault::reference_nonfinite
   /// (the estimators are the caller's business), and true; false when the reference is finite.
   bool reference_rejected(Command<T>& c, const ReferenceSample<T>& ref) noexcept {
-    if (detail::all_finite(ref.th_sd, ref.dth_sd, ref.ddth_sd)) return false;
+    if (all_finite(ref.theta_sd, ref.dtheta_sd, ref.ddtheta_sd)) return false;
     safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
     return true;
   }
@@ -803,11 +457,11 @@ class RealtimeCompensator {
   /// Load encoder lost, dead_reckoning: the law runs on the dead-reckoned load position, the held
   /// velocity and zero acceleration; its transcendental terms follow. Out of line.
   LASH_RT_COLD void dead_reckon(ControllerInput<T>& in, typename Law::Nonlinear& nl) const noexcept {
-    detail::PositionDifferentiator<T> lf = load_;
+    EncoderVelocityEstimator<T> lf = load_;
     lf.skip();
-    in.th_s = lf.extrapolate();
-    in.dth_s = lf.velocity();
-    in.ddth_s = T(0);
+    in.theta_s = lf.extrapolate();
+    in.dtheta_s = lf.velocity();
+    in.ddtheta_s = T(0);
     nl = law_.nonlinear_terms(x_, in);
   }
 
@@ -843,10 +497,10 @@ class RealtimeCompensator {
   /// Everything in the diagnostics but `law` (which evaluate() wrote in place).
   void fill(Diagnostics<T>& d, const ControllerInput<T>& in, std::uint16_t faults, bool mu_frozen,
             bool j0_frozen) const noexcept {
-    d.theta_s = in.th_s;
-    d.dtheta_e = in.dth_e;
-    d.dtheta_s = in.dth_s;
-    d.ddtheta_s = in.ddth_s;
+    d.theta_s = in.theta_s;
+    d.dtheta_e = in.dtheta_e;
+    d.dtheta_s = in.dtheta_s;
+    d.ddtheta_s = in.ddtheta_s;
     d.dtheta_e_est = motor_.velocity();
     d.dtheta_s_est = load_.velocity();
     d.faults = faults;
@@ -857,7 +511,7 @@ class RealtimeCompensator {
 
   Params p_{};
   Law law_{};
-  detail::PositionDifferentiator<T> motor_{}, load_{};
+  EncoderVelocityEstimator<T> motor_{}, load_{};
   std::array<T, 4> Phi_{};
   std::array<T, 2> Gamma_{};
   State x_{};

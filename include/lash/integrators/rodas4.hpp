@@ -9,7 +9,7 @@
 // here on fixed-size Eigen matrices because Odeint's version is built on Boost.uBLAS, which does not
 // compile as C++20 in Boost 1.74 (std::allocator::construct was removed), and because fixed-size,
 // stack-allocated matrices avoid uBLAS's heap-allocated dynamic ones for 10 states. The LU of the
-// iteration matrix is lash/sim/small_lu.hpp (compile-time loop bounds; see there why not Eigen's).
+// iteration matrix is lash/integrators/small_lu.hpp (compile-time loop bounds; see there why not Eigen's).
 //
 //   one step from (t, x) with step h, W = I/(gamma h) - J,  J = df/dx(t, x),  f_t = df/dt(t, x):
 //     W g_i = f(t + c_i h, x + sum_j a_ij g_j) + d_i h f_t + sum_j c_ij g_j / h,  i = 1..6
@@ -21,7 +21,7 @@
 // state); df/dt is always one forward difference. RHS counts include these evaluations.
 //
 // Why a stiff method: the smoothed friction sign tanh(v / eps) of the plant and of the friction
-// observer has slope 1/eps at v = 0 (eps = 1e-3 rad/s): while the load sticks, d(ddth_s)/d(dth_s) is
+// observer has slope 1/eps at v = 0 (eps = 1e-3 rad/s): while the load sticks, d(ddtheta_s)/d(dtheta_s) is
 // about -a1/(eps Js) = -1400 1/s, and the fast closed-loop poles are about -480 1/s; an explicit method
 // must keep h below ~2e-3 s for stability alone. The implicit stages remove that limit, so the step
 // follows the accuracy of the solution only (docs/performance.md).
@@ -37,9 +37,9 @@
 
 #include <Eigen/Core>
 
-#include "lash/sim/small_lu.hpp"
+#include "lash/integrators/small_lu.hpp"
 
-namespace lash::sim {
+namespace lash::integrators {
 
 /// Tolerances and limits of the adaptive stiff integrator.
 struct StiffSettings {
@@ -335,4 +335,4 @@ class Rosenbrock4 {
   bool first_step_ = true, last_rejected_ = false, jac_valid_ = false;
 };
 
-}  // namespace lash::sim
+}  // namespace lash::integrators

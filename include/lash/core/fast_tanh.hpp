@@ -1,5 +1,5 @@
 #pragma once
-// fast_tanh(x): tanh for the controller's hot path (issue 4: the glibc tanh/tanhf calls were the
+// fast_tanh(x): tanh for the controller's hot path (the glibc tanh/tanhf calls were the
 // largest single cost of RealtimeCompensator::step; glibc 2.36 builds tanh on expm1, which is slow).
 // Branch-per-range, no libm call, no table.
 //

@@ -1,7 +1,7 @@
 #pragma once
 // SmallLU<N>: LU factorisation with partial (row) pivoting of a small dense N x N matrix whose size is
 // known at compile time, and the solve with it; for the stiff integrator's iteration matrix
-// W = I / (gamma h) - J (lash/sim/stiff_integrator.hpp, N = 10).
+// W = I / (gamma h) - J (lash/integrators/rodas4.hpp, N = 10).
 //
 //   factor(A):  P A = L U, L unit lower triangular, U upper triangular (Doolittle, row k swapped with
 //               the row of largest |a_ik|, i >= k, before eliminating column k: LAPACK dgetf2's order).
@@ -28,7 +28,7 @@
 #define LASH_SMALL_LU_UNROLL
 #endif
 
-namespace lash::sim {
+namespace lash::integrators {
 
 template <int N>
 class SmallLU {
@@ -115,7 +115,7 @@ class SmallLU {
   bool ok_ = false;
 };
 
-}  // namespace lash::sim
+}  // namespace lash::integrators
 
 #undef LASH_SMALL_LU_UNROLL
 #undef LASH_SMALL_LU_PRAGMA

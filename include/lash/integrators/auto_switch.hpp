@@ -1,6 +1,6 @@
 #pragma once
 // AutoSwitchIntegrator<N>: adaptive integration that uses an explicit method while the problem is not
-// stiff and the stiff RODAS4 method (lash/sim/stiff_integrator.hpp) while it is, switching
+// stiff and the stiff RODAS4 method (lash/integrators/rodas4.hpp) while it is, switching
 // automatically; the idea of LSODA (Petzold 1983), with a Runge-Kutta pair in place of Adams/BDF.
 //
 //   explicit: Dormand-Prince 5(4) (Boost.Odeint runge_kutta_dopri5 under controlled_runge_kutta: local
@@ -25,7 +25,7 @@
 // doubles `confirm` for the next time (up to 64), so the two methods cannot chatter at a boundary; a
 // switch that pays resets it.
 //
-// For the closed loop of the paper: the load sticking (|th_s'| below a few eps of the smoothed friction
+// For the closed loop of the paper: the load sticking (|theta_s'| below a few eps of the smoothed friction
 // sign tanh(v / eps)) makes rho ~ a1 / (eps Js) = 1400 1/s and RODAS4 takes steps of seconds; while the
 // load slides rho ~ 500 1/s (the fast closed-loop poles) and the solution itself limits the step to a few
 // ms, where Dormand-Prince is cheaper.
@@ -41,9 +41,9 @@
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
-#include "lash/sim/stiff_integrator.hpp"
+#include "lash/integrators/rodas4.hpp"
 
-namespace lash::sim {
+namespace lash::integrators {
 
 /// Step-size controller of the explicit method, plugged into Odeint's controlled_runge_kutta in place
 /// of its default (which looks at the current error only): the PI ("stabilised") controller of
@@ -314,4 +314,4 @@ class AutoSwitchIntegrator {
   AutoSwitchStats stats_{};
 };
 
-}  // namespace lash::sim
+}  // namespace lash::integrators

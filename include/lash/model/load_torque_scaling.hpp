@@ -1,0 +1,16 @@
+#pragma once
+// How the transmitted torque C acts on the load (docs/model.md §8.1):
+//   paper    J_s theta_s'' + F = C       (eq. 20a as printed; S = 1)
+//   physical J_s theta_s'' + F = N0 C    (the gear multiplies the torque by its ratio; S = N0)
+// C++17, constexpr.
+namespace lash {
+
+enum class LoadTorqueScaling { paper = 0, physical = 1 };
+
+/// The factor S on C in the load equation: 1 (paper) or N0 (physical).
+template <typename T>
+constexpr T load_torque_scale(LoadTorqueScaling s, T N0) noexcept {
+  return s == LoadTorqueScaling::physical ? N0 : T(1);
+}
+
+}  // namespace lash
