@@ -12,6 +12,15 @@ endif()
 
 include(GNUInstallDirs)
 
+# The layers (docs/packaging.md), each a target and a component of find_package(lash):
+#   lash::core  lash_core  INTERFACE, C++17, standard library only: include/lash/{core,model,control,realtime}
+#                          and the configured lash/version.hpp. What firmware uses.
+#   lash::lash  lash       C++20 library: src/sim, src/analysis (+ the header-only include/lash/integrators);
+#                          Eigen and Boost.Odeint in its public headers.
+#   lash::io    lash_io    scenarios and outputs: src/io; nlohmann-json in its public headers, toml++ inside.
+#   lash_cli               the command-line tool (apps/lash), on top of lash::io.
+# tests/layering checks that the headers respect these boundaries.
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -22,19 +31,40 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(lash_warnings INTERFACE)
 target_compile_options(lash_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-restrict)
 
-file(GLOB LASH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
+# lash::core ---------------------------------------------------------------------------------------------
+set(LASH_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${LASH_GENERATED_INCLUDE_DIR}/lash/version.hpp @ONLY)
+
+add_library(lash_core INTERFACE)
+add_library(lash::core ALIAS lash_core)
+target_compile_features(lash_core INTERFACE cxx_std_17)
+target_include_directories(lash_core INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${LASH_GENERATED_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# lash::lash ---------------------------------------------------------------------------------------------
+file(GLOB LASH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp)
 add_library(lash ${LASH_SOURCES})
 add_library(lash::lash ALIAS lash)
 target_compile_features(lash PUBLIC cxx_std_20)
 set_target_properties(lash PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(lash PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(lash PUBLIC Eigen3::Eigen Boost::headers
-                           PRIVATE $<BUILD_INTERFACE:PkgConfig::TOMLPP> nlohmann_json::nlohmann_json
-                                   $<BUILD_INTERFACE:lash_warnings>)
-# Where `lash reproduce` finds the figure script when run from the build tree.
-target_compile_definitions(lash PRIVATE
+target_link_libraries(lash PUBLIC lash_core Eigen3::Eigen Boost::headers
+                           PRIVATE $<BUILD_INTERFACE:lash_warnings>)
+
+# lash::io -----------------------------------------------------------------------------------------------
+# nlohmann-json is PUBLIC: lash/io/{scenario,output,run_output}.hpp name nlohmann::json in their API.
+# toml++ is used only inside src/io (cmake/install.cmake: how the installed static library links it).
+file(GLOB LASH_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+add_library(lash_io ${LASH_IO_SOURCES})
+add_library(lash::io ALIAS lash_io)
+target_compile_features(lash_io PUBLIC cxx_std_20)
+set_target_properties(lash_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(lash_io PUBLIC lash nlohmann_json::nlohmann_json
+                              PRIVATE $<BUILD_INTERFACE:PkgConfig::TOMLPP> $<BUILD_INTERFACE:lash_warnings>)
+# Where `lash reproduce` finds the figure script and the scenarios, from the source tree or installed
+# (src/io/output.cpp).
+target_compile_definitions(lash_io PRIVATE
   LASH_SOURCE_FIGURES="${PROJECT_SOURCE_DIR}/python/lash_figures.py"
   LASH_INSTALLED_FIGURES="${CMAKE_INSTALL_FULL_DATADIR}/lash/lash_figures.py"
   LASH_SOURCE_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"

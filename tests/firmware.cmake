@@ -31,7 +31,7 @@ endif()
 # The harness on the host: same source, same flags as on the target (float, no FMA contraction).
 add_executable(lash_fw_harness_host ${PROJECT_SOURCE_DIR}/firmware/harness.cpp)
 set_target_properties(lash_fw_harness_host PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_include_directories(lash_fw_harness_host PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(lash_fw_harness_host PRIVATE lash::core)
 target_compile_options(lash_fw_harness_host PRIVATE -ffreestanding -fno-exceptions -fno-rtti -ffp-contract=off
                        -Wall -Wextra -Wdouble-promotion -Wconversion -Werror)
 add_test(NAME firmware.host_harness COMMAND lash_fw_harness_host)

@@ -1,5 +1,6 @@
-# Install test: install this build into a temporary prefix, then configure, build and
-# run examples/consumer against that prefix with find_package(lash). Included by tests/CMakeLists.txt.
+# Install test: install this build into temporary prefixes (the core component alone, then everything),
+# then configure, build and run examples/consumer (lash::core alone) and examples/consumer/full (lash::io)
+# against them with find_package(lash COMPONENTS ...). Included by tests/CMakeLists.txt.
 # The work happens in tests/install/consumer_test.cmake (run with cmake -P); every run uses a fresh
 # directory under <build>/tests/install-test-<random>/ so parallel ctest runs do not collide, and removes
 # it when it passes (kept on failure for inspection).

@@ -4,8 +4,7 @@
 # two outputs must be equal; the first must report the default copy selected.
 foreach(variant default generic)
   add_executable(lash_profile_identity_${variant} ${CMAKE_CURRENT_SOURCE_DIR}/profile/profile_identity.cpp)
-  target_include_directories(lash_profile_identity_${variant} PRIVATE ${PROJECT_SOURCE_DIR}/include)
-  target_link_libraries(lash_profile_identity_${variant} PRIVATE lash_warnings)
+  target_link_libraries(lash_profile_identity_${variant} PRIVATE lash::core lash_warnings)
 endforeach()
 target_compile_definitions(lash_profile_identity_generic PRIVATE LASH_RT_GENERIC_ONLY)
 add_test(NAME realtime.profile_identity

@@ -1,6 +1,7 @@
+# The lash command-line tool, on top of lash::io. Installed as component "cli".
 find_package(CLI11 REQUIRED)
 file(GLOB LASH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(lash_cli ${LASH_APP_SOURCES})
 set_target_properties(lash_cli PROPERTIES OUTPUT_NAME lash)
-target_link_libraries(lash_cli PRIVATE lash::lash CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::TOMLPP lash_warnings)
-install(TARGETS lash_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+target_link_libraries(lash_cli PRIVATE lash::io CLI11::CLI11 lash_warnings)
+install(TARGETS lash_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)

@@ -6,11 +6,12 @@
 
 #include "commands.hpp"
 #include "lash/io/config_error.hpp"
+#include "lash/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"lash: friction and backlash compensation for geared electrical actuators"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("lash 0.1.0"));
+  app.set_version_flag("--version", std::string("lash ") + lash::version_string);
 
   auto& entries = lash::cli::registry();
   std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.name < b.name; });

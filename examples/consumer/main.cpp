@@ -1,73 +1,76 @@
-// Minimal consumer of the installed lash package: evaluates the controller once, simulates the first
-// two seconds of the paper's experiment (regulation from theta_s = -pi/2, docs/model.md §7.2) and, when given a
-// scenario file and the installed headers have the TOML loader, loads and simulates that file too.
+// Minimal consumer of the installed lash::core (header-only, C++17, standard library only): the
+// RealtimeCompensator closes the loop at 2 kHz around the plant model of lash/model/plant.hpp, integrated
+// here by explicit Euler at 10 kHz, for the first two seconds of the paper's experiment (regulation from
+// theta_s = -pi/2 to 0, docs/model.md §7.2). Built with -fno-exceptions -fno-rtti, as firmware would.
 // Prints "lash-consumer OK ..." on success; exits non-zero otherwise.
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <numbers>
+#include <cstring>
 
-#include "lash/control/compensating_controller.hpp"
-#include "lash/sim/simulator.hpp"
-#if __has_include("lash/io/scenario.hpp")
-#include "lash/io/scenario.hpp"
-#define LASH_CONSUMER_HAS_IO 1
-#endif
+#include "lash/core/math.hpp"
+#include "lash/model/plant.hpp"
+#include "lash/realtime/compensator.hpp"
+#include "lash/version.hpp"
 
-namespace {
-
-lash::sim::Scenario experiment(double duration) {
-  lash::sim::Scenario sc;
-  sc.name = "consumer-experiment";
-  sc.plant.K = 2.0;
-  sc.plant.backlash.j0 = 0.48;
-  sc.controller.model = lash::NominalModel<double>::from_plant(sc.plant);
-  sc.controller.gains = {1.0, 0.01, 10.0, 5.0, 1.0};
-  sc.controller.backlash_observer.k2 = 0.02;
-  sc.controller.backlash_observer.k3 = 1.0;
-  sc.controller.backlash_observer.j0_hat0 = 0.24;
-  sc.reference.kind = lash::ReferenceKind::step;
-  sc.reference.amplitude = 0.0;
-  sc.initial.theta_s = -std::numbers::pi / 2;
-  sc.simulation.duration = duration;
-  sc.simulation.dt = 1e-4;
-  return sc;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) try {
-  // One controller evaluation at rest on the reference (must give a finite torque).
-  const lash::CompensatingController<double> ctrl{lash::ControllerParams<double>{}};
-  const lash::ControllerInput<double> in{};
-  const lash::ReferenceSample<double> ref{};
-  lash::ControllerOutput<double> out;
-  lash::CompensatingController<double>::State dx{};
-  ctrl.evaluate(ctrl.initial_state(in, ref), in, ref, out, dx);
-  if (!std::isfinite(out.U)) return std::fprintf(stderr, "controller torque not finite\n"), 1;
-
-  const auto res = lash::sim::simulate(experiment(2.0));
-  if (!res.ok() || res.trajectory.empty()) return std::fprintf(stderr, "simulation failed\n"), 1;
-  const double theta_s = res.trajectory.at(res.trajectory.size() - 1, lash::sim::Column::theta_s);
-  std::printf("lash-consumer OK version=%s U0=%.6g theta_s(2s)=%.9f steps=%zu\n", LASH_PACKAGE_VERSION,
-              out.U, theta_s, res.steps);
-  // The load leaves -pi/2 and overshoots the origin (about +0.88 rad at 2 s, docs/model.md §7.2 gains).
-  if (!(theta_s > -std::numbers::pi / 2 && theta_s < std::numbers::pi / 2)) return std::fprintf(stderr, "theta_s out of range\n"), 1;
-
-#ifdef LASH_CONSUMER_HAS_IO
-  if (argc > 1) {  // links the TOML loader too (exercises the private toml++ dependency of liblash.a)
-    lash::sim::Scenario sc = lash::io::load_scenario(argv[1]);
-    sc.simulation.duration = 0.1;
-    const auto r2 = lash::sim::simulate(sc);
-    if (!r2.ok()) return std::fprintf(stderr, "scenario %s failed\n", argv[1]), 1;
-    std::printf("lash-consumer OK scenario=%s rows=%zu\n", argv[1], r2.trajectory.size());
+int main() {
+  // The installed header and the package's version file come from the same project(VERSION ...).
+  if (std::strcmp(lash::version_string, LASH_PACKAGE_VERSION) != 0) {
+    std::fprintf(stderr, "lash/version.hpp says %s, the package %s\n", lash::version_string, LASH_PACKAGE_VERSION);
+    return 1;
   }
-#else
-  (void)argc;
-  (void)argv;
-#endif
+
+  constexpr double kTs = 5e-4;  // controller sample period [s]
+  constexpr int kSub = 5;       // plant sub-steps per sample
+  constexpr int kSamples = 4000;
+
+  lash::PlantParams<double> pp;  // paper experiment: K = 2 N m/rad, j0 = 0.48 rad
+  pp.K = 2.0;
+  pp.backlash.j0 = 0.48;
+  const lash::Plant<double> plant(pp);
+
+  lash::RealtimeParams<double> p;
+  p.law.model = lash::NominalModel<double>::from_plant(pp);
+  p.law.gains.KP1 = 1.0;
+  p.law.gains.KD1 = 0.01;
+  p.law.gains.KP2 = 10.0;
+  p.law.gains.KD2 = 5.0;
+  p.law.backlash_observer.k2 = 0.02;
+  p.law.backlash_observer.j0_hat0 = 0.24;
+  p.sample_period = kTs;
+  p.motor_filter.bandwidth = 1000.0;
+  p.load_filter.bandwidth = 300.0;
+  p.U_max = 100.0;
+
+  static lash::RealtimeCompensator<double> comp;
+  const lash::ConfigureResult cr = comp.configure(p);
+  if (!cr.ok()) return std::fprintf(stderr, "configure failed: %s\n", cr.error.field), 1;
+
+  lash::Plant<double>::State x{};
+  x[lash::PlantIndex::theta_s] = -lash::pi_v<double> / 2;
+  x[lash::PlantIndex::theta_e] = pp.N0 * x[lash::PlantIndex::theta_s];
+  const lash::ReferenceSample<double> ref{};  // theta_s^d = 0
+  double U0 = 0.0;
+  int not_ok = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    lash::Measurement<double> m;
+    m.theta_e = x[lash::PlantIndex::theta_e];
+    m.theta_s = x[lash::PlantIndex::theta_s];
+    const lash::Command<double> cmd = comp.step(m, ref);
+    if (k == 0) U0 = cmd.U;
+    if (cmd.status != lash::CompensatorStatus::ok && cmd.status != lash::CompensatorStatus::saturated) ++not_ok;
+    for (int s = 0; s < kSub; ++s) {
+      lash::Plant<double>::State dx{};
+      plant.derivatives(x, cmd.U, dx);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += (kTs / kSub) * dx[i];
+    }
+  }
+  const double theta_s = x[lash::PlantIndex::theta_s];
+  std::printf("lash-consumer OK version=%s U0=%.6g theta_s(2s)=%.9f steps=%d\n", lash::version_string, U0, theta_s,
+              kSamples);
+  // The load leaves -pi/2 towards the origin; every step returns ok or saturated.
+  if (not_ok != 0) return std::fprintf(stderr, "%d steps neither ok nor saturated\n", not_ok), 1;
+  if (!(std::isfinite(U0) && theta_s > -lash::pi_v<double> / 2 && theta_s < lash::pi_v<double> / 2)) {
+    return std::fprintf(stderr, "theta_s out of range\n"), 1;
+  }
   return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "lash-consumer: %s\n", e.what());
-  return 1;
 }

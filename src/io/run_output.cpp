@@ -5,6 +5,7 @@
 #include <set>
 
 #include "lash/io/output.hpp"
+#include "lash/version.hpp"
 
 namespace lash::io {
 namespace fs = std::filesystem;
@@ -97,7 +98,7 @@ nlohmann::json claims_json(const std::vector<sim::ClaimResult>& claims) {
 
 nlohmann::json metrics_json(const std::vector<ScenarioOutcome>& all, const std::vector<sim::ClaimResult>* claims) {
   nlohmann::json j;
-  j["lash_version"] = "0.1.0";
+  j["lash_version"] = lash::version_string;
   nlohmann::json sc = nlohmann::json::object();
   std::set<std::string> presets;
   for (const auto& s : all) {
