@@ -67,8 +67,7 @@ install(FILES ${LASH_GENERATED_INCLUDE_DIR}/lash/version.hpp DESTINATION ${CMAKE
         COMPONENT core)
 
 # Targets, one export set per component (lashConfig.cmake loads only the requested ones).
-install(TARGETS lash_core EXPORT lashCoreTargets COMPONENT core
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS lash_core EXPORT lashCoreTargets COMPONENT core)
 install(TARGETS lash EXPORT lashLashTargets COMPONENT lash
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

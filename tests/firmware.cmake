@@ -9,7 +9,7 @@
 #   firmware.cortex_m4f_qemu   run under qemu-system-arm -M mps2-an386 with semihosting; the float
 #                              checksum must match the host run. SKIPPED when qemu is missing.
 set(LASH_FW_STRICT -std=c++17 -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion
-    -Wconversion -Wsign-conversion -Wshadow -Werror -O2 -I${PROJECT_SOURCE_DIR}/include)
+    -Wconversion -Wsign-conversion -Wshadow -Werror -O2 -I${PROJECT_SOURCE_DIR}/include -I${LASH_GENERATED_INCLUDE_DIR})
 add_test(NAME firmware.cxx17_strict_host
          COMMAND ${CMAKE_CXX_COMPILER} ${LASH_FW_STRICT} -c ${PROJECT_SOURCE_DIR}/firmware/compile_check.cpp
                  -o ${CMAKE_CURRENT_BINARY_DIR}/fw_compile_check.o)

@@ -67,9 +67,10 @@ int main() {
   const double theta_s = x[lash::PlantIndex::theta_s];
   std::printf("lash-consumer OK version=%s U0=%.6g theta_s(2s)=%.9f steps=%d\n", lash::version_string, U0, theta_s,
               kSamples);
-  // The load leaves -pi/2 towards the origin; every step returns ok or saturated.
+  // Every step returns ok or saturated (the first saturates at U_max); the load leaves -pi/2 and
+  // overshoots the origin (about +0.88 rad at 2 s with these gains).
   if (not_ok != 0) return std::fprintf(stderr, "%d steps neither ok nor saturated\n", not_ok), 1;
-  if (!(std::isfinite(U0) && theta_s > -lash::pi_v<double> / 2 && theta_s < lash::pi_v<double> / 2)) {
+  if (!(std::isfinite(U0) && theta_s > 0.0 && theta_s < lash::pi_v<double> / 2)) {
     return std::fprintf(stderr, "theta_s out of range\n"), 1;
   }
   return 0;

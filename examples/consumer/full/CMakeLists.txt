@@ -6,6 +6,9 @@ cmake_minimum_required(VERSION 3.20)
 project(lash_consumer_full LANGUAGES CXX)
 
 find_package(lash 0.1 REQUIRED COMPONENTS lash io)
+if(NOT EXISTS "${lash_SCENARIO_DIR}/paper-experiment.toml")
+  message(FATAL_ERROR "lash_SCENARIO_DIR=${lash_SCENARIO_DIR} does not hold the installed scenarios")
+endif()
 
 add_executable(lash_consumer_full main.cpp)
 target_link_libraries(lash_consumer_full PRIVATE lash::io)
