@@ -62,6 +62,10 @@ target_compile_features(lash_io PUBLIC cxx_std_20)
 set_target_properties(lash_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(lash_io PUBLIC lash nlohmann_json::nlohmann_json
                               PRIVATE $<BUILD_INTERFACE:PkgConfig::TOMLPP> $<BUILD_INTERFACE:lash_warnings>)
+if(BUILD_SHARED_LIBS)
+  # An installed liblash_io.so finds liblash.so beside it (RUNPATH applies to direct dependencies only).
+  set_target_properties(lash_io PROPERTIES INSTALL_RPATH "$ORIGIN")
+endif()
 # Where `lash reproduce` finds the figure script and the scenarios, from the source tree or installed
 # (src/io/output.cpp).
 target_compile_definitions(lash_io PRIVATE
