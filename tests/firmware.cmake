@@ -9,7 +9,7 @@
 #   firmware.cortex_m4f_qemu   run under qemu-system-arm -M mps2-an386 with semihosting; the float
 #                              checksum must match the host run. SKIPPED when qemu is missing.
 set(LASH_FW_STRICT -std=c++17 -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion
-    -Wconversion -Wsign-conversion -Wshadow -Werror -O2 -I${PROJECT_SOURCE_DIR}/include)
+    -Wconversion -Wsign-conversion -Wshadow -Werror -O2 -I${PROJECT_SOURCE_DIR}/include -I${LASH_GENERATED_INCLUDE_DIR})
 add_test(NAME firmware.cxx17_strict_host
          COMMAND ${CMAKE_CXX_COMPILER} ${LASH_FW_STRICT} -c ${PROJECT_SOURCE_DIR}/firmware/compile_check.cpp
                  -o ${CMAKE_CURRENT_BINARY_DIR}/fw_compile_check.o)
@@ -31,7 +31,7 @@ endif()
 # The harness on the host: same source, same flags as on the target (float, no FMA contraction).
 add_executable(lash_fw_harness_host ${PROJECT_SOURCE_DIR}/firmware/harness.cpp)
 set_target_properties(lash_fw_harness_host PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_include_directories(lash_fw_harness_host PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(lash_fw_harness_host PRIVATE lash::core)
 target_compile_options(lash_fw_harness_host PRIVATE -ffreestanding -fno-exceptions -fno-rtti -ffp-contract=off
                        -Wall -Wextra -Wdouble-promotion -Wconversion -Werror)
 add_test(NAME firmware.host_harness COMMAND lash_fw_harness_host)
