@@ -7,4 +7,5 @@ file(GLOB LASH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(lash_bench ${LASH_BENCH_SOURCES})
 target_link_libraries(lash_bench PRIVATE lash::lash benchmark::benchmark benchmark::benchmark_main
                                          nlohmann_json::nlohmann_json lash_warnings)
+target_include_directories(lash_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support/allocation_counter.hpp
 target_compile_definitions(lash_bench PRIVATE LASH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -10,8 +10,8 @@
 // (lash::bench::BlockMedian, bench_common.hpp).
 // Inputs replay the paper experiment (closed loop, RK4 at 1e-4 s, sampled every 1 ms) so branches and
 // values are those of a real run, not a constant input; each input is read into the cache before its
-// timed region (lash::bench::touch), as a driver's fresh measurement would be. allocs_per_call counts global operator new
-// calls inside the timed loop (must be 0).
+// timed region (lash::bench::touch), as a driver's fresh measurement would be. allocs_per_call counts heap
+// allocations (operator new, malloc; tests/support/allocation_counter.hpp) inside the timed loop (must be 0).
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -30,24 +30,9 @@
 #endif
 
 // ---- allocation counter (whole process; read around the timed loops) --------------------------
-// GCC warns about free() on memory from the (replaced) operator new once both are inlined; they are
-// the matching pair here.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-namespace {
-std::atomic<std::size_t> g_allocs{0};
-}
-void* operator new(std::size_t n) {
-  g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+// The one shared with the tests: it replaces operator new / malloc for this executable, so it is
+// included here only (not in bench_common.hpp).
+#include "support/allocation_counter.hpp"
 
 namespace {
 
@@ -102,9 +87,9 @@ __attribute__((noinline)) void call_evaluate(const lash::CompensatingController<
   ctrl.evaluate(xc, in, ref, out, dx);
 }
 
-void add_alloc_counter(benchmark::State& st, std::size_t before, std::size_t calls) {
+void add_alloc_counter(benchmark::State& st, long long before, std::size_t calls) {
   st.counters["allocs_per_call"] =
-      static_cast<double>(g_allocs.load(std::memory_order_relaxed) - before) / static_cast<double>(calls);
+      static_cast<double>(lash::test_support::allocations() - before) / static_cast<double>(calls);
 }
 
 // ---- CompensatingController<double>::evaluate (the continuous-time law) ------------------------
@@ -131,7 +116,7 @@ void BM_CompensatingController_evaluate(benchmark::State& st) {
   lash::ControllerOutput<double> out;
   lash::CompensatingController<double>::State dx{};
   std::size_t i = 0, c = 0;
-  const std::size_t allocs0 = g_allocs.load();
+  const long long allocs0 = lash::test_support::allocations();
   for (auto _ : st) {
     const Case& k = cases[c];
     lash::bench::touch(k);
@@ -206,7 +191,7 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   comp.reset(meas[0], ref);
   lash::bench::LatencyRecorder rec(kCalls);
   std::size_t i = 0, c = 1, not_ok = 0;
-  const std::size_t allocs0 = g_allocs.load();
+  const long long allocs0 = lash::test_support::allocations();
   lash::Command<T> out;  // the driver's Command (OutParam)
   for (auto _ : st) {
     lash::bench::touch(meas[c]);
@@ -234,7 +219,7 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   rec.report(st, i);
   // The same replay in fenced blocks (resolved median; allocations counted here too).
   lash::bench::BlockMedian blocks(kBlocks);
-  const std::size_t allocs1 = g_allocs.load();
+  const long long allocs1 = lash::test_support::allocations();
   blocks.measure(
       [&](int j) {
         std::size_t cj = c + static_cast<std::size_t>(j);
@@ -254,7 +239,7 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
           comp.reset(meas[0], ref);
         }
       });
-  const bool block_allocs = g_allocs.load() != allocs1;
+  const bool block_allocs = lash::test_support::allocations() != allocs1;
   blocks.report(st, blocks.capacity());
   if (block_allocs) st.counters["allocs_per_call"] = -1.0;  // flags any allocation in the blocks
   st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, " +

@@ -2,26 +2,13 @@
 # CLI test of python/lash_figures.py on synthetic CSVs.
 # Run by ctest as: bash tests/cli/test_figures.sh <path-to-lash-binary> <repo-source-dir>
 # ($1 is not used: the script is exercised directly.)
-set -u
+. "$(dirname "$0")/lib.sh"
 
-SRC="${2:-$(cd "$(dirname "$0")/../.." && pwd)}"
-PY=/usr/bin/python3
 SCRIPT="$SRC/python/lash_figures.py"
 
-pass=0
-fail=0
-ok()  { pass=$((pass + 1)); echo "PASS: $*"; }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-
-if [ ! -x "$PY" ]; then echo "FAIL: $PY not found"; echo "0 passed, 1 failed"; exit 1; fi
-if [ ! -f "$SCRIPT" ]; then echo "FAIL: $SCRIPT not found"; echo "0 passed, 1 failed"; exit 1; fi
-if ! "$PY" -c 'import numpy, matplotlib' 2>/dev/null; then
-  echo "FAIL: numpy/matplotlib not importable by $PY"; echo "0 passed, 1 failed"; exit 1
-fi
-
-TMP="$(mktemp -d "${TMPDIR:-/tmp}/lash_fig_test.XXXXXX")"
-[ -n "${KEEP_TMP:-}" ] && echo "keeping $TMP" || trap 'rm -rf "$TMP"' EXIT
-export MPLCONFIGDIR="$TMP/mplconfig"
+if [ ! -x "$PY" ]; then bad "$PY not found"; finish; fi
+if [ ! -f "$SCRIPT" ]; then bad "$SCRIPT not found"; finish; fi
+if ! "$PY" -c 'import numpy, matplotlib' 2>/dev/null; then bad "numpy/matplotlib not importable by $PY"; finish; fi
 
 RUN="$TMP/run"
 # ---------------------------------------------------------------- synthetic data
@@ -119,7 +106,7 @@ json.dump({"scenarios": {
     open(os.path.join(run, "metrics.json"), "w"))
 EOF
 if [ $? -ne 0 ] || [ ! -f "$RUN/paper-simulation/baseline.csv" ]; then
-  echo "FAIL: could not generate synthetic CSVs"; echo "0 passed, 1 failed"; exit 1
+  bad "could not generate synthetic CSVs"; finish
 fi
 
 ALL="fig03_transmission fig06_sim_before fig07_sim_after fig08_sim_input_before fig09_sim_input_after
@@ -134,60 +121,51 @@ is_png() {
   [ "$sig" = "89504e470d0a1a0a" ] && [ "$size" -gt 10240 ]
 }
 
-no_tmp_left() {  # no *.tmp* file anywhere under $1
-  [ -z "$(find "$1" -name '*.tmp*' -print -quit 2>/dev/null)" ]
+# figures NAME STATUS ARG...: run the figure script, expect STATUS (output in $TMP/stdout, $TMP/stderr)
+figures() {
+  local name="$1" want="$2"
+  shift 2
+  expect_exit "$name" "$want" "$PY" "$SCRIPT" "$@"
 }
-
-run_script() {  # run_script OUTPREFIX args... ; sets rc, writes OUTPREFIX.out / .err
-  local p="$1"; shift
-  "$PY" "$SCRIPT" "$@" >"$p.out" 2>"$p.err"
-  rc=$?
-}
+count_png() { find "$1" -maxdepth 1 -name '*.png' 2>/dev/null | wc -l; }
 
 # ---------------------------------------------------------------- 1. all figures
 OUT="$TMP/figs"
-run_script "$TMP/all" --run-dir "$RUN" --out "$OUT"
-if [ "$rc" -eq 0 ]; then ok "full run exits 0"; else bad "full run exit $rc: $(cat "$TMP/all.err")"; fi
+figures "full run" 0 --run-dir "$RUN" --out "$OUT"
 for f in $ALL; do
-  if is_png "$OUT/$f.png"; then ok "$f.png is a PNG > 10 kB"; else bad "$f.png missing or too small"; fi
+  expect_true "$f.png is a PNG > 10 kB" is_png "$OUT/$f.png"
 done
-n="$(grep -c . "$TMP/all.out")"
+n="$(grep -c . "$TMP/stdout")"
 if [ "$n" -eq 11 ]; then ok "one stdout line per figure"; else bad "expected 11 stdout lines, got $n"; fi
-npng="$(find "$OUT" -maxdepth 1 -name '*.png' | wc -l)"
-if [ "$npng" -eq 11 ]; then ok "exactly 11 PNGs"; else bad "expected 11 PNGs, found $npng"; fi
-if no_tmp_left "$OUT"; then ok "no temporary files left (full run)"; else bad "temporary files left in $OUT"; fi
-if [ ! -s "$TMP/all.err" ]; then ok "no warnings on stderr"; else bad "stderr not empty: $(head -c 600 "$TMP/all.err")"; fi
+n="$(count_png "$OUT")"
+if [ "$n" -eq 11 ]; then ok "exactly 11 PNGs"; else bad "expected 11 PNGs, found $n"; fi
+expect_no_temp "full run" "$OUT"
+if [ ! -s "$TMP/stderr" ]; then ok "no warnings on stderr"; else bad "stderr not empty: $(head -c 600 "$TMP/stderr")"; fi
 
 # default --out is RUN_DIR/figures
-run_script "$TMP/def" --run-dir "$RUN" --only fig03
-if [ "$rc" -eq 0 ] && is_png "$RUN/figures/fig03_transmission.png"; then ok "default --out is RUN_DIR/figures"
-else bad "default --out (rc=$rc): $(cat "$TMP/def.err")"; fi
+figures "default --out" 0 --run-dir "$RUN" --only fig03
+expect_true "default --out is RUN_DIR/figures" is_png "$RUN/figures/fig03_transmission.png"
 rm -rf "$RUN/figures"
 
 # ---------------------------------------------------------------- 2. --only subset
 OUT2="$TMP/only"
-run_script "$TMP/only" --run-dir "$RUN" --out "$OUT2" --only fig06,fig10
-npng="$(find "$OUT2" -maxdepth 1 -name '*.png' 2>/dev/null | wc -l)"
-if [ "$rc" -eq 0 ] && [ "$npng" -eq 2 ] && is_png "$OUT2/fig06_sim_before.png" && is_png "$OUT2/fig10_hysteresis.png"; then
+figures "--only fig06,fig10" 0 --run-dir "$RUN" --out "$OUT2" --only fig06,fig10
+n="$(count_png "$OUT2")"
+if [ "$n" -eq 2 ] && is_png "$OUT2/fig06_sim_before.png" && is_png "$OUT2/fig10_hysteresis.png"; then
   ok "--only fig06,fig10 writes exactly those two"
-else bad "--only fig06,fig10 (rc=$rc, $npng PNGs): $(cat "$TMP/only.err")"; fi
+else bad "--only fig06,fig10 wrote $n PNGs"; fi
 
 # ---------------------------------------------------------------- 3. missing CSV
 RUN3="$TMP/run_missing"
 cp -r "$RUN" "$RUN3"
 rm "$RUN3/paper-experiment/compensated.csv"
 OUT3="$TMP/out_missing"
-run_script "$TMP/miss" --run-dir "$RUN3" --out "$OUT3"
-if [ "$rc" -eq 2 ]; then ok "missing CSV exits 2"; else bad "missing CSV exit $rc (want 2)"; fi
-if grep -q "paper-experiment/compensated.csv" "$TMP/miss.err"; then ok "missing CSV message names the file"
-else bad "missing CSV message: $(cat "$TMP/miss.err")"; fi
-if [ -z "$(find "$OUT3" -name '*.png' 2>/dev/null)" ] && no_tmp_left "$OUT3" 2>/dev/null; then
-  ok "missing CSV: nothing written"
-else bad "missing CSV: files were written to $OUT3"; fi
+figures "missing CSV" 2 --run-dir "$RUN3" --out "$OUT3"
+expect_stderr "missing CSV" "paper-experiment/compensated.csv"
+expect_absent "missing CSV" "$OUT3"
 # a figure that does not need the missing file still works
-run_script "$TMP/miss_ok" --run-dir "$RUN3" --out "$OUT3" --only fig06
-if [ "$rc" -eq 0 ] && is_png "$OUT3/fig06_sim_before.png"; then ok "--only fig06 works without the experiment CSV"
-else bad "--only fig06 with experiment CSV missing (rc=$rc): $(cat "$TMP/miss_ok.err")"; fi
+figures "--only fig06 without the experiment CSV" 0 --run-dir "$RUN3" --out "$OUT3" --only fig06
+expect_true "--only fig06 without the experiment CSV: PNG" is_png "$OUT3/fig06_sim_before.png"
 
 # ---------------------------------------------------------------- 4. missing column
 RUN4="$TMP/run_nocol"
@@ -205,13 +183,9 @@ with open(p, "w") as fh:
         fh.write(",".join(cells) + "\n")
 EOF
 OUT4="$TMP/out_nocol"
-run_script "$TMP/nocol" --run-dir "$RUN4" --out "$OUT4"
-if [ "$rc" -eq 2 ]; then ok "missing column exits 2"; else bad "missing column exit $rc (want 2)"; fi
-if grep -q "e_s" "$TMP/nocol.err" && grep -q "paper-simulation/baseline.csv" "$TMP/nocol.err"; then
-  ok "missing column message names the column and the file"
-else bad "missing column message: $(cat "$TMP/nocol.err")"; fi
-if [ -z "$(find "$OUT4" -name '*.png' 2>/dev/null)" ]; then ok "missing column: nothing written"
-else bad "missing column: files were written"; fi
+figures "missing column" 2 --run-dir "$RUN4" --out "$OUT4"
+expect_stderr "missing column" "e_s" "paper-simulation/baseline.csv"
+expect_absent "missing column" "$OUT4"
 
 # ---------------------------------------------------------------- 5. diverged run (CSV ends early, last line cut)
 RUN5="$TMP/run_diverged"
@@ -225,26 +199,18 @@ for p in sys.argv[1:]:
         fh.write("\n".join(keep) + "\n" + lines[len(lines) // 2][:17])  # half a line, no newline
 EOF
 OUT5="$TMP/out_diverged"
-run_script "$TMP/div" --run-dir "$RUN5" --out "$OUT5"
-npng="$(find "$OUT5" -maxdepth 1 -name '*.png' 2>/dev/null | wc -l)"
-if [ "$rc" -eq 0 ] && [ "$npng" -eq 11 ]; then ok "truncated (diverged) CSVs still give 11 figures"
-else bad "truncated CSVs (rc=$rc, $npng PNGs): $(cat "$TMP/div.err")"; fi
+figures "truncated (diverged) CSVs" 0 --run-dir "$RUN5" --out "$OUT5"
+n="$(count_png "$OUT5")"
+if [ "$n" -eq 11 ]; then ok "truncated (diverged) CSVs still give 11 figures"; else bad "truncated CSVs gave $n PNGs"; fi
 
 # ---------------------------------------------------------------- 6. bad arguments
-run_script "$TMP/badfig" --run-dir "$RUN" --out "$TMP/bad" --only fig99
-if [ "$rc" -eq 2 ]; then ok "--only fig99 exits 2"; else bad "--only fig99 exit $rc"; fi
-run_script "$TMP/badopt" --run-dir "$RUN" --no-such-option
-if [ "$rc" -eq 2 ]; then ok "unknown option exits 2"; else bad "unknown option exit $rc"; fi
-run_script "$TMP/norun" --out "$TMP/bad"
-if [ "$rc" -eq 2 ]; then ok "missing --run-dir exits 2"; else bad "missing --run-dir exit $rc"; fi
-run_script "$TMP/nodir" --run-dir "$TMP/does-not-exist" --out "$TMP/bad"
-if [ "$rc" -eq 2 ] && grep -q "does-not-exist" "$TMP/nodir.err"; then ok "absent run dir exits 2 and names it"
-else bad "absent run dir exit $rc: $(cat "$TMP/nodir.err")"; fi
+figures "--only fig99" 2 --run-dir "$RUN" --out "$TMP/bad" --only fig99
+figures "unknown option" 2 --run-dir "$RUN" --no-such-option
+figures "missing --run-dir" 2 --out "$TMP/bad"
+figures "absent run dir" 2 --run-dir "$TMP/does-not-exist" --out "$TMP/bad"
+expect_stderr "absent run dir" "does-not-exist"
 
 # ---------------------------------------------------------------- 7. no temporaries anywhere
-if no_tmp_left "$TMP/figs" && no_tmp_left "$TMP/only" && no_tmp_left "$OUT3" && no_tmp_left "$OUT5"; then
-  ok "no *.tmp* files left behind"
-else bad "*.tmp* files left behind"; fi
+expect_no_temp "every run" "$TMP/figs" "$TMP/only" "$OUT3" "$OUT5"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

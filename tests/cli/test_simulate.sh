@@ -1,49 +1,20 @@
 #!/usr/bin/env bash
 # CLI tests of `lash simulate`: exit codes, messages, output files, --set, no partial output.
 # Run by ctest as: bash tests/cli/test_simulate.sh <path-to-lash-binary> <repo-source-dir>
-set -u
+. "$(dirname "$0")/lib.sh"
 
-LASH="${1:?usage: test_simulate.sh LASH_BINARY SOURCE_DIR}"
-SRC="${2:-$(cd "$(dirname "$0")/../.." && pwd)}"
 EXP="$SRC/scenarios/paper-experiment.toml"
 SIM="$SRC/scenarios/paper-simulation.toml"
 
-pass=0
-fail=0
-ok()  { pass=$((pass + 1)); echo "PASS: $*"; }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-
-TMP="$(mktemp -d "${TMPDIR:-/tmp}/lash_sim_test.XXXXXX")"
-[ -n "${KEEP_TMP:-}" ] && echo "keeping $TMP" || trap 'rm -rf "$TMP"' EXIT
-
 HEADER="t,theta_sd,dtheta_sd,ddtheta_sd,theta_s,dtheta_s,ddtheta_s,theta_e,dtheta_e,dtheta,e_s,de_s,theta_ed,theta_eref,dtheta_eref,e_e_ref,U,C,w,F,F_hat,w_hat,F_tilde,w_tilde,mu_hat,j0_hat,c_hat,z,z_d,z_f,e_z,mu"
-
-# run NAME EXPECTED_RC -- args...: runs lash, stores stdout+stderr in $OUT_TEXT, checks the exit code.
-run() {
-  local name="$1" want="$2"
-  shift 3
-  OUT_TEXT="$("$LASH" "$@" 2>&1)"
-  local rc=$?
-  if [ "$rc" -eq "$want" ]; then ok "$name: exit $rc"; else bad "$name: exit $rc, expected $want; output: $OUT_TEXT"; fi
-}
-contains() {  # contains NAME TEXT...
-  local name="$1"
-  shift
-  for s in "$@"; do
-    if printf '%s' "$OUT_TEXT" | grep -qF -- "$s"; then ok "$name: message has '$s'"; else bad "$name: message lacks '$s': $OUT_TEXT"; fi
-  done
-}
-absent() {  # absent NAME PATH: nothing was written
-  if [ ! -e "$2" ]; then ok "$1: no output at $2"; else bad "$1: partial output left at $2: $(ls -A "$2")"; fi
-}
 
 # ------------------------------------------------------------------ a short run of a shipped scenario
 O="$TMP/ok"
-run "shipped scenario, duration 2 s" 0 -- simulate "$EXP" --out "$O" --set simulation.duration=2
+expect_lash "shipped scenario, duration 2 s" 0 simulate "$EXP" --out "$O" --set simulation.duration=2
 for f in baseline.csv compensated.csv run.json; do
-  [ -s "$O/paper-experiment/$f" ] && ok "wrote $f" || bad "missing $O/paper-experiment/$f"
+  expect_true "wrote $f" test -s "$O/paper-experiment/$f"
 done
-[ -s "$O/metrics.json" ] && ok "wrote metrics.json" || bad "missing metrics.json"
+expect_true "wrote metrics.json" test -s "$O/metrics.json"
 for f in baseline compensated; do
   h="$(head -n 1 "$O/paper-experiment/$f.csv")"
   [ "$h" = "$HEADER" ] && ok "$f.csv header" || bad "$f.csv header: $h"
@@ -52,33 +23,33 @@ for f in baseline compensated; do
   [ "$n" -eq 2002 ] && ok "$f.csv has 2001 rows" || bad "$f.csv has $((n - 1)) rows, expected 2001"
   if grep -qiE 'nan|inf' "$O/paper-experiment/$f.csv"; then bad "$f.csv has non-finite values"; else ok "$f.csv finite"; fi
 done
-grep -q '"N0": 59.0' "$O/paper-experiment/run.json" && ok "run.json has N0" || bad "run.json lacks N0"
-grep -q '"integrator": "rk4"' "$O/paper-experiment/run.json" && ok "run.json has integrator" || bad "run.json lacks integrator"
-grep -q '"status": "completed"' "$O/paper-experiment/run.json" && ok "run.json has status" || bad "run.json lacks status"
-grep -q '"static_error"' "$O/metrics.json" && ok "metrics.json has static_error" || bad "metrics.json lacks static_error"
-contains "summary" "baseline" "compensated" "static error"
-if ls -A "$O" "$O/paper-experiment" | grep -q '\.tmp\.'; then bad "temporary files left"; else ok "no temporary files"; fi
+expect_true "run.json has N0" grep -q '"N0": 59.0' "$O/paper-experiment/run.json"
+expect_true "run.json has integrator" grep -q '"integrator": "rk4"' "$O/paper-experiment/run.json"
+expect_true "run.json has status" grep -q '"status": "completed"' "$O/paper-experiment/run.json"
+expect_true "metrics.json has static_error" grep -q '"static_error"' "$O/metrics.json"
+expect_output "summary" "baseline" "compensated" "static error"
+expect_no_temp "shipped scenario" "$O"
 
 # ------------------------------------------------------------------ --set goes through the key table
 O2="$TMP/set"
-run "--set plant.K=3 and an enum" 0 -- simulate "$EXP" --out "$O2" --set simulation.duration=0.5 --set plant.K=3 \
+expect_lash "--set plant.K=3 and an enum" 0 simulate "$EXP" --out "$O2" --set simulation.duration=0.5 --set plant.K=3 \
   --set plant.friction.model=tustin_gauss --set 'runs=["compensated"]'
-grep -q '"K": 3.0' "$O2/paper-experiment/run.json" && ok "--set plant.K reached run.json" || bad "--set plant.K not applied"
-grep -q '"model": "tustin_gauss"' "$O2/paper-experiment/run.json" && ok "--set enum applied" || bad "--set enum not applied"
+expect_true "--set plant.K reached run.json" grep -q '"K": 3.0' "$O2/paper-experiment/run.json"
+expect_true "--set enum applied" grep -q '"model": "tustin_gauss"' "$O2/paper-experiment/run.json"
 [ ! -e "$O2/paper-experiment/baseline.csv" ] && [ -s "$O2/paper-experiment/compensated.csv" ] && ok "runs override" || bad "runs override"
 # a second scenario into the same folder keeps the first in metrics.json
-run "second scenario into the same --out" 0 -- simulate "$SIM" --out "$O2" --set simulation.duration=0.5
+expect_lash "second scenario into the same --out" 0 simulate "$SIM" --out "$O2" --set simulation.duration=0.5
 grep -q '"paper-experiment"' "$O2/metrics.json" && grep -q '"paper-simulation"' "$O2/metrics.json" \
   && ok "metrics.json holds both scenarios" || bad "metrics.json lost a scenario"
-run "--preset overrides the file" 0 -- simulate "$EXP" --out "$TMP/preset" --preset paper_literal --set simulation.duration=0.2
+expect_lash "--preset overrides the file" 0 simulate "$EXP" --out "$TMP/preset" --preset paper_literal --set simulation.duration=0.2
 grep -q '"outer_loop_sign": 1.0' "$TMP/preset/paper-experiment/run.json" && grep -q '"preset": "paper_literal"' "$TMP/preset/paper-experiment/run.json" \
   && ok "--preset paper_literal applied" || bad "--preset not applied"
 
 # ------------------------------------------------------------------ a diverged run is an outcome
 O3="$TMP/div"
-run "diverged run" 0 -- simulate "$EXP" --out "$O3" --set simulation.duration=1 --set simulation.max_velocity=50
-contains "diverged run" "diverged at t =" "dtheta_e"
-grep -q '"status": "diverged"' "$O3/paper-experiment/run.json" && ok "run.json says diverged" || bad "run.json lacks diverged"
+expect_lash "diverged run" 0 simulate "$EXP" --out "$O3" --set simulation.duration=1 --set simulation.max_velocity=50
+expect_output "diverged run" "diverged at t =" "dtheta_e"
+expect_true "run.json says diverged" grep -q '"status": "diverged"' "$O3/paper-experiment/run.json"
 if grep -qiE 'nan|inf' "$O3/paper-experiment/baseline.csv"; then bad "diverged CSV has non-finite values"; else ok "diverged CSV finite rows only"; fi
 
 # ------------------------------------------------------------------ bad input: exit 2, message, nothing written
@@ -89,9 +60,9 @@ bad_input() {  # bad_input NAME "expected text..." -- args (the --out is $TMP/ba
   while [ "$1" != "--" ]; do want+=("$1"); shift; done
   shift
   local out="$TMP/bad-$(printf '%s' "$name" | tr -c 'a-zA-Z0-9' '_')"
-  run "$name" 2 -- simulate "$@" --out "$out"
-  contains "$name" "${want[@]}"
-  absent "$name" "$out"
+  expect_lash "$name" 2 simulate "$@" --out "$out"
+  expect_stderr "$name" "${want[@]}"
+  expect_absent "$name" "$out"
 }
 bad_input "wrong type" 'plant.Js: expected a number (got string "abc")' -- "$EXP" --set plant.Js=abc
 bad_input "non-positive Js" "plant.Js" "got 0" -- "$EXP" --set plant.Js=0
@@ -117,15 +88,14 @@ fi
 chmod 644 "$TMP/range.toml"
 
 # unwritable --out
-run "--out under /proc" 2 -- simulate "$EXP" --out /proc/lash --set simulation.duration=0.1
-contains "--out under /proc" "--out" "/proc/lash"
+expect_lash "--out under /proc" 2 simulate "$EXP" --out /proc/lash --set simulation.duration=0.1
+expect_stderr "--out under /proc" "--out" "/proc/lash"
 : > "$TMP/regular"
-run "--out under a regular file" 2 -- simulate "$EXP" --out "$TMP/regular/out" --set simulation.duration=0.1
-contains "--out under a regular file" "--out" "$TMP/regular/out"
-run "--out is a regular file" 2 -- simulate "$EXP" --out "$TMP/regular" --set simulation.duration=0.1
-contains "--out is a regular file" "$TMP/regular" "not a directory"
-run "missing --out" 2 -- simulate "$EXP"
-contains "missing --out" "--out"
+expect_lash "--out under a regular file" 2 simulate "$EXP" --out "$TMP/regular/out" --set simulation.duration=0.1
+expect_stderr "--out under a regular file" "--out" "$TMP/regular/out"
+expect_lash "--out is a regular file" 2 simulate "$EXP" --out "$TMP/regular" --set simulation.duration=0.1
+expect_stderr "--out is a regular file" "$TMP/regular" "not a directory"
+expect_lash "missing --out" 2 simulate "$EXP"
+expect_stderr "missing --out" "--out"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

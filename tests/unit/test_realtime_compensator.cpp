@@ -2,9 +2,9 @@
 // noexcept, bounded), every status path, bumpless reset, float and double, and agreement with the
 // continuous-time CompensatingController on the same trajectory.
 //
-// Allocation counting: this executable replaces the global operator new/delete (all forms) and
-// interposes malloc/calloc/realloc/free (glibc's __libc_* underneath); while a CountingScope is active
-// every call is counted. No Eigen is used by the compensator: the header is included before anything
+// Allocation counting: tests/support/allocation_counter.hpp replaces the global operator new/delete
+// (all forms) and interposes malloc/calloc/realloc/free for this executable; a CountingScope counts
+// every allocation made while it lives. No Eigen is used by the compensator: the header is included before anything
 // else and the test checks that it did not pull Eigen in (so no EIGEN_RUNTIME_NO_MALLOC guard is
 // needed around step(); if it ever does, that check fails and points here).
 #include "lash/realtime/compensator.hpp"
@@ -27,66 +27,9 @@
 #include "lash/model/plant.hpp"
 #include "lash/sim/closed_loop.hpp"
 
-// ---------------------------------------------------------------------------------------------------
-// Allocation counting
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-inline void note_allocation() noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-struct CountingScope {
-  CountingScope() noexcept {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~CountingScope() { g_counting = false; }
-  long count() const noexcept { return g_allocations.load(); }
-};
-}  // namespace
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void __libc_free(void*);
-void* malloc(std::size_t n) {
-  note_allocation();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t a, std::size_t b) {
-  note_allocation();
-  return __libc_calloc(a, b);
-}
-void* realloc(void* p, std::size_t n) {
-  note_allocation();
-  return __libc_realloc(p, n);
-}
-void free(void* p) { __libc_free(p); }
-}
-
-void* operator new(std::size_t n) {
-  note_allocation();
-  if (void* p = __libc_malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  note_allocation();
-  if (void* p = __libc_malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  note_allocation();
-  return __libc_malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  note_allocation();
-  return __libc_malloc(n == 0 ? 1 : n);
-}
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+// Allocation counting (replaces operator new / malloc for this executable).
+#include "support/allocation_counter.hpp"
+using lash::test_support::CountingScope;
 
 namespace {
 
@@ -778,7 +721,7 @@ TYPED_TEST(RealtimeTyped, NoAllocationInConfigureResetStep) {
   p.max_jump_e = T(1);
   p.max_jump_s = T(0.05);
   lash::RealtimeCompensator<T> c;
-  long n_alloc = 0;
+  long long n_alloc = 0;
   T sum = T(0);
   int statuses[7] = {};
   lash::Command<T> out;
