@@ -12,9 +12,6 @@
 //
 // Exit status: 0 done; 1 the figure script failed, or --check and a claim failed; 2 bad input,
 // unwritable --out, or figures requested but python3/matplotlib missing (checked before running).
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -26,46 +23,23 @@
 #include "lash/io/run_output.hpp"
 #include "lash/io/scenario.hpp"
 #include "lash/sim/paper_claims.hpp"
+#include "external_script.hpp"
 #include "run_report.hpp"
+#include "scenario_options.hpp"
 
 namespace {
 namespace fs = std::filesystem;
 
 struct ReproduceOptions {
   std::string out;
-  std::string preset;
-  std::vector<std::string> sets;
+  lash::cli::ScenarioOverrides overrides;
   bool no_figures = false;
   bool check = false;
   bool serial = false;
 };
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
-  }
-  return q + "'";
-}
-
-std::string python_exe() {
-  if (const char* p = std::getenv("LASH_PYTHON"); p && *p) return p;
-  return "/usr/bin/python3";
-}
-
-int exit_status(int system_rc) {
-  if (system_rc == -1) return 127;
-  if (WIFEXITED(system_rc)) return WEXITSTATUS(system_rc);
-  return 128;
-}
-
 int run_reproduce(const ReproduceOptions& o) {
   // 1. Inputs, all checked before anything runs or is written.
-  std::vector<lash::io::Override> overrides;
-  for (const auto& s : o.sets) overrides.push_back(lash::io::parse_override(s));
-  const std::optional<std::string> preset = o.preset.empty() ? std::nullopt : std::optional<std::string>(o.preset);
-
   const auto dir = lash::io::scenario_dir();
   if (!dir) {
     std::string tried;
@@ -74,11 +48,11 @@ int run_reproduce(const ReproduceOptions& o) {
                             "looked in " + tried);
   }
   std::vector<lash::io::ScenarioFile> files;
-  files.push_back(lash::io::load_scenario_file(*dir / "paper-simulation.toml", preset, overrides));
-  files.push_back(lash::io::load_scenario_file(*dir / "paper-experiment.toml", preset, overrides));
+  files.push_back(o.overrides.load(*dir / "paper-simulation.toml"));
+  files.push_back(o.overrides.load(*dir / "paper-experiment.toml"));
 
   std::optional<fs::path> script;
-  const std::string py = python_exe();
+  const std::string py = lash::cli::python_exe();
   if (!o.no_figures) {
     script = lash::io::figure_script_path();
     if (!script) {
@@ -87,8 +61,8 @@ int run_reproduce(const ReproduceOptions& o) {
       throw lash::cli::UsageError("figures: lash_figures.py not found (looked in " + tried +
                                   "); set LASH_DATA_DIR or pass --no-figures");
     }
-    const std::string probe = shell_quote(py) + " -c 'import numpy, matplotlib' >/dev/null 2>&1";
-    if (exit_status(std::system(probe.c_str())) != 0)
+    const std::string probe = lash::cli::shell_quote(py) + " -c 'import numpy, matplotlib' >/dev/null 2>&1";
+    if (lash::cli::run_shell(probe) != 0)
       throw lash::cli::UsageError("figures: " + py +
                                   " cannot import numpy and matplotlib, so the figures cannot be drawn; install "
                                   "them (Debian: apt-get install python3-matplotlib python3-numpy) or pass "
@@ -119,10 +93,10 @@ int run_reproduce(const ReproduceOptions& o) {
   int rc = 0;
   if (script) {
     const fs::path figs = fs::path(o.out) / "figures";
-    const std::string cmd = shell_quote(py) + " " + shell_quote(script->string()) + " --run-dir " +
-                            shell_quote(o.out) + " --out " + shell_quote(figs.string());
+    const std::string cmd = lash::cli::shell_quote(py) + " " + lash::cli::shell_quote(script->string()) + " --run-dir " +
+                            lash::cli::shell_quote(o.out) + " --out " + lash::cli::shell_quote(figs.string());
     std::cout << "drawing figures: " << cmd << std::endl;
-    const int st = exit_status(std::system(cmd.c_str()));
+    const int st = lash::cli::run_shell(cmd);
     if (st != 0) {
       std::cerr << "lash: error: the figure script failed (exit status " << st << "); the data files are complete\n";
       rc = 1;
@@ -140,20 +114,19 @@ int run_reproduce(const ReproduceOptions& o) {
   return rc;
 }
 
-const lash::cli::Registrar reg{"reproduce", [](CLI::App& root) -> lash::cli::Runner {
+}  // namespace
+
+lash::cli::Command lash::cli::add_reproduce(CLI::App& root) {
   auto opts = std::make_shared<ReproduceOptions>();
   CLI::App* sub = root.add_subcommand("reproduce", "Reproduce the paper: both scenarios, metrics, claims table, figures");
   sub->add_option("--out,-o", opts->out, "output folder (created if needed)")->required();
-  sub->add_option("--preset", opts->preset, "paper_literal | paper_corrected (default) | physical");
-  sub->add_option("--set", opts->sets, "override one key in both scenarios, e.g. --set simulation.duration=5 (repeatable)")
-      ->allow_extra_args(false);
   sub->add_flag("--no-figures", opts->no_figures, "write the data and the table only (no python needed)");
   sub->add_flag("--check", opts->check, "exit 1 if a claim of the paper is not reproduced");
   sub->add_flag("--serial", opts->serial, "run one simulation at a time (default: concurrently)");
+  opts->overrides.add_to(*sub, "paper_literal | paper_corrected (default) | physical",
+                         "override one key in both scenarios, e.g. --set simulation.duration=5 (repeatable)");
   sub->footer(
       "Exit status: 0 done; 1 figure script failed or (--check) a claim failed; 2 bad input, unwritable --out,\n"
       "or python3 + matplotlib missing without --no-figures (checked before anything runs).");
-  return [opts] { return run_reproduce(*opts); };
-}};
-
-}  // namespace
+  return make_command(sub, opts, &run_reproduce);
+}

@@ -14,22 +14,19 @@
 #include "lash/io/run_output.hpp"
 #include "lash/io/scenario.hpp"
 #include "run_report.hpp"
+#include "scenario_options.hpp"
 
 namespace {
 
 struct SimulateOptions {
   std::string file;
   std::string out;
-  std::string preset;
-  std::vector<std::string> sets;
+  lash::cli::ScenarioOverrides overrides;
   bool serial = false;
 };
 
 int run_simulate(const SimulateOptions& o) {
-  std::vector<lash::io::Override> overrides;
-  for (const auto& s : o.sets) overrides.push_back(lash::io::parse_override(s));
-  const std::optional<std::string> preset = o.preset.empty() ? std::nullopt : std::optional<std::string>(o.preset);
-  const lash::io::ScenarioFile file = lash::io::load_scenario_file(o.file, preset, overrides);
+  const lash::io::ScenarioFile file = o.overrides.load(o.file);
 
   lash::io::prepare_outputs(o.out, {file});
   const lash::io::ScenarioOutcome outcome = lash::io::run_scenario_file(file, !o.serial);
@@ -42,19 +39,18 @@ int run_simulate(const SimulateOptions& o) {
   return 0;
 }
 
-const lash::cli::Registrar reg{"simulate", [](CLI::App& root) -> lash::cli::Runner {
+}  // namespace
+
+lash::cli::Command lash::cli::add_simulate(CLI::App& root) {
   auto opts = std::make_shared<SimulateOptions>();
   CLI::App* sub = root.add_subcommand("simulate", "Run a scenario file (baseline and compensated) and write CSV/JSON");
   sub->add_option("file", opts->file, "scenario file (TOML, docs/scenarios.md)")->required();
   sub->add_option("--out,-o", opts->out, "output folder (created if needed)")->required();
-  sub->add_option("--preset", opts->preset, "paper_literal | paper_corrected | physical (overrides the file's preset)");
-  sub->add_option("--set", opts->sets, "override one key: --set plant.backlash.j0=0.2 (repeatable)")
-      ->allow_extra_args(false);
+  opts->overrides.add_to(*sub, "paper_literal | paper_corrected | physical (overrides the file's preset)",
+                         "override one key: --set plant.backlash.j0=0.2 (repeatable)");
   sub->add_flag("--serial", opts->serial, "run the runs one after the other (default: concurrently)");
   sub->footer(
       "Writes OUT/<name>/{baseline,compensated}.csv, OUT/<name>/run.json and OUT/metrics.json.\n"
       "Exit status: 0 done (diverged runs are reported, not errors), 2 bad input or unwritable --out.");
-  return [opts] { return run_simulate(*opts); };
-}};
-
-}  // namespace
+  return make_command(sub, opts, &run_simulate);
+}

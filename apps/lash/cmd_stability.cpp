@@ -25,6 +25,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "external_script.hpp"
+#include "format.hpp"
 #include "lash/analysis/error_system.hpp"
 #include "lash/analysis/paper_gain_sets.hpp"
 #include "lash/analysis/routh.hpp"
@@ -32,17 +34,8 @@
 #include "lash/control/presets.hpp"
 #include "lash/io/config_error.hpp"
 #include "lash/io/scenario.hpp"
-
-namespace lash::cli {
-// Defined in cmd_routh.cpp.
-nlohmann::json routh_json(const analysis::Polynomial& P, const analysis::StabilityAssessment& a);
-nlohmann::json complex_list_json(const std::vector<std::complex<double>>& z);
-nlohmann::json number_or_null(double v);
-void print_routh(std::ostream& os, const analysis::Polynomial& P, const analysis::StabilityAssessment& a,
-                 const std::string& indent);
-std::string fmt_g(double v, int digits);
-std::string fmt_complex(const std::complex<double>& z, int digits);
-}  // namespace lash::cli
+#include "routh_report.hpp"
+#include "scenario_options.hpp"
 
 namespace {
 
@@ -58,7 +51,7 @@ struct StabilityOptions {
   std::string side = "pos";
   std::string variant;
   std::vector<std::string> params;
-  std::vector<std::string> sets;
+  cli::ScenarioOverrides overrides;
   bool json = false;
   bool limits = false;
   std::string limit_params;
@@ -119,23 +112,21 @@ struct Setup {
 
 Setup build_setup(const StabilityOptions& o) {
   Setup s;
-  if (!o.preset.empty()) {
+  const std::string& preset = o.overrides.preset;
+  if (!preset.empty()) {
     Preset p{};
-    if (!parse_preset(o.preset, p))
-      throw cli::UsageError("--preset: unknown preset \"" + o.preset + "\" (paper_literal | paper_corrected | physical)");
-    s.preset = o.preset;
+    if (!parse_preset(preset, p))
+      throw cli::UsageError("--preset: unknown preset \"" + preset + "\" (paper_literal | paper_corrected | physical)");
+    s.preset = preset;
   }
   if (!o.file.empty()) {
-    std::vector<io::Override> overrides;
-    for (const auto& x : o.sets) overrides.push_back(io::parse_override(x));
-    const std::optional<std::string> preset = o.preset.empty() ? std::nullopt : std::optional<std::string>(o.preset);
-    const io::ScenarioFile f = io::load_scenario_file(o.file, preset, overrides);
+    const io::ScenarioFile f = o.overrides.load(o.file);
     s.params = f.scenario.controller;
     s.source = o.file;
     s.preset = f.preset;
     s.gains = "file";
   } else {
-    if (!o.sets.empty()) throw cli::UsageError("--set needs a scenario file (use --param NAME=VALUE without one)");
+    if (!o.overrides.sets.empty()) throw cli::UsageError("--set needs a scenario file (use --param NAME=VALUE without one)");
     PlantParams<double> plant{};
     apply_preset(s.preset, plant, s.params);
     s.params.model = NominalModel<double>::from_plant(plant);
@@ -184,22 +175,6 @@ std::string interval_text(const StableInterval& iv) {
   s += cli::fmt_g(iv.lo, 6) + ", ";
   if (iv.hi_kind == BoundKind::scan_end) s += ">= ";
   return s + cli::fmt_g(iv.hi, 6) + ")";
-}
-
-fs::path find_map_script() {
-  if (const char* e = std::getenv("LASH_STABILITY_MAP_SCRIPT")) return e;
-  const fs::path here = fs::path(__FILE__).parent_path();  // apps/lash in the source tree
-  const fs::path src = here / ".." / ".." / "python" / "lash_stability_map.py";
-  if (fs::exists(src)) return fs::weakly_canonical(src);
-  for (const char* d : {"/usr/local/share/lash", "/usr/share/lash"})
-    if (fs::exists(fs::path(d) / "lash_stability_map.py")) return fs::path(d) / "lash_stability_map.py";
-  return {};
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 int run_stability(const StabilityOptions& o) {
@@ -339,22 +314,23 @@ int run_stability(const StabilityOptions& o) {
                {"png", nullptr}};
     text << "\nStability map: " << map.stable_count() << " of " << map.cells.size() << " cells stable, wrote " << csv.string() << "\n";
     if (!o.no_png) {
-      const fs::path script = find_map_script();
+      const char* script_env = std::getenv("LASH_STABILITY_MAP_SCRIPT");
+      const std::optional<fs::path> script =
+          script_env && *script_env ? std::optional<fs::path>(script_env) : cli::shipped_script("lash_stability_map.py");
       const fs::path png = dir / "stability_map.png";
-      const char* py = std::getenv("LASH_PYTHON");
-      const std::string python = py ? py : "/usr/bin/python3";
-      if (script.empty()) {
+      const std::string python = cli::python_exe();
+      if (!script) {
         std::cerr << "lash: warning: python/lash_stability_map.py not found; PNG not written (set LASH_STABILITY_MAP_SCRIPT)\n";
         status = 1;
       } else {
-        const std::string cmd = shell_quote(python) + " " + shell_quote(script.string()) + " " + shell_quote(csv.string()) +
-                                " " + shell_quote(png.string()) + " --xlabel " + shell_quote(to_string(axes[0].parameter)) +
-                                " --ylabel " + shell_quote(to_string(axes[1].parameter)) + (axes[0].log ? " --xlog" : "") +
+        const std::string cmd = cli::shell_quote(python) + " " + cli::shell_quote(script->string()) + " " + cli::shell_quote(csv.string()) +
+                                " " + cli::shell_quote(png.string()) + " --xlabel " + cli::shell_quote(to_string(axes[0].parameter)) +
+                                " --ylabel " + cli::shell_quote(to_string(axes[1].parameter)) + (axes[0].log ? " --xlog" : "") +
                                 (axes[1].log ? " --ylog" : "") + " --title " +
-                                shell_quote("preset " + s.preset + ", gains " + s.gains + ", variant " +
+                                cli::shell_quote("preset " + s.preset + ", gains " + s.gains + ", variant " +
                                             (c.variant == J0ObserverVariant::A ? "A" : "B") + ", side " + to_string(s.side)) +
                                 " >&2";
-        const int rc = std::system(cmd.c_str());
+        const int rc = cli::run_shell(cmd);
         if (rc != 0 || !fs::exists(png)) {
           std::cerr << "lash: warning: the map script failed; PNG not written (CSV is)\n";
           status = 1;
@@ -374,11 +350,14 @@ int run_stability(const StabilityOptions& o) {
   return status;
 }
 
-const cli::Registrar reg{"stability", [](CLI::App& root) -> cli::Runner {
+}  // namespace
+
+lash::cli::Command lash::cli::add_stability(CLI::App& root) {
   auto opts = std::make_shared<StabilityOptions>();
   CLI::App* sub = root.add_subcommand("stability", "Routh-Hurwitz stability of the linearised closed loop (40)");
   sub->add_option("scenario", opts->file, "scenario file (TOML); without it: defaults + --preset + --gains");
-  sub->add_option("--preset", opts->preset, "paper_literal | paper_corrected (default) | physical");
+  opts->overrides.add_to(*sub, "paper_literal | paper_corrected (default) | physical",
+                         "override a scenario-file key: --set controller.gains.KP1=10 (repeatable)");
   sub->add_option("--gains", opts->gains, "the paper's gain set: sim (docs/model.md §7.1, default) | exp (docs/model.md §7.2)")
       ->check(CLI::IsMember({"sim", "exp"}));
   sub->add_option("--side", opts->side, "linearisation side: pos (dtheta >> 0, default) | neg (dtheta << 0)")
@@ -386,7 +365,6 @@ const cli::Registrar reg{"stability", [](CLI::App& root) -> cli::Runner {
   sub->add_option("--variant", opts->variant, "backlash-observer variant A | B (default: the parameters')")
       ->check(CLI::IsMember({"A", "B"}));
   sub->add_option("--param", opts->params, "set an analysis parameter, e.g. --param Gk0=10 --param j=25 (repeatable)");
-  sub->add_option("--set", opts->sets, "override a scenario-file key: --set controller.gains.KP1=10 (repeatable)");
   sub->add_flag("--json", opts->json, "print JSON (schema lash.stability/1, docs/stability.md)");
   sub->add_flag("--limits", opts->limits, "print each gain's stable interval (others fixed)");
   sub->add_option("--limit-params", opts->limit_params, "comma-separated parameters for --limits (default: KP1,KD1,KP2,KD2,k1,k0,k2,k3,j,Gk0)");
@@ -396,7 +374,5 @@ const cli::Registrar reg{"stability", [](CLI::App& root) -> cli::Runner {
   sub->footer(
       "Parameters: KP1 KD1 KP2 KD2 k1 k0 k2 k3 j Gk0 G Js Jm K N0 fm lambda v_s (j sets lambda = j v_s; Gk0 sets k0 = Gk0/G).\n"
       "Exit status: 0 analysed (any verdict), 1 PNG not made (CSV written), 2 bad input.");
-  return [opts] { return run_stability(*opts); };
-}};
-
-}  // namespace
+  return make_command(sub, opts, &run_stability);
+}

@@ -1,39 +1,37 @@
 #pragma once
-// Subcommand registry of the lash CLI. Each cmd_*.cpp registers itself with a static Registrar, so
-// adding a subcommand touches no other file:
+// The subcommands of the lash CLI. Each cmd_<name>.cpp defines one add_<name>(), which adds its
+// CLI11 subcommand to the root app and returns it with the function that runs it; main.cpp calls
+// them in a fixed order (the order of `lash --help`). Adding a subcommand: a new cmd_<name>.cpp, its
+// declaration here, one call in main.cpp.
 //
-//   static lash::cli::Registrar reg{"routh", [](CLI::App& root) -> lash::cli::Runner { ... }};
-//
-// The setup function adds a CLI11 subcommand to `root` and returns the function that runs it (called
-// only when that subcommand was chosen). A runner returns the exit status; it may throw
-// lash::ConfigError (exit 2, message on stderr) or lash::cli::UsageError (exit 2).
+// A runner returns the exit status; it may throw lash::ConfigError (exit 2, message on stderr) or
+// lash::cli::UsageError (exit 2).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
-#include <vector>
+#include <utility>
 
 namespace lash::cli {
 
 using Runner = std::function<int()>;
-using Setup = std::function<Runner(CLI::App& root)>;
+/// A registered subcommand and what runs it (called only when that subcommand was chosen).
+using Command = std::pair<CLI::App*, Runner>;
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct Entry {
-  std::string name;
-  Setup setup;
-};
-
-inline std::vector<Entry>& registry() {
-  static std::vector<Entry> r;
-  return r;
+/// The Command for `sub` whose options were parsed into `*opts`: runs run(*opts).
+template <typename Options>
+Command make_command(CLI::App* sub, std::shared_ptr<Options> opts, int (*run)(const Options&)) {
+  return {sub, [opts = std::move(opts), run] { return run(*opts); }};
 }
 
-struct Registrar {
-  Registrar(std::string name, Setup setup) { registry().push_back({std::move(name), std::move(setup)}); }
-};
+Command add_reproduce(CLI::App& root);  // cmd_reproduce.cpp
+Command add_routh(CLI::App& root);      // cmd_routh.cpp
+Command add_simulate(CLI::App& root);   // cmd_simulate.cpp
+Command add_stability(CLI::App& root);  // cmd_stability.cpp
 
 }  // namespace lash::cli

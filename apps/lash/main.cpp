@@ -1,8 +1,7 @@
 // lash command-line tool: a thin layer over the library. Subcommands live in cmd_*.cpp.
-#include <algorithm>
 #include <exception>
 #include <iostream>
-#include <memory>
+#include <vector>
 
 #include "commands.hpp"
 #include "lash/io/config_error.hpp"
@@ -12,15 +11,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("lash 0.1.0"));
 
-  auto& entries = lash::cli::registry();
-  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-  std::vector<std::pair<CLI::App*, lash::cli::Runner>> runners;
-  for (auto& e : entries) {
-    const std::size_t before = app.get_subcommands({}).size();
-    lash::cli::Runner run = e.setup(app);
-    auto subs = app.get_subcommands({});
-    if (subs.size() > before) runners.emplace_back(subs.back(), std::move(run));
-  }
+  // Fixed order: the order of `lash --help`.
+  const std::vector<lash::cli::Command> runners = {lash::cli::add_reproduce(app), lash::cli::add_routh(app),
+                                                   lash::cli::add_simulate(app), lash::cli::add_stability(app)};
 
   try {
     app.parse(argc, argv);

@@ -8,17 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "format.hpp"
 #include "lash/io/run_output.hpp"
 #include "lash/sim/paper_claims.hpp"
 
 namespace lash::cli {
-
-inline std::string fmt_value(const std::optional<double>& v, const char* f = "%.4g") {
-  if (!v) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, *v);
-  return buf;
-}
 
 /// One line per run: "  baseline     observers_off  completed  max|e_s| 0.123 rad  ...".
 inline void print_run_summary(std::ostream& os, const io::ScenarioOutcome& s) {
