@@ -23,6 +23,7 @@
 
 #include "bench_common.hpp"
 #include "lash/control/compensating_controller.hpp"
+#include "lash/control/presets.hpp"
 #include "lash/sim/closed_loop.hpp"
 #if __has_include("lash/realtime/compensator.hpp")
 #include "lash/realtime/compensator.hpp"
@@ -144,18 +145,12 @@ void BM_CompensatingController_evaluate(benchmark::State& st) {
 }
 
 #ifdef LASH_BENCH_HAVE_REALTIME
-// The experiment's law (docs/model.md §7.2) in scalar type T.
+// The experiment's law (docs/model.md §7.2, lash::paper::experiment) in scalar type T.
 template <typename T>
 lash::ControllerParams<T> experiment_law() {
   lash::PlantParams<T> plant;
-  plant.K = T(2);
-  plant.backlash.j0 = T(0.48);
   lash::ControllerParams<T> c;
-  c.model = lash::NominalModel<T>::from_plant(plant);
-  c.gains = {T(1), T(0.01), T(10), T(5), T(1)};
-  c.backlash_observer.k2 = T(0.02);
-  c.backlash_observer.k3 = T(1);
-  c.backlash_observer.j0_hat0 = T(0.24);
+  lash::apply_paper_experiment(plant, c);
   return c;
 }
 

@@ -8,8 +8,8 @@
 //     output and exit through ARM semihosting, run under qemu-system-arm -M mps2-an386.
 // Both print the same line; tests/firmware.cmake compares the checksums.
 //
-// Bench: the paper's experiment (docs/model.md §7.2: K = 2 N m/rad, j0 = 0.48 rad, gains KP1 = 1, KD1 = 0.01,
-// KP2 = 10, KD2 = 5, k2 = 0.02), regulation from theta_s = -pi/2 to 0, controller at 2 kHz from encoder
+// Bench: the paper's experiment (docs/model.md §7.2, lash::paper::experiment: K = 2 N m/rad, j0 = 0.48 rad,
+// gains KP1 = 1, KD1 = 0.01, KP2 = 10, KD2 = 5, k2 = 0.02), regulation from theta_s = -pi/2 to 0, controller at 2 kHz from encoder
 // positions only (tracking loops 1000 / 300 rad/s), |U| <= 100 N m; the plant is integrated by explicit
 // Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s.
 //
@@ -17,6 +17,8 @@
 // (arm-none-eabi-nm --size-sort); everything step() calls except libm is inlined into it.
 #include <cstdint>
 
+#include "lash/control/paper_constants.hpp"
+#include "lash/control/presets.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/model/plant.hpp"
 
@@ -128,18 +130,9 @@ extern "C" int lash_fw_main() {
   constexpr T kDt = kTs / T(kSub);
 
   lash::PlantParams<T> pp;
-  pp.K = T(2);
-  pp.backlash.j0 = T(0.48);
-  const lash::Plant<T> plant(pp);
-
   lash::RealtimeParams<T> p;
-  p.law.model = lash::NominalModel<T>::from_plant(pp);
-  p.law.gains.KP1 = T(1);
-  p.law.gains.KD1 = T(0.01);
-  p.law.gains.KP2 = T(10);
-  p.law.gains.KD2 = T(5);
-  p.law.backlash_observer.k2 = T(0.02);
-  p.law.backlash_observer.j0_hat0 = T(0.24);
+  lash::apply_paper_experiment(pp, p.law);
+  const lash::Plant<T> plant(pp);
   p.sample_period = kTs;
   p.motor_filter.bandwidth = T(1000);
   p.load_filter.bandwidth = T(300);
@@ -155,7 +148,7 @@ extern "C" int lash_fw_main() {
   }
 
   lash::Plant<T>::State x{};
-  x[lash::PlantIndex::theta_s] = T(-1.57079632679);
+  x[lash::PlantIndex::theta_s] = T(lash::paper::experiment::theta_s0);
   x[lash::PlantIndex::theta_e] = pp.N0 * x[lash::PlantIndex::theta_s];
   const lash::ReferenceSample<T> ref{};  // theta_s^d = 0 (regulation)
   lash::Command<T> cmd;

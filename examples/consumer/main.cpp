@@ -5,9 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <numbers>
 
 #include "lash/control/compensating_controller.hpp"
+#include "lash/control/paper_constants.hpp"
+#include "lash/control/presets.hpp"
 #include "lash/sim/simulator.hpp"
 #if __has_include("lash/io/scenario.hpp")
 #include "lash/io/scenario.hpp"
@@ -19,18 +20,12 @@ namespace {
 lash::sim::Scenario experiment(double duration) {
   lash::sim::Scenario sc;
   sc.name = "consumer-experiment";
-  sc.plant.K = 2.0;
-  sc.plant.backlash.j0 = 0.48;
-  sc.controller.model = lash::NominalModel<double>::from_plant(sc.plant);
-  sc.controller.gains = {1.0, 0.01, 10.0, 5.0, 1.0};
-  sc.controller.backlash_observer.k2 = 0.02;
-  sc.controller.backlash_observer.k3 = 1.0;
-  sc.controller.backlash_observer.j0_hat0 = 0.24;
+  lash::apply_paper_experiment(sc.plant, sc.controller);  // lash/control/paper_constants.hpp
   sc.reference.kind = lash::ReferenceKind::step;
   sc.reference.amplitude = 0.0;
-  sc.initial.theta_s = -std::numbers::pi / 2;
+  sc.initial.theta_s = lash::paper::experiment::theta_s0;
   sc.simulation.duration = duration;
-  sc.simulation.dt = 1e-4;
+  sc.simulation.dt = lash::paper::dt;
   return sc;
 }
 

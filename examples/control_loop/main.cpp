@@ -22,6 +22,8 @@
 #include <cstring>
 #include <ctime>
 
+#include "lash/control/paper_constants.hpp"
+#include "lash/control/presets.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/model/plant.hpp"
 #include "lash/sim/sensors.hpp"
@@ -42,10 +44,10 @@ class Bench {
   static constexpr double kMotorCpr = 4096, kLoadCpr = 65536;
 
   Bench() {
-    p_.K = 2.0;            // docs/model.md §7.2
-    p_.backlash.j0 = 0.48;
+    p_.K = lash::paper::experiment::K;  // docs/model.md §7.2
+    p_.backlash.j0 = lash::paper::experiment::j0;
     plant_ = lash::Plant<double>(p_);
-    x_[lash::PlantIndex::theta_s] = -kPi / 2;
+    x_[lash::PlantIndex::theta_s] = lash::paper::experiment::theta_s0;
     x_[lash::PlantIndex::theta_e] = p_.N0 * x_[lash::PlantIndex::theta_s];
   }
   const lash::PlantParams<double>& params() const { return p_; }
@@ -119,12 +121,8 @@ int main(int argc, char** argv) {
   Bench bench;
   // Configure once (non-real-time): the paper's experimental gains (docs/model.md §7.2), 1 kHz.
   lash::RealtimeParams<float> p;
-  const auto& pp = bench.params();
-  p.law.model.K = static_cast<float>(pp.K);
-  p.law.model.j0 = static_cast<float>(pp.backlash.j0);
-  p.law.gains = {1.0f, 0.01f, 10.0f, 5.0f, 1.0f};  // KP1, KD1, KP2, KD2, k1
-  p.law.backlash_observer.k2 = 0.02f;
-  p.law.backlash_observer.j0_hat0 = 0.24f;
+  lash::PlantParams<float> plant_f;  // the law's nominal model: the bench's K and j0
+  lash::apply_paper_experiment(plant_f, p.law);
   p.sample_period = 1e-3f;
   p.motor_filter.bandwidth = 300.0f;
   p.load_filter.bandwidth = 300.0f;

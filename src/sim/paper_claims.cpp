@@ -8,7 +8,7 @@ namespace lash::sim {
 
 std::optional<double> envelope_growth(const Trajectory& traj, const Scenario& sc) {
   if (traj.size() < 2) return std::nullopt;
-  const double W = sc.is_tracking() ? sc.reference.period() : 2.0;
+  const double W = sc.is_tracking() ? sc.reference.period() : paper::claims::steady_window;
   const double t0 = traj.at(0, Column::t);
   const double t_end = traj.at(traj.size() - 1, Column::t);
   if (!(W > 0.0) || t_end - t0 < 3.0 * W - 1e-9) return std::nullopt;
@@ -107,18 +107,21 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
   {
     ClaimResult c;
     c.name = "regulation static error [rad]";
-    c.paper = "~0.32 before, ~0 after";
-    c.criterion = "baseline in [0.2, 0.45] and compensated < 0.05";
-    c.passed = measure(c, reg, [](const Metrics& m) { return m.static_error; }) && *c.baseline >= 0.2 && *c.baseline <= 0.45 &&
-               *c.compensated < 0.05;
+    namespace k = paper::claims;
+    c.paper = fmt("~%g before, ~0 after", k::static_error_before);
+    c.criterion = fmt("baseline in [%g, ", k::static_error_before_lo) + fmt("%g] and ", k::static_error_before_hi) +
+                  fmt("compensated < %g", k::static_error_after_max);
+    c.passed = measure(c, reg, [](const Metrics& m) { return m.static_error; }) && *c.baseline >= k::static_error_before_lo &&
+               *c.baseline <= k::static_error_before_hi && *c.compensated < k::static_error_after_max;
     out.push_back(std::move(c));
   }
   {
     ClaimResult c;
     c.name = "tracking max |e_s| [rad]";
     c.paper = "smaller after (Figs 6-7)";
-    c.criterion = "compensated < 0.7 x baseline";
-    c.passed = measure(c, trk, [](const Metrics& m) { return std::optional<double>(m.max_abs_e_s); }) && *c.compensated < 0.7 * *c.baseline;
+    c.criterion = fmt("compensated < %g x baseline", paper::claims::tracking_ratio_max);
+    c.passed = measure(c, trk, [](const Metrics& m) { return std::optional<double>(m.max_abs_e_s); }) &&
+               *c.compensated < paper::claims::tracking_ratio_max * *c.baseline;
     out.push_back(std::move(c));
   }
   {
@@ -139,9 +142,9 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
   }
   {
     ClaimResult c;
-    c.name = "U total variation, final 2 s [N m/s]";
+    c.name = fmt("U total variation, final %g s [N m/s]", paper::claims::steady_window);
     c.paper = "control signal clearer after (Fig. 14)";
-    c.criterion = "compensated < baseline (paper-experiment, steady state: final 2 s)";
+    c.criterion = fmt("compensated < baseline (paper-experiment, steady state: final %g s)", paper::claims::steady_window);
     c.passed = measure(c, reg, [](const Metrics& m) { return std::optional<double>(m.u_tv_per_s_window); }) && *c.compensated < *c.baseline;
     {
       // The paper's "clearer" refers to measurement noise on its bench; the ideal simulation has none,
@@ -161,7 +164,8 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
     ClaimResult c;
     c.name = "error envelope growth [-]";
     c.paper = "stable, no growing oscillation (docs/model.md §5.5: needs s_out = -1)";
-    c.criterion = "every run completes and growth <= 1.05 (max |e_s| last period / first steady period)";
+    c.criterion = fmt("every run completes and growth <= %g (max |e_s| last period / first steady period)",
+                      kGrowingOscillationThreshold);
     c.baseline = trk.b ? trk.b->envelope_growth : std::nullopt;
     c.compensated = trk.c ? trk.c->envelope_growth : std::nullopt;
     const auto ok = [](const RunSummary* r) {

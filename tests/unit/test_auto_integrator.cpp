@@ -1,5 +1,6 @@
-// The switching integrator (Integrator::auto_switch, lash/integrators/auto_switch.hpp): it switches to
-// RODAS4 when and only when the problem is stiff, stays accurate through the switches (also in the
+// The switching integrator (Integrator::auto_switch, lash/integrators/auto_switch.hpp), beyond what
+// test_integrator_suite.cpp checks for every integrator: it switches to RODAS4 when and only when the
+// problem is stiff, stays accurate through the switches (also in the
 // dense output), and on both paper scenarios agrees with fixed-step RK4 at a small step. Accuracy and
 // counts only: nothing here is timed (speed is in bench/, docs/performance.md).
 #include <gtest/gtest.h>

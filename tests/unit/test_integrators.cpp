@@ -1,6 +1,8 @@
-// The adaptive stiff integrator (Integrator::rosenbrock4, lash/integrators/rodas4.hpp): accuracy on
-// problems with known solutions, dense output, and agreement with fixed-step RK4 at a small step on
-// both paper scenarios. Accuracy only: nothing here is timed (speed is in bench/, docs/performance.md).
+// The adaptive stiff integrator (Integrator::rosenbrock4, lash/integrators/rodas4.hpp) beyond what
+// test_integrator_suite.cpp checks for every integrator (closed-form accuracy, tolerance
+// proportionality, stiffness): dense output, the closed loop's analytic Jacobian, and agreement with
+// fixed-step RK4 at a small step on both paper scenarios. Accuracy only: nothing here is timed (speed
+// is in bench/, docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,37 +29,6 @@ using lash::sim::Integrator;
 using lash::integrators::Rosenbrock4;
 using lash::integrators::StiffSettings;
 
-// Prothero-Robinson problem y' = lambda (y - cos t) - sin t, y(0) = 1: exact y = cos t for every
-// lambda; with lambda = -1e6 an explicit method would need h < 3e-6.
-struct ProtheroRobinson {
-  double lambda;
-  void operator()(const std::array<double, 1>& y, std::array<double, 1>& dy, double t) const {
-    dy[0] = lambda * (y[0] - std::cos(t)) - std::sin(t);
-  }
-};
-
-template <int N, class Sys>
-double integrate_to(Rosenbrock4<N>& r, Sys& sys, double t_end) {
-  FiniteDifferenceJacobian fd;
-  while (r.time() < t_end)
-    if (!r.step(sys, fd, t_end)) return NAN;
-  return r.time();
-}
-
-TEST(Rosenbrock4, VeryStiffProtheroRobinsonWithFewSteps) {
-  ProtheroRobinson sys{-1e6};
-  StiffSettings s;
-  s.rtol = s.atol = 1e-8;
-  Rosenbrock4<1> r(s);
-  r.initialize({1.0}, 0.0);
-  ASSERT_DOUBLE_EQ(integrate_to(r, sys, 10.0), 10.0);
-  std::array<double, 1> y{};
-  r.current_state(y);
-  EXPECT_NEAR(y[0], std::cos(10.0), 1e-7);
-  // Step count follows the smooth solution, not the 1e-6 s stiffness time scale (10 s / 3e-6 s = 3e6).
-  EXPECT_LT(r.stats().accepted, 2000u);
-}
-
 // Linear oscillator with a fast decaying mode: x'' = -x plus an independent z' = -1e4 (z - sin t).
 struct StiffOscillator {
   void operator()(const std::array<double, 3>& x, std::array<double, 3>& dx, double t) const {
@@ -66,25 +37,6 @@ struct StiffOscillator {
     dx[2] = -1e4 * (x[2] - std::sin(t)) + std::cos(t);  // exact z = sin t (from z(0) = 0)
   }
 };
-
-TEST(Rosenbrock4, ErrorFallsWithTolerance) {
-  StiffOscillator sys;
-  double prev = 1.0;
-  for (double tol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-    StiffSettings s;
-    s.rtol = s.atol = tol;
-    Rosenbrock4<3> r(s);
-    r.initialize({1.0, 0.0, 0.0}, 0.0);
-    ASSERT_DOUBLE_EQ(integrate_to(r, sys, 20.0), 20.0);
-    std::array<double, 3> x{};
-    r.current_state(x);
-    const double err = std::max({std::fabs(x[0] - std::cos(20.0)), std::fabs(x[1] + std::sin(20.0)),
-                                 std::fabs(x[2] - std::sin(20.0))});
-    EXPECT_LT(err, 200 * tol) << "tol " << tol;
-    EXPECT_LT(err, prev) << "tol " << tol;
-    prev = err;
-  }
-}
 
 TEST(Rosenbrock4, DenseOutputBetweenSteps) {
   StiffOscillator sys;

@@ -22,6 +22,7 @@
 #include <string_view>
 
 #include "lash/control/controller_params.hpp"
+#include "lash/control/paper_constants.hpp"
 #include "lash/model/plant.hpp"
 
 namespace lash {
@@ -62,8 +63,29 @@ inline void apply_preset(Preset p, PlantParams<T>& plant, ControllerParams<T>& c
   ctrl.backlash_observer.regressor = false;
   plant.friction.model = FrictionModel::tustin_level;
   plant.backlash.model = BacklashModel::sigmoid;
-  ctrl.filters.omega_f = T(200);
+  ctrl.filters.omega_f = T(paper::omega_f);
   ctrl.accel_source = AccelSource::oracle;
+}
+
+/// The paper's experiment (docs/model.md §7.2, lash::paper::experiment) where it differs from the
+/// defaults (= the simulation, §7.1): link stiffness and dead zone in the plant and in the controller's
+/// nominal model, the experiment's gain set, j0_hat(0) = 0.5 j0. The reference (regulation to 0 from
+/// -pi/2) and the duration are the caller's (they belong to the scenario, not to the parameters).
+template <typename T>
+inline void apply_paper_experiment(PlantParams<T>& plant, ControllerParams<T>& ctrl) noexcept {
+  namespace e = paper::experiment;
+  plant.K = T(e::K);
+  plant.backlash.j0 = T(e::j0);
+  ctrl.model.K = T(e::K);
+  ctrl.model.j0 = T(e::j0);
+  ctrl.gains.KP1 = T(e::KP1);
+  ctrl.gains.KD1 = T(e::KD1);
+  ctrl.gains.KP2 = T(e::KP2);
+  ctrl.gains.KD2 = T(e::KD2);
+  ctrl.gains.k1 = T(e::k1);
+  ctrl.backlash_observer.k2 = T(e::k2);
+  ctrl.backlash_observer.k3 = T(e::k3);
+  ctrl.backlash_observer.j0_hat0 = T(e::j0_hat0);
 }
 
 /// Apply the preset called `name`; returns false (nothing changed) for an unknown name.

@@ -3,6 +3,7 @@
 // reproduction: the same logic serves `lash reproduce` (its table and metrics.json "claims") and the
 // scenario test.
 //
+// The numbers below are those of lash::paper::claims (lash/control/paper_constants.hpp).
 //   regulation static error (paper-experiment, Fig. 12): paper ~0.32 rad before, ~0 after.
 //       pass: baseline in [0.2, 0.45] rad and compensated < 0.05 rad
 //   tracking max |e_s| (paper-simulation, Figs 6-7): smaller after compensation.
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "lash/control/paper_constants.hpp"
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 
@@ -29,10 +31,11 @@ namespace lash::sim {
 
 /// Envelope growth above this counts as a "growing oscillation" (5 % above 1, so that a periodic
 /// steady state, whose ratio is 1 up to sampling, is not flagged).
-inline constexpr double kGrowingOscillationThreshold = 1.05;
+inline constexpr double kGrowingOscillationThreshold = paper::claims::growing_oscillation;
 
 /// Growth of the |e_s| envelope: max |e_s| over the last window [t_end - W, t_end] divided by max |e_s|
-/// over the first steady window [W, 2W], with W = the reference period (tracking) or 2 s (regulation).
+/// over the first steady window [W, 2W], with W = the reference period (tracking) or
+/// paper::claims::steady_window = 2 s (regulation).
 /// Empty when the run is shorter than 3 W or the first window's maximum is 0.
 std::optional<double> envelope_growth(const Trajectory& traj, const Scenario& scenario);
 

@@ -1,0 +1,214 @@
+// The paper's constants are written once (lash/control/paper_constants.hpp). Everything that states
+// them again must agree: the parameter structs' defaults (= the simulation, docs/model.md §7.1), the
+// experiment helper and gain set, the C++ test cases, and every shipped scenario file, whose effective
+// values (after the preset and the file's keys) are checked here, so that a copy cannot drift.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "lash/analysis/paper_gain_sets.hpp"
+#include "lash/control/paper_constants.hpp"
+#include "lash/control/presets.hpp"
+#include "lash/core/math.hpp"
+#include "lash/io/scenario.hpp"
+#include "lash/sim/paper_claims.hpp"
+#include "paper_cases.hpp"
+
+namespace {
+
+namespace paper = lash::paper;
+using lash::sim::Scenario;
+
+Scenario shipped(const std::string& name) {
+  return lash::io::load_scenario_file(std::filesystem::path(LASH_SCENARIO_DIR) / (name + ".toml")).scenario;
+}
+
+/// Values common to both experiments of the paper: plant inertias, friction, observers, filters, step.
+void expect_common(const Scenario& s, const std::string& what) {
+  SCOPED_TRACE(what);
+  const auto& p = s.plant;
+  EXPECT_EQ(p.Jm, paper::Jm);
+  EXPECT_EQ(p.fm, paper::fm);
+  EXPECT_EQ(p.Js, paper::Js);
+  EXPECT_EQ(p.N0, paper::N0);
+  EXPECT_EQ(p.friction.a0, paper::a0);
+  EXPECT_EQ(p.friction.a1, paper::a1);
+  EXPECT_EQ(p.friction.a2, paper::a2);
+  EXPECT_EQ(p.friction.v_s, paper::v_s);
+  EXPECT_EQ(p.friction.eps, paper::eps);
+  EXPECT_EQ(p.friction.G, paper::G);
+  EXPECT_EQ(p.friction.lambda, paper::lambda);
+  const auto& c = s.controller;
+  // The controller's nominal model is the plant's.
+  EXPECT_EQ(c.model.Jm, p.Jm);
+  EXPECT_EQ(c.model.fm, p.fm);
+  EXPECT_EQ(c.model.Js, p.Js);
+  EXPECT_EQ(c.model.K, p.K);
+  EXPECT_EQ(c.model.N0, p.N0);
+  EXPECT_EQ(c.model.a0, p.friction.a0);
+  EXPECT_EQ(c.model.a2, p.friction.a2);
+  EXPECT_EQ(c.model.G, p.friction.G);
+  EXPECT_EQ(c.model.v_s, p.friction.v_s);
+  EXPECT_EQ(c.model.j0, p.backlash.j0);
+  EXPECT_EQ(c.friction_observer.k0, paper::k0);
+  EXPECT_EQ(c.friction_observer.lambda, paper::lambda);
+  EXPECT_EQ(c.friction_observer.eps, paper::eps);
+  EXPECT_EQ(c.friction_observer.mu_hat0, 0.0);
+  EXPECT_EQ(c.filters.omega_f, paper::omega_f);
+  EXPECT_EQ(c.filters.zeta, paper::zeta_f);
+  EXPECT_EQ(c.filters.omega_a, paper::omega_a);
+  EXPECT_EQ(s.simulation.dt, paper::dt);
+  EXPECT_EQ(s.simulation.decimation, 10);  // rows at 1 kHz
+  EXPECT_EQ(s.initial.dtheta_s, 0.0);
+  EXPECT_EQ(s.initial.dtheta_e, 0.0);
+  EXPECT_FALSE(s.initial.theta_e.has_value());  // theta_e(0) = N0 theta_s(0), no deflection
+}
+
+void expect_simulation(const Scenario& s, const std::string& what) {
+  expect_common(s, what);
+  SCOPED_TRACE(what);
+  namespace k = paper::simulation;
+  EXPECT_EQ(s.plant.K, k::K);
+  EXPECT_EQ(s.plant.backlash.j0, k::j0);
+  const auto& g = s.controller.gains;
+  EXPECT_EQ(g.KP1, k::KP1);
+  EXPECT_EQ(g.KD1, k::KD1);
+  EXPECT_EQ(g.KP2, k::KP2);
+  EXPECT_EQ(g.KD2, k::KD2);
+  EXPECT_EQ(g.k1, k::k1);
+  EXPECT_EQ(s.controller.backlash_observer.k2, k::k2);
+  EXPECT_EQ(s.controller.backlash_observer.k3, k::k3);
+  EXPECT_EQ(s.controller.backlash_observer.j0_hat0, k::j0_hat0);
+  EXPECT_EQ(s.reference.kind, lash::ReferenceKind::sine);
+  EXPECT_EQ(s.reference.amplitude, k::amplitude);
+  EXPECT_EQ(s.reference.frequency, k::frequency);
+  EXPECT_EQ(s.reference.phase, 0.0);
+  EXPECT_EQ(s.reference.offset, 0.0);
+  EXPECT_EQ(s.initial.theta_s, 0.0);
+  EXPECT_EQ(s.simulation.duration, k::duration);
+}
+
+void expect_experiment(const Scenario& s, const std::string& what) {
+  expect_common(s, what);
+  SCOPED_TRACE(what);
+  namespace k = paper::experiment;
+  EXPECT_EQ(s.plant.K, k::K);
+  EXPECT_EQ(s.plant.backlash.j0, k::j0);
+  const auto& g = s.controller.gains;
+  EXPECT_EQ(g.KP1, k::KP1);
+  EXPECT_EQ(g.KD1, k::KD1);
+  EXPECT_EQ(g.KP2, k::KP2);
+  EXPECT_EQ(g.KD2, k::KD2);
+  EXPECT_EQ(g.k1, k::k1);
+  EXPECT_EQ(s.controller.backlash_observer.k2, k::k2);
+  EXPECT_EQ(s.controller.backlash_observer.k3, k::k3);
+  EXPECT_EQ(s.controller.backlash_observer.j0_hat0, k::j0_hat0);
+  EXPECT_EQ(s.reference.kind, lash::ReferenceKind::step);
+  EXPECT_EQ(s.reference.amplitude, 0.0);
+  EXPECT_EQ(s.reference.offset, k::target);
+  EXPECT_EQ(s.reference.t0, 0.0);
+  EXPECT_EQ(s.initial.theta_s, k::theta_s0);
+  EXPECT_EQ(s.simulation.duration, k::duration);
+}
+
+TEST(PaperConstants, DerivedValuesAreThePapers) {
+  EXPECT_EQ(paper::k0, 0.0625);                    // G k0 = 1
+  EXPECT_EQ(paper::simulation::j0_hat0, 0.05);     // 0.5 j0
+  EXPECT_EQ(paper::experiment::j0_hat0, 0.24);
+  EXPECT_EQ(paper::experiment::theta_s0, -1.5707963267948966);
+  EXPECT_EQ(paper::kPi, lash::pi);
+}
+
+// The defaults of every parameter struct are the paper's simulation (docs/model.md §7.1, §7.4).
+TEST(PaperConstants, StructDefaultsAreTheSimulation) {
+  Scenario s;
+  expect_simulation(s, "struct defaults");
+  EXPECT_EQ(s.simulation.integrator, lash::sim::Integrator::rk4);
+  EXPECT_EQ(s.simulation.sample_rate, 0.0);
+  // So do the C++ test cases.
+  expect_simulation(lash::test::paper_simulation(), "lash::test::paper_simulation()");
+}
+
+TEST(PaperConstants, ExperimentHelperAndGainSet) {
+  Scenario s;
+  lash::apply_paper_experiment(s.plant, s.controller);
+  s.reference.kind = lash::ReferenceKind::step;
+  s.reference.amplitude = 0.0;
+  s.initial.theta_s = paper::experiment::theta_s0;
+  s.simulation.duration = paper::experiment::duration;
+  expect_experiment(s, "apply_paper_experiment");
+  expect_experiment(lash::test::paper_experiment(), "lash::test::paper_experiment()");
+
+  const auto g = lash::analysis::paper_params(lash::analysis::PaperGainSet::experiment);
+  EXPECT_EQ(g.gains.KP1, paper::experiment::KP1);
+  EXPECT_EQ(g.gains.KD2, paper::experiment::KD2);
+  EXPECT_EQ(g.model.K, paper::experiment::K);
+  EXPECT_EQ(g.model.j0, paper::experiment::j0);
+  EXPECT_EQ(g.backlash_observer.k2, paper::experiment::k2);
+  EXPECT_EQ(g.backlash_observer.j0_hat0, paper::experiment::j0_hat0);
+  const auto d = lash::analysis::paper_params(lash::analysis::PaperGainSet::simulation);
+  EXPECT_EQ(d.gains.KP1, paper::simulation::KP1);
+  EXPECT_EQ(d.model.K, paper::simulation::K);
+}
+
+TEST(PaperConstants, ClaimsUseTheThresholds) {
+  EXPECT_EQ(lash::sim::kGrowingOscillationThreshold, paper::claims::growing_oscillation);
+  const auto claims = lash::sim::evaluate_paper_claims({}, {});
+  ASSERT_GE(claims.size(), 2u);
+  EXPECT_EQ(claims[0].criterion, "baseline in [0.2, 0.45] and compensated < 0.05");
+  EXPECT_EQ(claims[0].paper, "~0.32 before, ~0 after");
+  EXPECT_EQ(claims[1].criterion, "compensated < 0.7 x baseline");
+}
+
+// ---- the shipped scenarios ----------------------------------------------------------------------------
+
+TEST(PaperConstants, ShippedSimulationScenarios) {
+  const Scenario s = shipped("paper-simulation");
+  expect_simulation(s, "paper-simulation.toml");
+  EXPECT_EQ(s.simulation.integrator, lash::sim::Integrator::rk4);
+  EXPECT_EQ(s.simulation.sample_rate, 0.0);
+
+  const Scenario sampled = shipped("paper-simulation-sampled");
+  expect_simulation(sampled, "paper-simulation-sampled.toml");
+  EXPECT_EQ(sampled.simulation.sample_rate, paper::zoh_sample_rate);
+  EXPECT_EQ(sampled.controller.accel_source, lash::AccelSource::filter);
+
+  const Scenario deadzone = shipped("paper-simulation-deadzone");
+  expect_simulation(deadzone, "paper-simulation-deadzone.toml");
+  EXPECT_EQ(deadzone.plant.backlash.model, lash::BacklashModel::deadzone);
+  EXPECT_EQ(deadzone.plant.backlash.deadzone_halfwidth, lash::DeadzoneHalfwidth::four_j0);
+
+  const Scenario gauss = shipped("paper-simulation-gauss");
+  expect_simulation(gauss, "paper-simulation-gauss.toml");
+  EXPECT_EQ(gauss.plant.friction.model, lash::FrictionModel::tustin_gauss);
+
+  const Scenario enc = shipped("paper-simulation-encoders");
+  expect_simulation(enc, "paper-simulation-encoders.toml");
+  EXPECT_EQ(enc.simulation.sample_rate, 2000.0);
+}
+
+TEST(PaperConstants, ShippedExperimentScenarios) {
+  const Scenario s = shipped("paper-experiment");
+  expect_experiment(s, "paper-experiment.toml");
+  EXPECT_EQ(s.simulation.integrator, lash::sim::Integrator::rk4);
+  EXPECT_EQ(s.simulation.sample_rate, 0.0);
+
+  const Scenario enc = shipped("paper-experiment-encoders");
+  expect_experiment(enc, "paper-experiment-encoders.toml");
+  EXPECT_EQ(enc.simulation.sample_rate, 2000.0);
+}
+
+// Every file in scenarios/ is covered above (a new one must be added here).
+TEST(PaperConstants, EveryShippedScenarioIsChecked) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(LASH_SCENARIO_DIR))
+    if (e.path().extension() == ".toml") {
+      const std::string stem = e.path().stem().string();
+      EXPECT_TRUE(stem.rfind("paper-simulation", 0) == 0 || stem.rfind("paper-experiment", 0) == 0) << stem;
+      ++n;
+    }
+  EXPECT_EQ(n, 7);
+}
+
+}  // namespace
