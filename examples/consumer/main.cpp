@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <numbers>
 
 #include "lash/control/compensating_controller.hpp"
 #include "lash/control/paper_constants.hpp"

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iterator>
 #include <string>
 
 #include "lash/analysis/paper_gain_sets.hpp"
@@ -65,51 +66,53 @@ void expect_common(const Scenario& s, const std::string& what) {
   EXPECT_FALSE(s.initial.theta_e.has_value());  // theta_e(0) = N0 theta_s(0), no deflection
 }
 
-void expect_simulation(const Scenario& s, const std::string& what) {
+/// What distinguishes the two experiments' parameters (docs/model.md §7.1 / §7.2).
+struct GainSet {
+  double K, j0, KP1, KD1, KP2, KD2, k1, k2, k3, j0_hat0;
+};
+#define LASH_GAIN_SET(ns) \
+  GainSet { ns::K, ns::j0, ns::KP1, ns::KD1, ns::KP2, ns::KD2, ns::k1, ns::k2, ns::k3, ns::j0_hat0 }
+const GainSet kSimulation = LASH_GAIN_SET(paper::simulation);
+const GainSet kExperiment = LASH_GAIN_SET(paper::experiment);
+#undef LASH_GAIN_SET
+
+void expect_gain_set(const Scenario& s, const GainSet& g, const std::string& what) {
   expect_common(s, what);
   SCOPED_TRACE(what);
-  namespace k = paper::simulation;
-  EXPECT_EQ(s.plant.K, k::K);
-  EXPECT_EQ(s.plant.backlash.j0, k::j0);
-  const auto& g = s.controller.gains;
-  EXPECT_EQ(g.KP1, k::KP1);
-  EXPECT_EQ(g.KD1, k::KD1);
-  EXPECT_EQ(g.KP2, k::KP2);
-  EXPECT_EQ(g.KD2, k::KD2);
-  EXPECT_EQ(g.k1, k::k1);
-  EXPECT_EQ(s.controller.backlash_observer.k2, k::k2);
-  EXPECT_EQ(s.controller.backlash_observer.k3, k::k3);
-  EXPECT_EQ(s.controller.backlash_observer.j0_hat0, k::j0_hat0);
+  EXPECT_EQ(s.plant.K, g.K);
+  EXPECT_EQ(s.plant.backlash.j0, g.j0);
+  const auto& c = s.controller;
+  EXPECT_EQ(c.gains.KP1, g.KP1);
+  EXPECT_EQ(c.gains.KD1, g.KD1);
+  EXPECT_EQ(c.gains.KP2, g.KP2);
+  EXPECT_EQ(c.gains.KD2, g.KD2);
+  EXPECT_EQ(c.gains.k1, g.k1);
+  EXPECT_EQ(c.backlash_observer.k2, g.k2);
+  EXPECT_EQ(c.backlash_observer.k3, g.k3);
+  EXPECT_EQ(c.backlash_observer.j0_hat0, g.j0_hat0);
+}
+
+void expect_simulation(const Scenario& s, const std::string& what) {
+  expect_gain_set(s, kSimulation, what);
+  SCOPED_TRACE(what);
   EXPECT_EQ(s.reference.kind, lash::ReferenceKind::sine);
-  EXPECT_EQ(s.reference.amplitude, k::amplitude);
-  EXPECT_EQ(s.reference.frequency, k::frequency);
+  EXPECT_EQ(s.reference.amplitude, paper::simulation::amplitude);
+  EXPECT_EQ(s.reference.frequency, paper::simulation::frequency);
   EXPECT_EQ(s.reference.phase, 0.0);
   EXPECT_EQ(s.reference.offset, 0.0);
   EXPECT_EQ(s.initial.theta_s, 0.0);
-  EXPECT_EQ(s.simulation.duration, k::duration);
+  EXPECT_EQ(s.simulation.duration, paper::simulation::duration);
 }
 
 void expect_experiment(const Scenario& s, const std::string& what) {
-  expect_common(s, what);
+  expect_gain_set(s, kExperiment, what);
   SCOPED_TRACE(what);
-  namespace k = paper::experiment;
-  EXPECT_EQ(s.plant.K, k::K);
-  EXPECT_EQ(s.plant.backlash.j0, k::j0);
-  const auto& g = s.controller.gains;
-  EXPECT_EQ(g.KP1, k::KP1);
-  EXPECT_EQ(g.KD1, k::KD1);
-  EXPECT_EQ(g.KP2, k::KP2);
-  EXPECT_EQ(g.KD2, k::KD2);
-  EXPECT_EQ(g.k1, k::k1);
-  EXPECT_EQ(s.controller.backlash_observer.k2, k::k2);
-  EXPECT_EQ(s.controller.backlash_observer.k3, k::k3);
-  EXPECT_EQ(s.controller.backlash_observer.j0_hat0, k::j0_hat0);
   EXPECT_EQ(s.reference.kind, lash::ReferenceKind::step);
   EXPECT_EQ(s.reference.amplitude, 0.0);
-  EXPECT_EQ(s.reference.offset, k::target);
+  EXPECT_EQ(s.reference.offset, paper::experiment::target);
   EXPECT_EQ(s.reference.t0, 0.0);
-  EXPECT_EQ(s.initial.theta_s, k::theta_s0);
-  EXPECT_EQ(s.simulation.duration, k::duration);
+  EXPECT_EQ(s.initial.theta_s, paper::experiment::theta_s0);
+  EXPECT_EQ(s.simulation.duration, paper::experiment::duration);
 }
 
 TEST(PaperConstants, DerivedValuesAreThePapers) {
@@ -163,40 +166,43 @@ TEST(PaperConstants, ClaimsUseTheThresholds) {
 
 // ---- the shipped scenarios ----------------------------------------------------------------------------
 
-TEST(PaperConstants, ShippedSimulationScenarios) {
-  const Scenario s = shipped("paper-simulation");
-  expect_simulation(s, "paper-simulation.toml");
-  EXPECT_EQ(s.simulation.integrator, lash::sim::Integrator::rk4);
-  EXPECT_EQ(s.simulation.sample_rate, 0.0);
+// Each shipped file: the paper's values of its experiment, and its controller rate.
+struct ShippedCase {
+  const char* name;
+  bool experiment;     ///< paper-experiment (§7.2), else paper-simulation (§7.1)
+  double sample_rate;  ///< 0: continuous-time controller
+};
+constexpr ShippedCase kShipped[] = {
+    {"paper-simulation", false, 0.0},
+    {"paper-simulation-sampled", false, paper::zoh_sample_rate},
+    {"paper-simulation-deadzone", false, 0.0},
+    {"paper-simulation-gauss", false, 0.0},
+    {"paper-simulation-encoders", false, 2000.0},
+    {"paper-experiment", true, 0.0},
+    {"paper-experiment-encoders", true, 2000.0},
+};
 
-  const Scenario sampled = shipped("paper-simulation-sampled");
-  expect_simulation(sampled, "paper-simulation-sampled.toml");
-  EXPECT_EQ(sampled.simulation.sample_rate, paper::zoh_sample_rate);
-  EXPECT_EQ(sampled.controller.accel_source, lash::AccelSource::filter);
-
-  const Scenario deadzone = shipped("paper-simulation-deadzone");
-  expect_simulation(deadzone, "paper-simulation-deadzone.toml");
-  EXPECT_EQ(deadzone.plant.backlash.model, lash::BacklashModel::deadzone);
-  EXPECT_EQ(deadzone.plant.backlash.deadzone_halfwidth, lash::DeadzoneHalfwidth::four_j0);
-
-  const Scenario gauss = shipped("paper-simulation-gauss");
-  expect_simulation(gauss, "paper-simulation-gauss.toml");
-  EXPECT_EQ(gauss.plant.friction.model, lash::FrictionModel::tustin_gauss);
-
-  const Scenario enc = shipped("paper-simulation-encoders");
-  expect_simulation(enc, "paper-simulation-encoders.toml");
-  EXPECT_EQ(enc.simulation.sample_rate, 2000.0);
+TEST(PaperConstants, ShippedScenariosHaveThePapersValues) {
+  for (const ShippedCase& c : kShipped) {
+    const Scenario s = shipped(c.name);
+    const std::string what = std::string(c.name) + ".toml";
+    if (c.experiment) expect_experiment(s, what);
+    else expect_simulation(s, what);
+    EXPECT_EQ(s.simulation.sample_rate, c.sample_rate) << what;
+  }
 }
 
-TEST(PaperConstants, ShippedExperimentScenarios) {
-  const Scenario s = shipped("paper-experiment");
-  expect_experiment(s, "paper-experiment.toml");
-  EXPECT_EQ(s.simulation.integrator, lash::sim::Integrator::rk4);
-  EXPECT_EQ(s.simulation.sample_rate, 0.0);
-
-  const Scenario enc = shipped("paper-experiment-encoders");
-  expect_experiment(enc, "paper-experiment-encoders.toml");
-  EXPECT_EQ(enc.simulation.sample_rate, 2000.0);
+// What the illustrative variants change, and nothing else of the paper's.
+TEST(PaperConstants, ShippedVariantsChangeOnlyTheirOwnKeys) {
+  EXPECT_EQ(shipped("paper-simulation").simulation.integrator, lash::sim::Integrator::rk4);
+  EXPECT_EQ(shipped("paper-experiment").simulation.integrator, lash::sim::Integrator::rk4);
+  EXPECT_EQ(shipped("paper-simulation-sampled").controller.accel_source, lash::AccelSource::filter);
+  const auto dz = shipped("paper-simulation-deadzone").plant.backlash;
+  EXPECT_EQ(dz.model, lash::BacklashModel::deadzone);
+  EXPECT_EQ(dz.deadzone_halfwidth, lash::DeadzoneHalfwidth::four_j0);
+  const Scenario gauss = shipped("paper-simulation-gauss");
+  EXPECT_EQ(gauss.plant.friction.model, lash::FrictionModel::tustin_gauss);
+  EXPECT_EQ(gauss.simulation.integrator, lash::sim::Integrator::auto_switch);
 }
 
 // Every file in scenarios/ is covered above (a new one must be added here).
@@ -205,10 +211,12 @@ TEST(PaperConstants, EveryShippedScenarioIsChecked) {
   for (const auto& e : std::filesystem::directory_iterator(LASH_SCENARIO_DIR))
     if (e.path().extension() == ".toml") {
       const std::string stem = e.path().stem().string();
-      EXPECT_TRUE(stem.rfind("paper-simulation", 0) == 0 || stem.rfind("paper-experiment", 0) == 0) << stem;
+      bool listed = false;
+      for (const ShippedCase& c : kShipped) listed = listed || stem == c.name;
+      EXPECT_TRUE(listed) << stem << ".toml is not in kShipped";
       ++n;
     }
-  EXPECT_EQ(n, 7);
+  EXPECT_EQ(n, static_cast<int>(std::size(kShipped)));
 }
 
 }  // namespace
