@@ -1,7 +1,8 @@
 #pragma once
-// Shared by the adaptive-integrator tests: a scenario run with an adaptive integrator against
-// fixed-step RK4 at dt = 2e-5 s (5x below the paper's step (1e-4 s); its own error at the final state is below
-// 1e-10 rad on the paper scenarios), both recording a row every 1 ms.
+// A scenario run with any integrator against fixed-step RK4 at dt = 2e-5 s (5x below the paper's step
+// (1e-4 s); its own error at the final state is below 1e-10 rad on the paper scenarios), both recording
+// a row every 1 ms. `dt` is the tested run's step (fixed-step integrators) or row grid and first-step
+// bound (adaptive ones).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,13 +19,15 @@ struct Rk4Comparison {
   std::size_t steps = 0, rk4_steps = 0;
 };
 
-inline Rk4Comparison compare_with_rk4(sim::Scenario sc, sim::Integrator adaptive) {
+inline Rk4Comparison compare_with_rk4(sim::Scenario sc, sim::Integrator tested, double dt = 2e-5) {
   using sim::Column;
   sc.simulation.dt = 2e-5;
   sc.simulation.decimation = 50;
   sc.simulation.integrator = sim::Integrator::rk4;
   const auto ref = sim::simulate(sc);
-  sc.simulation.integrator = adaptive;
+  sc.simulation.integrator = tested;
+  sc.simulation.dt = dt;
+  sc.simulation.decimation = static_cast<int>(std::lround(1e-3 / dt));
   const auto r = sim::simulate(sc);
   EXPECT_TRUE(ref.ok());
   EXPECT_TRUE(r.ok()) << r.diverged_state;

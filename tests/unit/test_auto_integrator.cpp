@@ -1,8 +1,8 @@
 // The switching integrator (Integrator::auto_switch, lash/integrators/auto_switch.hpp), beyond what
 // test_integrator_suite.cpp checks for every integrator: it switches to RODAS4 when and only when the
-// problem is stiff, stays accurate through the switches (also in the
-// dense output), and on both paper scenarios agrees with fixed-step RK4 at a small step. Accuracy and
-// counts only: nothing here is timed (speed is in bench/, docs/performance.md).
+// problem is stiff, stays accurate through the switches (also in the dense output), fails cleanly on a
+// non-finite right-hand side, and takes the finite-difference Jacobian path on the closed loop. Accuracy
+// and counts only: nothing here is timed (speed is in bench/, docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,7 +14,6 @@
 #include "lash/integrators/auto_switch.hpp"
 #include "lash/sim/simulator.hpp"
 #include "paper_cases.hpp"
-#include "rk4_comparison.hpp"
 
 namespace {
 
@@ -117,23 +116,6 @@ TEST(AutoSwitch, NonFiniteRightHandSideFailsCleanly) {
 }
 
 // ---- the closed loop through simulate() -----------------------------------------------------------
-
-TEST(AutoSwitch, MatchesRk4OnPaperExperiment) {
-  const auto c = lash::test::compare_with_rk4(lash::test::paper_experiment(20.0), Integrator::auto_switch);
-  // Target accuracy at the default tolerances (rtol = atol = 1e-6): final state within 1e-6 rad.
-  EXPECT_LT(c.final_s, 1e-7);
-  EXPECT_LT(c.final_e, 1e-6);
-  EXPECT_LT(c.max_row_s, 1e-6);  // every recorded row, through both methods' dense output
-  EXPECT_LT(c.steps, c.rk4_steps / 200);
-}
-
-TEST(AutoSwitch, MatchesRk4OnPaperSimulation) {
-  const auto c = lash::test::compare_with_rk4(lash::test::paper_simulation(10.0), Integrator::auto_switch);
-  EXPECT_LT(c.final_s, 1e-6);
-  EXPECT_LT(c.final_e, 1e-5);
-  EXPECT_LT(c.max_row_s, 1e-6);
-  EXPECT_LT(c.steps, c.rk4_steps / 20);
-}
 
 TEST(AutoSwitch, FiniteDifferenceJacobianPathWithTheKarnoppBand) {
   // The analytic Jacobian does not cover the Karnopp stick band, so the stiffness checks and RODAS4 use

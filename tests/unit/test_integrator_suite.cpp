@@ -6,8 +6,8 @@
 //     (lash::integrators::AutoSwitchIntegrator), driven as src/sim/adaptive_run.cpp drives them: step()
 //     to t_end with a finite-difference Jacobian, then current_state().
 // Each integrator is described by a small driver (its accuracy knob is dt or rtol = atol) and traits:
-// the convergence rate of the error when the knob is refined, and the stability limit h |lambda| on
-// the negative real axis. What is specific to one integrator (the stiffness switch, dense output, the
+// the convergence rate of the error when the knob is refined, the stability limit h |lambda| on the
+// negative real axis, and its bounds on the paper's closed loop (run through lash::sim::simulate). What is specific to one integrator (the stiffness switch, dense output, the
 // closed loop's Jacobian, the small LU) stays in test_auto_integrator.cpp, test_integrators.cpp and
 // test_small_lu.cpp.
 #include <gtest/gtest.h>
@@ -26,6 +26,9 @@
 
 #include "lash/integrators/auto_switch.hpp"
 #include "lash/integrators/rodas4.hpp"
+#include "lash/sim/simulator.hpp"
+#include "paper_cases.hpp"
+#include "rk4_comparison.hpp"
 
 namespace {
 
@@ -35,6 +38,14 @@ using lash::integrators::AutoSwitchSettings;
 using lash::integrators::FiniteDifferenceJacobian;
 using lash::integrators::Rosenbrock4;
 using lash::integrators::StiffSettings;
+
+/// Bounds of a closed-loop run (lash::sim::simulate on a paper scenario) against RK4 at dt = 2e-5 s:
+/// |theta_s|, |theta_e| differences at the end, the largest |theta_s| difference over the 1 ms rows
+/// [rad], and the step count below rk4's / step_divisor (fixed step: exactly 1/5, dt = 1e-4 s).
+struct ClosedLoopBounds {
+  double final_s, final_e, max_row_s;
+  std::size_t step_divisor;
+};
 
 template <std::size_t N>
 struct Outcome {
@@ -63,18 +74,31 @@ struct FixedStep {
 };
 
 struct Euler : FixedStep<odeint::euler> {
+  static constexpr auto id = lash::sim::Integrator::euler;
+  // Closed loop at the paper's dt: first order, measured 3.8e-4 / 2.1e-2 / 3.9e-4 rad (experiment),
+  // 6.4e-4 / 7.8e-2 / 7.0e-4 (simulation).
+  static constexpr ClosedLoopBounds experiment_bounds{1e-3, 5e-2, 1e-3, 5};
+  static constexpr ClosedLoopBounds simulation_bounds{2e-3, 2e-1, 2e-3, 5};
   static constexpr double rate = 1;               // global error ~ dt^1
   static constexpr double stability_limit = 2.0;  // |1 + z| <= 1 on z = h lambda < 0
   static constexpr double accurate = 1e-5;        // dt [s] of the accuracy tests
   static constexpr double bound = 1e-4;           // their error bound (measured 1.0e-5, 5.2e-5)
 };
 struct Rk4 : FixedStep<odeint::runge_kutta4> {
+  static constexpr auto id = lash::sim::Integrator::rk4;
+  // Measured 3.9e-13 / 2.2e-11 / 2.4e-12 rad (experiment), 4.7e-12 / 5.1e-10 / 5.0e-12 (simulation).
+  static constexpr ClosedLoopBounds experiment_bounds{1e-11, 1e-10, 1e-11, 5};
+  static constexpr ClosedLoopBounds simulation_bounds{5e-11, 5e-9, 5e-11, 5};
   static constexpr double rate = 4;
   static constexpr double stability_limit = 2.785293563405;  // root of 1 + z + z^2/2 + z^3/6 + z^4/24 = 1 (z < 0)
   static constexpr double accurate = 1e-2;
   static constexpr double bound = 1e-8;  // measured 1.7e-10, 3.6e-9
 };
 struct Dopri5 : FixedStep<odeint::runge_kutta_dopri5> {
+  static constexpr auto id = lash::sim::Integrator::dopri5;
+  // Measured 7.4e-14 / 4.7e-12 / 3.7e-13 rad (experiment), 4.0e-14 / 6.0e-12 / 5.2e-14 (simulation).
+  static constexpr ClosedLoopBounds experiment_bounds{1e-12, 5e-11, 5e-12, 5};
+  static constexpr ClosedLoopBounds simulation_bounds{1e-12, 5e-11, 1e-12, 5};
   static constexpr double rate = 5;  // do_step at fixed dt advances the 5th-order solution
   static constexpr double stability_limit = 3.306567892635;  // root of |R(z)| = 1, R = sum_k<=5 z^k/k! + z^6/600
   static constexpr double accurate = 2e-2;
@@ -128,11 +152,22 @@ struct AutoSwitchFamily {
 };
 
 struct Rodas4 : Adaptive<Rodas4Family> {
+  static constexpr auto id = lash::sim::Integrator::rosenbrock4;
+  // At the simulator's default rtol = atol = 1e-6 (the target: final state within 1e-6 rad). Measured
+  // (GCC 12, x86-64): 2.3e-9 / 1.3e-7 / 7.6e-9 rad in 2 056 steps (experiment), 2.0e-8 / 2.1e-6 /
+  // 2.5e-8 rad in 2 567 steps (simulation, 10 s, two velocity reversals with sticking).
+  static constexpr ClosedLoopBounds experiment_bounds{1e-7, 1e-6, 1e-7, 50};
+  static constexpr ClosedLoopBounds simulation_bounds{1e-6, 1e-5, 1e-6, 20};
   // Error per step controlled on the embedded 3rd-order estimate of a 4th-order method: the global
   // error is about proportional to the tolerance (tolerance proportionality).
   static constexpr double rate = 1;
 };
 struct AutoSwitch : Adaptive<AutoSwitchFamily> {
+  static constexpr auto id = lash::sim::Integrator::auto_switch;
+  // Measured 8.0e-10 / 4.4e-8 / 2.8e-9 rad in 1 875 steps (experiment), 1.2e-10 / 3.2e-8 / 3.7e-10 rad
+  // in 4 095 steps (simulation); the rows come from both methods' dense output.
+  static constexpr ClosedLoopBounds experiment_bounds{1e-7, 1e-6, 1e-6, 200};
+  static constexpr ClosedLoopBounds simulation_bounds{1e-6, 1e-5, 1e-6, 20};
   static constexpr double rate = 1;  // DOPRI5 (explicit mode) under the same error-per-step control
 };
 
@@ -263,6 +298,26 @@ TYPED_TEST(IntegratorSuite, StiffProblem) {
     ASSERT_TRUE(o.ok);
     EXPECT_NEAR(o.x[0], std::cos(10.0), 1e-7);
     EXPECT_LT(o.steps, 300u);
+  }
+}
+
+// The closed loop of the paper, through lash::sim::simulate (as `lash simulate` runs it): the
+// experiment (20 s) and one period of the tracking simulation (10 s) against fixed-step RK4 at
+// dt = 2e-5 s (tests/unit/rk4_comparison.hpp), within each integrator's bounds (see the traits).
+TYPED_TEST(IntegratorSuite, PaperScenariosAgreeWithFineRk4) {
+  for (const bool experiment : {true, false}) {
+    SCOPED_TRACE(experiment ? "paper experiment" : "paper simulation");
+    const auto sc = experiment ? lash::test::paper_experiment(20.0) : lash::test::paper_simulation(10.0);
+    const ClosedLoopBounds& b = experiment ? TypeParam::experiment_bounds : TypeParam::simulation_bounds;
+    const auto c = lash::test::compare_with_rk4(sc, TypeParam::id, TypeParam::adaptive ? 2e-5 : lash::paper::dt);
+    EXPECT_LT(c.final_s, b.final_s);
+    EXPECT_LT(c.final_e, b.final_e);
+    EXPECT_LT(c.max_row_s, b.max_row_s);
+    if (TypeParam::adaptive) {
+      EXPECT_LT(c.steps, c.rk4_steps / b.step_divisor);
+    } else {
+      EXPECT_EQ(c.steps * b.step_divisor, c.rk4_steps);
+    }
   }
 }
 

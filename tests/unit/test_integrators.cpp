@@ -1,8 +1,8 @@
 // The adaptive stiff integrator (Integrator::rosenbrock4, lash/integrators/rodas4.hpp) beyond what
 // test_integrator_suite.cpp checks for every integrator (closed-form accuracy, tolerance
-// proportionality, stiffness): dense output, the closed loop's analytic Jacobian, and agreement with
-// fixed-step RK4 at a small step on both paper scenarios. Accuracy only: nothing here is timed (speed
-// is in bench/, docs/performance.md).
+// proportionality, stiffness, the paper's closed loop against fine RK4): dense output, the closed
+// loop's analytic Jacobian and its fallback, the row grid and counters of simulate(), and the settings'
+// checks. Accuracy only: nothing here is timed (speed is in bench/, docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,7 +19,6 @@
 #include "lash/sim/simulator.hpp"
 #include "lash/integrators/rodas4.hpp"
 #include "paper_cases.hpp"
-#include "rk4_comparison.hpp"
 
 namespace {
 
@@ -157,28 +156,6 @@ TEST(ClosedLoopJacobian, StickBandAndRegressorFallBackToFiniteDifferences) {
   const lash::Plant<double> plant(sc.plant);
   const lash::CompensatingController<double> ctrl(sc.controller);
   EXPECT_FALSE(lash::sim::ClosedLoopJacobian::supported(lash::sim::ClosedLoopSystem(plant, ctrl, sc.reference)));
-}
-
-// Against fixed-step RK4 at dt = 2e-5 s (rk4_comparison.hpp), rosenbrock4 at its defaults
-// (rtol = atol = 1e-6).
-TEST(Rosenbrock4, MatchesRk4OnPaperExperiment) {
-  const auto c = lash::test::compare_with_rk4(lash::test::paper_experiment(20.0), Integrator::rosenbrock4);
-  // Target accuracy: final state within 1e-6 rad (both encoders' sides).
-  EXPECT_LT(c.final_s, 1e-7);
-  EXPECT_LT(c.final_e, 1e-6);
-  EXPECT_LT(c.max_row_s, 1e-7);  // every recorded row, through the dense output
-  EXPECT_LT(c.steps, c.rk4_steps / 50);
-  // Measured (GCC 12, x86-64): final 2.3e-9 / 1.3e-7 rad, rows 7.6e-9 rad, 2 052 vs 1 000 000 steps.
-}
-
-TEST(Rosenbrock4, MatchesRk4OnPaperSimulation) {
-  // One period of the tracking run (10 s, two velocity reversals with sticking).
-  const auto c = lash::test::compare_with_rk4(lash::test::paper_simulation(10.0), Integrator::rosenbrock4);
-  EXPECT_LT(c.final_s, 1e-6);
-  EXPECT_LT(c.final_e, 1e-5);
-  EXPECT_LT(c.max_row_s, 1e-6);
-  EXPECT_LT(c.steps, c.rk4_steps / 20);
-  // Measured: final 2.0e-8 / 2.0e-6 rad, rows 2.6e-8 rad, 2 571 vs 500 000 steps.
 }
 
 TEST(Rosenbrock4, RowsOnTheFixedStepGridAndCounters) {
