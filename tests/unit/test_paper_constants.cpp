@@ -42,16 +42,11 @@ void expect_common(const Scenario& s, const std::string& what) {
   EXPECT_EQ(p.friction.lambda, paper::lambda);
   const auto& c = s.controller;
   // The controller's nominal model is the plant's.
-  EXPECT_EQ(c.model.Jm, p.Jm);
-  EXPECT_EQ(c.model.fm, p.fm);
-  EXPECT_EQ(c.model.Js, p.Js);
-  EXPECT_EQ(c.model.K, p.K);
-  EXPECT_EQ(c.model.N0, p.N0);
-  EXPECT_EQ(c.model.a0, p.friction.a0);
-  EXPECT_EQ(c.model.a2, p.friction.a2);
-  EXPECT_EQ(c.model.G, p.friction.G);
-  EXPECT_EQ(c.model.v_s, p.friction.v_s);
-  EXPECT_EQ(c.model.j0, p.backlash.j0);
+  using Model = lash::NominalModel<double>;
+  const Model from_plant = Model::from_plant(p);
+  for (double Model::*f : {&Model::Jm, &Model::fm, &Model::Js, &Model::K, &Model::N0, &Model::a0, &Model::a2,
+                           &Model::G, &Model::v_s, &Model::j0})
+    EXPECT_EQ(c.model.*f, from_plant.*f);
   EXPECT_EQ(c.friction_observer.k0, paper::k0);
   EXPECT_EQ(c.friction_observer.lambda, paper::lambda);
   EXPECT_EQ(c.friction_observer.eps, paper::eps);
