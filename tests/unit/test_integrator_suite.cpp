@@ -1,5 +1,5 @@
 // One typed test suite over every integrator the library offers, on problems with closed-form
-// solutions:
+// solutions and on the paper's closed loop:
 //   - fixed-step euler, rk4 and dopri5 (Boost.Odeint steppers, driven as src/sim/simulator.cpp drives
 //     them: do_step at a constant dt);
 //   - adaptive RODAS4 (lash::integrators::Rosenbrock4) and the explicit/implicit switching integrator
@@ -7,9 +7,9 @@
 //     to t_end with a finite-difference Jacobian, then current_state().
 // Each integrator is described by a small driver (its accuracy knob is dt or rtol = atol) and traits:
 // the convergence rate of the error when the knob is refined, the stability limit h |lambda| on the
-// negative real axis, and its bounds on the paper's closed loop (run through lash::sim::simulate). What is specific to one integrator (the stiffness switch, dense output, the
-// closed loop's Jacobian, the small LU) stays in test_auto_integrator.cpp, test_integrators.cpp and
-// test_small_lu.cpp.
+// negative real axis, and its bounds on the paper's closed loop (run through lash::sim::simulate).
+// What is specific to one integrator (the stiffness switch, dense output, the closed loop's Jacobian,
+// the small LU) stays in test_auto_integrator.cpp, test_integrators.cpp and test_small_lu.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
