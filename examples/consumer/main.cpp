@@ -8,6 +8,8 @@
 #include <cstring>
 
 #include "lash/core/math.hpp"
+#include "lash/control/paper_constants.hpp"
+#include "lash/control/presets.hpp"
 #include "lash/model/plant.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/version.hpp"
@@ -23,19 +25,11 @@ int main() {
   constexpr int kSub = 5;       // plant sub-steps per sample
   constexpr int kSamples = 4000;
 
-  lash::PlantParams<double> pp;  // paper experiment: K = 2 N m/rad, j0 = 0.48 rad
-  pp.K = 2.0;
-  pp.backlash.j0 = 0.48;
+  lash::PlantParams<double> pp;  // paper experiment: K = 2 N m/rad, j0 = 0.48 rad, its gain set
+  lash::RealtimeParams<double> p;
+  lash::apply_paper_experiment(pp, p.law);
   const lash::Plant<double> plant(pp);
 
-  lash::RealtimeParams<double> p;
-  p.law.model = lash::NominalModel<double>::from_plant(pp);
-  p.law.gains.KP1 = 1.0;
-  p.law.gains.KD1 = 0.01;
-  p.law.gains.KP2 = 10.0;
-  p.law.gains.KD2 = 5.0;
-  p.law.backlash_observer.k2 = 0.02;
-  p.law.backlash_observer.j0_hat0 = 0.24;
   p.sample_period = kTs;
   p.motor_filter.bandwidth = 1000.0;
   p.load_filter.bandwidth = 300.0;
@@ -46,7 +40,7 @@ int main() {
   if (!cr.ok()) return std::fprintf(stderr, "configure failed: %s\n", cr.error.field), 1;
 
   lash::Plant<double>::State x{};
-  x[lash::PlantIndex::theta_s] = -lash::pi_v<double> / 2;
+  x[lash::PlantIndex::theta_s] = lash::paper::experiment::theta_s0;
   x[lash::PlantIndex::theta_e] = pp.N0 * x[lash::PlantIndex::theta_s];
   const lash::ReferenceSample<double> ref{};  // theta_s^d = 0
   double U0 = 0.0;

@@ -1,6 +1,8 @@
-// The adaptive stiff integrator (Integrator::rosenbrock4, lash/integrators/rodas4.hpp): accuracy on
-// problems with known solutions, dense output, and agreement with fixed-step RK4 at a small step on
-// both paper scenarios. Accuracy only: nothing here is timed (speed is in bench/, docs/performance.md).
+// The adaptive stiff integrator (Integrator::rosenbrock4, lash/integrators/rodas4.hpp) beyond what
+// test_integrator_suite.cpp checks for every integrator (closed-form accuracy, tolerance
+// proportionality, stiffness, the paper's closed loop against fine RK4): dense output, the closed
+// loop's analytic Jacobian and its fallback, the row grid and counters of simulate(), and the settings'
+// checks. Accuracy only: nothing here is timed (speed is in bench/, docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +19,6 @@
 #include "lash/sim/simulator.hpp"
 #include "lash/integrators/rodas4.hpp"
 #include "paper_cases.hpp"
-#include "rk4_comparison.hpp"
 
 namespace {
 
@@ -27,37 +28,6 @@ using lash::sim::Integrator;
 using lash::integrators::Rosenbrock4;
 using lash::integrators::StiffSettings;
 
-// Prothero-Robinson problem y' = lambda (y - cos t) - sin t, y(0) = 1: exact y = cos t for every
-// lambda; with lambda = -1e6 an explicit method would need h < 3e-6.
-struct ProtheroRobinson {
-  double lambda;
-  void operator()(const std::array<double, 1>& y, std::array<double, 1>& dy, double t) const {
-    dy[0] = lambda * (y[0] - std::cos(t)) - std::sin(t);
-  }
-};
-
-template <int N, class Sys>
-double integrate_to(Rosenbrock4<N>& r, Sys& sys, double t_end) {
-  FiniteDifferenceJacobian fd;
-  while (r.time() < t_end)
-    if (!r.step(sys, fd, t_end)) return NAN;
-  return r.time();
-}
-
-TEST(Rosenbrock4, VeryStiffProtheroRobinsonWithFewSteps) {
-  ProtheroRobinson sys{-1e6};
-  StiffSettings s;
-  s.rtol = s.atol = 1e-8;
-  Rosenbrock4<1> r(s);
-  r.initialize({1.0}, 0.0);
-  ASSERT_DOUBLE_EQ(integrate_to(r, sys, 10.0), 10.0);
-  std::array<double, 1> y{};
-  r.current_state(y);
-  EXPECT_NEAR(y[0], std::cos(10.0), 1e-7);
-  // Step count follows the smooth solution, not the 1e-6 s stiffness time scale (10 s / 3e-6 s = 3e6).
-  EXPECT_LT(r.stats().accepted, 2000u);
-}
-
 // Linear oscillator with a fast decaying mode: x'' = -x plus an independent z' = -1e4 (z - sin t).
 struct StiffOscillator {
   void operator()(const std::array<double, 3>& x, std::array<double, 3>& dx, double t) const {
@@ -66,25 +36,6 @@ struct StiffOscillator {
     dx[2] = -1e4 * (x[2] - std::sin(t)) + std::cos(t);  // exact z = sin t (from z(0) = 0)
   }
 };
-
-TEST(Rosenbrock4, ErrorFallsWithTolerance) {
-  StiffOscillator sys;
-  double prev = 1.0;
-  for (double tol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-    StiffSettings s;
-    s.rtol = s.atol = tol;
-    Rosenbrock4<3> r(s);
-    r.initialize({1.0, 0.0, 0.0}, 0.0);
-    ASSERT_DOUBLE_EQ(integrate_to(r, sys, 20.0), 20.0);
-    std::array<double, 3> x{};
-    r.current_state(x);
-    const double err = std::max({std::fabs(x[0] - std::cos(20.0)), std::fabs(x[1] + std::sin(20.0)),
-                                 std::fabs(x[2] - std::sin(20.0))});
-    EXPECT_LT(err, 200 * tol) << "tol " << tol;
-    EXPECT_LT(err, prev) << "tol " << tol;
-    prev = err;
-  }
-}
 
 TEST(Rosenbrock4, DenseOutputBetweenSteps) {
   StiffOscillator sys;
@@ -205,28 +156,6 @@ TEST(ClosedLoopJacobian, StickBandAndRegressorFallBackToFiniteDifferences) {
   const lash::Plant<double> plant(sc.plant);
   const lash::CompensatingController<double> ctrl(sc.controller);
   EXPECT_FALSE(lash::sim::ClosedLoopJacobian::supported(lash::sim::ClosedLoopSystem(plant, ctrl, sc.reference)));
-}
-
-// Against fixed-step RK4 at dt = 2e-5 s (rk4_comparison.hpp), rosenbrock4 at its defaults
-// (rtol = atol = 1e-6).
-TEST(Rosenbrock4, MatchesRk4OnPaperExperiment) {
-  const auto c = lash::test::compare_with_rk4(lash::test::paper_experiment(20.0), Integrator::rosenbrock4);
-  // Target accuracy: final state within 1e-6 rad (both encoders' sides).
-  EXPECT_LT(c.final_s, 1e-7);
-  EXPECT_LT(c.final_e, 1e-6);
-  EXPECT_LT(c.max_row_s, 1e-7);  // every recorded row, through the dense output
-  EXPECT_LT(c.steps, c.rk4_steps / 50);
-  // Measured (GCC 12, x86-64): final 2.3e-9 / 1.3e-7 rad, rows 7.6e-9 rad, 2 052 vs 1 000 000 steps.
-}
-
-TEST(Rosenbrock4, MatchesRk4OnPaperSimulation) {
-  // One period of the tracking run (10 s, two velocity reversals with sticking).
-  const auto c = lash::test::compare_with_rk4(lash::test::paper_simulation(10.0), Integrator::rosenbrock4);
-  EXPECT_LT(c.final_s, 1e-6);
-  EXPECT_LT(c.final_e, 1e-5);
-  EXPECT_LT(c.max_row_s, 1e-6);
-  EXPECT_LT(c.steps, c.rk4_steps / 20);
-  // Measured: final 2.0e-8 / 2.0e-6 rad, rows 2.6e-8 rad, 2 571 vs 500 000 steps.
 }
 
 TEST(Rosenbrock4, RowsOnTheFixedStepGridAndCounters) {
