@@ -67,6 +67,9 @@ void Scenario::validate() const {
     if (is_adaptive(simulation.integrator))
       throw ConfigError("simulation.integrator", "must be a fixed-step integrator when [sensors] are active",
                         simulation.integrator == Integrator::rosenbrock4 ? "got rosenbrock4" : "got auto");
+  }
+  if (simulation.sample_rate > 0.0) {
+    // Every sampled run is the RealtimeCompensator, with the sample period's limits (j Ts <= 1, ...).
     const double Ts = simulation.dt * simulation.steps_per_sample();
     const ConfigureResult r = RealtimeCompensator<double>().configure(sensors.compensator(controller, Ts));
     if (!r.ok()) {

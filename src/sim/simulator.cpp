@@ -4,6 +4,7 @@
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <cmath>
+#include <limits>
 
 #include "lash/realtime/compensator.hpp"
 #include "lash/sim/closed_loop.hpp"
@@ -82,103 +83,161 @@ int first_nonfinite(const Trajectory::Row& r) noexcept {
   return -1;
 }
 
+/// Append the row of (t, x, e) to the result, or mark the run diverged on its first non-finite column
+/// (then nothing is recorded and false is returned).
+bool record_row(SimulationResult& res, double t, const ClosedLoopState& x, const ClosedLoopEval& e) {
+  const Trajectory::Row r = make_row(t, x, e);
+  const int bad = first_nonfinite(r);
+  if (bad >= 0) {
+    res.status = RunStatus::diverged;
+    res.diverged_state = std::string(column_names()[static_cast<std::size_t>(bad)]);
+    res.diverged_value = r[static_cast<std::size_t>(bad)];
+    return false;
+  }
+  res.trajectory.push(r);
+  return true;
+}
+
+/// Mark the run diverged on the first bad state of x (bounds of SimulationParams); false if there is one.
+bool states_ok(SimulationResult& res, const ClosedLoopState& x, const SimulationParams& sp) {
+  const int bad = first_bad_state(x, sp);
+  if (bad < 0) return true;
+  res.status = RunStatus::diverged;
+  res.diverged_state = kStateNames[bad];
+  res.diverged_value = x[static_cast<std::size_t>(bad)];
+  return false;
+}
+
+/// Continuous-time controller: the stacked closed loop (plant + controller states) integrated with
+/// the stepper, the law evaluated at every stage.
 template <template <class> class StepperT>
-SimulationResult run(const Scenario& sc, int stages) {
-  StepperT<ClosedLoopState> stepper;           // continuous controller: the stacked system
-  StepperT<Plant<double>::State> plant_stepper;  // sampled controller: the plant alone, U held
+SimulationResult run_continuous(const Scenario& sc, int stages) {
+  StepperT<ClosedLoopState> stepper;
   const SimulationParams& sp = sc.simulation;
   const Plant<double> plant(sc.plant);
   const CompensatingController<double> ctrl(sc.controller);
   const ClosedLoopSystem sys(plant, ctrl, sc.reference);
-
-  const Plant<double>::State xp0 = sc.initial_plant_state();
-  ClosedLoopState x = sys.initial_state(xp0, 0.0);
+  ClosedLoopState x = sys.initial_state(sc.initial_plant_state(), 0.0);
 
   const auto n_steps = static_cast<std::size_t>(std::llround(sp.duration / sp.dt));
-  const int per_sample = sp.steps_per_sample();
-  const bool sampled = sp.sample_rate > 0.0;
-  const double Ts = sp.dt * per_sample;
-
   SimulationResult res;
   res.trajectory.reserve(n_steps / static_cast<std::size_t>(sp.decimation) + 2);
 
-  ClosedLoopEval held{};  // sampled mode: last controller evaluation (its U is held)
   ClosedLoopState dx{};
-  // Sampled mode with [sensors] (lash/sim/sensors.hpp): the RealtimeCompensator reads quantised, noisy,
-  // delayed encoder positions; the actuator clips U. Configured once here (validate() checked it).
-  const bool realtime = sampled && sc.sensors.active();
-  SensorModel sensors(sc.sensors);
-  RealtimeCompensator<double> rt;
-  if (realtime) (void)rt.configure(sc.sensors.compensator(sc.controller, Ts));
-  auto record = [&](double t) {
-    ClosedLoopEval e;
-    sys.evaluate(x, dx, t, e);
-    if (sampled) {  // the command and controller signals are those of the last sample
-      e.out = held.out;
-      e.ref = held.ref;
-    }
-    const Trajectory::Row r = make_row(t, x, e);
-    const int bad = first_nonfinite(r);
-    if (bad < 0) {
-      res.trajectory.push(r);
-    } else {
-      res.status = RunStatus::diverged;
-      res.diverged_state = std::string(column_names()[static_cast<std::size_t>(bad)]);
-      res.diverged_value = r[static_cast<std::size_t>(bad)];
-    }
-    return bad < 0;
-  };
-
   double t = 0.0;
   for (std::size_t k = 0; k <= n_steps; ++k) {
     t = static_cast<double>(k) * sp.dt;
-    if (realtime && k % static_cast<std::size_t>(per_sample) == 0) {
-      // Controller sample, hardware-like: read encoders -> step -> write (clipped) torque.
-      const Measurement<double> m = sensors.sample(x[PlantIndex::theta_e], x[PlantIndex::theta_s]);
-      const ReferenceSample<double> ref = sample_reference(sc.reference, t);
-      const Command<double> cmd = rt.step(m, ref);
-      held.out = cmd.diag.law;
-      held.out.U = clamp_abs(cmd.U, sc.sensors.torque_limit);
-      held.ref = ref;
-      for (int i = 0; i < kControllerStates; ++i) x[kPlantStates + i] = rt.state()[static_cast<std::size_t>(i)];
-      ++res.rhs_evaluations;
-    } else if (sampled && k % static_cast<std::size_t>(per_sample) == 0) {
-      // Controller sample: evaluate with the current plant state, advance controller states (Euler).
-      sys.evaluate(x, dx, t, held);
-      for (int i = 0; i < kControllerStates; ++i) x[kPlantStates + i] += Ts * dx[kPlantStates + i];
-      x[kPlantStates + ControllerIndex::j0_hat] = ctrl.project_j0(x[kPlantStates + ControllerIndex::j0_hat]);
-      ++res.rhs_evaluations;
-    }
     if (k % static_cast<std::size_t>(sp.decimation) == 0 || k == n_steps) {
-      if (!record(t)) break;
+      ClosedLoopEval e;
+      sys.evaluate(x, dx, t, e);
+      if (!record_row(res, t, x, e)) break;
     }
     if (k == n_steps) break;
-    if (sampled) {
-      Plant<double>::State xp = ClosedLoopSystem::plant_part(x);
-      const double U = held.out.U;
-      auto plant_sys = [&plant, U](const Plant<double>::State& s, Plant<double>::State& ds, double) {
-        plant.derivatives(s, U, ds);
-      };
-      plant_stepper.do_step(plant_sys, xp, t, sp.dt);
-      for (int i = 0; i < kPlantStates; ++i) x[i] = xp[i];
-    } else {
-      stepper.do_step(sys, x, t, sp.dt);
-      // projected integration: the stages may cross the bound the rate projection enforces
-      x[kPlantStates + ControllerIndex::j0_hat] = ctrl.project_j0(x[kPlantStates + ControllerIndex::j0_hat]);
-    }
+    stepper.do_step(sys, x, t, sp.dt);
+    // projected integration: the stages may cross the bound the rate projection enforces
+    x[kPlantStates + ControllerIndex::j0_hat] = ctrl.project_j0(x[kPlantStates + ControllerIndex::j0_hat]);
     res.rhs_evaluations += static_cast<std::size_t>(stages);
     ++res.steps;
-    const int bad = first_bad_state(x, sp);
-    if (bad >= 0) {
-      res.status = RunStatus::diverged;
-      res.diverged_state = kStateNames[bad];
-      res.diverged_value = x[static_cast<std::size_t>(bad)];
+    if (!states_ok(res, x, sp)) {
       t += sp.dt;
       break;
     }
   }
   res.t_end = res.status == RunStatus::completed ? static_cast<double>(n_steps) * sp.dt : t;
   return res;
+}
+
+/// What ideal sensors report at a sample: the plant's exact positions and velocities and its exact
+/// load acceleration (S C - F)/Js, which depends on the plant state alone (not on the command).
+Measurement<double> ideal_measurement(const Plant<double>::State& xp, const PlantForces<double>& f) noexcept {
+  Measurement<double> m;
+  m.theta_e = xp[PlantIndex::theta_e];
+  m.theta_s = xp[PlantIndex::theta_s];
+  m.dtheta_e = xp[PlantIndex::dtheta_e];
+  m.dtheta_s = xp[PlantIndex::dtheta_s];
+  m.has_dtheta_e = m.has_dtheta_s = true;
+  m.ddtheta_s = f.ddtheta_s;
+  m.has_ddtheta_s = true;
+  return m;
+}
+
+/// Sampled controller: the RealtimeCompensator, the controller a hardware loop runs, at t_k = k Ts.
+/// It reads the sensors (ideal, or the SensorModel's encoder positions), its command (clipped by the
+/// actuator) is held over the sample while the plant alone is integrated with the stepper.
+template <template <class> class StepperT>
+SimulationResult run_sampled(const Scenario& sc, int stages) {
+  StepperT<Plant<double>::State> stepper;
+  const SimulationParams& sp = sc.simulation;
+  const Plant<double> plant(sc.plant);
+  const int per_sample = sp.steps_per_sample();
+  const double Ts = sp.dt * per_sample;
+
+  RealtimeCompensator<double> rt;
+  (void)rt.configure(sc.sensors.compensator(sc.controller, Ts));  // Scenario::validate() checked it
+  const bool positions_only = sc.sensors.positions_only();
+  SensorModel sensors(sc.sensors);
+
+  Plant<double>::State xp = sc.initial_plant_state();
+  const auto n_steps = static_cast<std::size_t>(std::llround(sp.duration / sp.dt));
+  SimulationResult res;
+  res.trajectory.reserve(n_steps / static_cast<std::size_t>(sp.decimation) + 2);
+
+  // The stacked state [plant | controller] of the recorded rows and of the divergence checks; the
+  // controller part is the compensator's state after its last sample.
+  auto stacked = [&xp, &rt]() {
+    ClosedLoopState x{};
+    for (int i = 0; i < kPlantStates; ++i) x[i] = xp[i];
+    for (int i = 0; i < kControllerStates; ++i) x[kPlantStates + i] = rt.state()[static_cast<std::size_t>(i)];
+    return x;
+  };
+
+  Command<double> cmd;
+  ClosedLoopEval held{};  // the signals of the last sample; held.out.U is the torque applied
+  double t = 0.0;
+  for (std::size_t k = 0; k <= n_steps; ++k) {
+    t = static_cast<double>(k) * sp.dt;
+    if (k % static_cast<std::size_t>(per_sample) == 0) {
+      // Controller sample, as on hardware: read the sensors -> step -> write the (clipped) torque.
+      held.ref = sample_reference(sc.reference, t);
+      const Measurement<double> m = positions_only
+                                        ? sensors.sample(xp[PlantIndex::theta_e], xp[PlantIndex::theta_s])
+                                        : ideal_measurement(xp, plant.forces(xp));
+      rt.step(m, held.ref, cmd);
+      ++res.rhs_evaluations;
+      if (cmd.status == CompensatorStatus::numerical_fault) {
+        // The law's command or next state was non-finite (the compensator committed nothing).
+        res.status = RunStatus::diverged;
+        res.diverged_state = "U";
+        res.diverged_value = std::numeric_limits<double>::quiet_NaN();
+        break;
+      }
+      held.out = cmd.diag.law;
+      held.out.U = clamp_abs(cmd.U, sc.sensors.torque_limit);
+    }
+    if (k % static_cast<std::size_t>(sp.decimation) == 0 || k == n_steps) {
+      held.forces = plant.forces(xp);
+      if (!record_row(res, t, stacked(), held)) break;
+    }
+    if (k == n_steps) break;
+    const double U = held.out.U;
+    auto plant_sys = [&plant, U](const Plant<double>::State& s, Plant<double>::State& ds, double) {
+      plant.derivatives(s, U, ds);
+    };
+    stepper.do_step(plant_sys, xp, t, sp.dt);
+    res.rhs_evaluations += static_cast<std::size_t>(stages);
+    ++res.steps;
+    if (!states_ok(res, stacked(), sp)) {
+      t += sp.dt;
+      break;
+    }
+  }
+  res.t_end = res.status == RunStatus::completed ? static_cast<double>(n_steps) * sp.dt : t;
+  return res;
+}
+
+template <template <class> class StepperT>
+SimulationResult run(const Scenario& sc, int stages) {
+  return sc.simulation.sample_rate > 0.0 ? run_sampled<StepperT>(sc, stages) : run_continuous<StepperT>(sc, stages);
 }
 
 }  // namespace

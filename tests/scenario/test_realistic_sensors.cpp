@@ -120,8 +120,9 @@ TEST(RealisticSensors, SeededAndReproducible) {
   EXPECT_TRUE(differs);
 }
 
-// Ideal sensors through the realtime path (realtime = true) stay close to the ideal sampled path:
-// the only differences are the velocity filters and the discretisation (docs/realtime.md).
+// Ideal encoders read as positions only (realtime = true: velocities from the compensator's tracking
+// loops) stay close to ideal sensors (exact velocities and acceleration): the only difference is the
+// velocity estimation (measured at 2 kHz: static error 0.00389 vs 0.00427 rad; docs/realtime.md).
 TEST(RealisticSensors, IdealSensorsThroughTheRealtimePath) {
   auto f = lash::io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + "/paper-experiment.toml", {},
                                         {{"simulation.sample_rate", "2000.0"}});

@@ -1,12 +1,15 @@
 // The fixed-step simulator: convergence order of each integrator on a linear two-mass closed loop with
-// an analytic solution (matrix exponential), divergence reporting, sampled (ZOH) controller.
+// an analytic solution (matrix exponential), divergence reporting, the sampled controller (the
+// RealtimeCompensator with ideal sensors, command held over the sample).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "lash/io/config_error.hpp"
+#include "lash/realtime/compensator.hpp"
 #include "lash/sim/closed_loop.hpp"
 #include "lash/sim/simulator.hpp"
 #include "paper_cases.hpp"
@@ -148,6 +151,8 @@ TEST(Simulator, SampledControllerApproachesContinuous) {
     worst = std::max(worst, std::fabs(rc.trajectory.at(i, Column::e_s) - rs.trajectory.at(i, Column::e_s)));
     peak = std::max(peak, std::fabs(rc.trajectory.at(i, Column::e_s)));
   }
+  // First-order in Ts: measured 0.79 % of the peak at 5 kHz (the exact ZOH of the z_d filter lags the
+  // continuous filter by about Ts/2 more than an Euler update of it would: 0.20 %).
   EXPECT_LT(worst, 0.05 * peak);
   // The held command is piecewise constant: within one sample period U does not change.
   auto slow = cont;
@@ -158,6 +163,78 @@ TEST(Simulator, SampledControllerApproachesContinuous) {
   ASSERT_TRUE(rh.ok());
   EXPECT_EQ(rh.trajectory.at(1, Column::U), rh.trajectory.at(9, Column::U));
   EXPECT_NE(rh.trajectory.at(9, Column::U), rh.trajectory.at(10, Column::U));
+}
+
+/// The sampled simulator with ideal sensors against the RealtimeCompensator driven by hand on the same
+/// plant: configured from the scenario alone (velocities measured, the acceleration measured for the
+/// oracle and filtered for accel_source = filter, U_max = the torque limit), fed the exact plant state
+/// and load acceleration at every sample, its command held over the 10 RK4 steps of the sample. Every
+/// recorded command, observer state and plant position must be the same bit for bit.
+void expect_simulator_is_the_compensator(lash::sim::Scenario sc) {
+  sc.simulation.sample_rate = 1000.0;  // 10 steps of 1e-4 s per sample
+  sc.simulation.decimation = 10;       // one row per sample
+  const auto res = lash::sim::simulate(sc);
+  ASSERT_TRUE(res.ok()) << res.diverged_state;
+  const int per_sample = 10;
+  const double dt = sc.simulation.dt;
+
+  lash::RealtimeParams<double> p;
+  p.law = sc.controller;
+  p.sample_period = dt * per_sample;
+  p.velocity = lash::SignalSource::measured;
+  p.acceleration = sc.controller.accel_source == lash::AccelSource::oracle ? lash::SignalSource::measured
+                                                                         : lash::SignalSource::estimated;
+  p.U_max = sc.sensors.torque_limit;
+  lash::RealtimeCompensator<double> comp;
+  ASSERT_TRUE(comp.configure(p).ok());
+
+  const lash::Plant<double> plant(sc.plant);
+  lash::Plant<double>::State x = sc.initial_plant_state();
+  boost::numeric::odeint::runge_kutta4<lash::Plant<double>::State> rk4;
+  std::size_t saturated = 0;
+  for (std::size_t j = 0; j < res.trajectory.size(); ++j) {
+    const std::size_t step = j * per_sample;
+    const double t = static_cast<double>(step) * dt;
+    ASSERT_EQ(res.trajectory.at(j, Column::t), t);
+    ASSERT_EQ(res.trajectory.at(j, Column::theta_e), x[lash::PlantIndex::theta_e]) << "t = " << t;
+    ASSERT_EQ(res.trajectory.at(j, Column::theta_s), x[lash::PlantIndex::theta_s]) << "t = " << t;
+    lash::Measurement<double> m;
+    m.theta_e = x[lash::PlantIndex::theta_e];
+    m.theta_s = x[lash::PlantIndex::theta_s];
+    m.dtheta_e = x[lash::PlantIndex::dtheta_e];
+    m.dtheta_s = x[lash::PlantIndex::dtheta_s];
+    m.has_dtheta_e = m.has_dtheta_s = true;
+    m.ddtheta_s = plant.forces(x).ddtheta_s;
+    m.has_ddtheta_s = true;
+    const lash::Command<double> c = comp.step(m, lash::sample_reference(sc.reference, t));
+    ASSERT_TRUE(c.status == lash::CompensatorStatus::ok || c.status == lash::CompensatorStatus::saturated)
+        << lash::to_string(c.status);
+    saturated += c.saturated ? 1u : 0u;
+    ASSERT_EQ(res.trajectory.at(j, Column::U), c.U) << "t = " << t;
+    ASSERT_EQ(res.trajectory.at(j, Column::F_hat), c.diag.law.F_hat) << "t = " << t;
+    ASSERT_EQ(res.trajectory.at(j, Column::w_hat), c.diag.law.w_hat) << "t = " << t;
+    ASSERT_EQ(res.trajectory.at(j, Column::mu_hat), c.diag.law.mu_hat) << "t = " << t;
+    ASSERT_EQ(res.trajectory.at(j, Column::j0_hat), c.diag.law.j0_hat) << "t = " << t;
+    ASSERT_EQ(res.trajectory.at(j, Column::z_f), c.diag.law.z_f) << "t = " << t;
+    if (j + 1 == res.trajectory.size()) break;
+    const double U = c.U;
+    auto held = [&plant, U](const lash::Plant<double>::State& s, lash::Plant<double>::State& ds, double) {
+      plant.derivatives(s, U, ds);
+    };
+    for (int i = 0; i < per_sample; ++i) rk4.do_step(held, x, static_cast<double>(step + i) * dt, dt);
+  }
+  EXPECT_EQ(res.trajectory.size(), static_cast<std::size_t>(std::llround(sc.simulation.duration / 1e-3)) + 1);
+  if (std::isfinite(sc.sensors.torque_limit)) EXPECT_GT(saturated, 10u);  // the anti-wind-up path is exercised
+}
+
+TEST(Simulator, SampledWithIdealSensorsIsTheRealtimeCompensator) {
+  expect_simulator_is_the_compensator(lash::test::paper_simulation(3.0));  // oracle acceleration
+  auto filtered = lash::test::paper_simulation(3.0);
+  filtered.controller.accel_source = lash::AccelSource::filter;
+  expect_simulator_is_the_compensator(filtered);
+  auto limited = lash::test::paper_experiment(2.0);
+  limited.sensors.torque_limit = 60.0;  // the regulation asks ~120 N m at the start: saturated
+  expect_simulator_is_the_compensator(limited);
 }
 
 TEST(Simulator, RejectsBadSimulationSettings) {

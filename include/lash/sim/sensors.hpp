@@ -1,19 +1,26 @@
 #pragma once
-// Sensor and actuator realism for the simulator's sampled mode (docs/realtime.md).
+// Sensor and actuator realism for the simulator's sampled mode (docs/realtime.md, "In the simulator").
 //
-// At each controller sample k the bench "reads" the two encoders:
+// Every sampled simulation (simulation.sample_rate > 0) runs the RealtimeCompensator. What it reads at
+// each controller sample t_k depends on these parameters:
+//   ideal sensors (the default; !positions_only()): the plant's exact positions, velocities and load
+//     acceleration at t_k (Measurement::has_dtheta_* and has_ddtheta_s set), with no delay: the
+//     compensator takes the velocities as measured and the acceleration as measured (law.accel_source
+//     = oracle) or from its own dirty-derivative filter on the measured velocity (filter).
+//   positions_only(): any non-ideal encoder, a delay, or realtime = true. The SensorModel below reads
+//     the two encoders; the compensator gets positions only and estimates velocities (tracking loops
+//     with the bandwidths set here) and the acceleration (the law's dirty derivative) itself.
+// The actuator clips the command, |U| <= torque_limit, in both cases (also the compensator's U_max,
+// so its anti-wind-up acts); a finite limit alone does not make the sensors non-ideal.
+//
+// At each controller sample k the SensorModel "reads" the two encoders:
 //   theta_meas = q floor((theta + n) / q),   q = 2 pi / counts_per_rev,   n ~ N(0, noise_std^2)
 // (an incremental encoder counts whole increments: floor, so the reading is up to one count *below*
 // the true angle; counts_per_rev = 0 means no quantisation, noise_std = 0 no noise). The noise is drawn
 // from one std::mt19937_64 seeded with `seed` (motor then load at every sample): runs are reproducible,
 // no wall clock is involved. The reading the controller gets at sample k is the one taken at sample
 // k - delay_samples (a ring buffer of delay_samples + 1 readings, allocated once at construction and
-// filled with the first reading). The actuator clips the commanded torque: |U| <= torque_limit.
-//
-// When SensorParams::active() (any non-ideal setting, a finite torque_limit, or realtime = true) and the
-// controller is sampled (simulation.sample_rate > 0), the simulator runs the RealtimeCompensator on
-// these readings (positions only: velocities and acceleration from its filters, whose bandwidths are
-// set here) instead of evaluating the continuous law on the true plant state.
+// filled with the first reading).
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -47,15 +54,16 @@ struct SensorParams {
   int delay_samples = 0;   ///< whole controller samples between reading and use
   int seed = 1;            ///< noise generator seed (>= 0; an int so that TOML/JSON carry it exactly)
   double torque_limit = std::numeric_limits<double>::infinity();  ///< actuator |U| limit [N m]
-  bool realtime = false;   ///< run the RealtimeCompensator even with ideal sensors
+  bool realtime = false;   ///< positions only even with ideal encoders (velocities estimated, no tachometer)
   // RealtimeCompensator estimator settings used by the simulator (lash/realtime/compensator.hpp).
   double motor_filter_bandwidth = 300.0;  ///< tracking-loop bandwidth on theta_e [rad/s]
   double load_filter_bandwidth = 300.0;   ///< tracking-loop bandwidth on theta_s [rad/s]
 
-  /// Any effect at all (otherwise the simulator keeps its ideal sampled path).
-  bool active() const noexcept {
-    return realtime || !motor.ideal() || !load.ideal() || delay_samples != 0 || std::isfinite(torque_limit);
-  }
+  /// The compensator reads encoder positions only (non-ideal encoder, delay, or realtime = true);
+  /// otherwise the sensors are ideal: exact positions, velocities and load acceleration.
+  bool positions_only() const noexcept { return realtime || !motor.ideal() || !load.ideal() || delay_samples != 0; }
+  /// Any effect at all: positions only or a finite torque limit (both need a sampled controller).
+  bool active() const noexcept { return positions_only() || std::isfinite(torque_limit); }
   ParamError validate() const noexcept {
     LASH_RETURN_IF_INVALID(motor.validate("motor.counts_per_rev", "motor.noise_std"));
     LASH_RETURN_IF_INVALID(load.validate("load.counts_per_rev", "load.noise_std"));
@@ -69,18 +77,29 @@ struct SensorParams {
   }
 
   /// The compensator parameters the simulator uses with law `law` at sample period Ts.
+  /// Positions only: velocities and acceleration estimated. Ideal sensors: velocities measured, the
+  /// acceleration measured for law.accel_source = oracle and filtered for filter; the estimators then
+  /// run for the diagnostics only, their bandwidths capped at 0.5 / Ts (w Ts = 0.5: stable, so that any
+  /// sample rate configures).
   RealtimeParams<double> compensator(const ControllerParams<double>& law, double Ts) const noexcept {
     RealtimeParams<double> p;
     p.law = law;
     p.sample_period = Ts;
     p.motor_filter.bandwidth = motor_filter_bandwidth;
     p.load_filter.bandwidth = load_filter_bandwidth;
-    p.velocity = SignalSource::estimated;
-    p.acceleration = SignalSource::estimated;
     p.U_max = torque_limit;
+    if (positions_only()) {
+      p.velocity = SignalSource::estimated;
+      p.acceleration = SignalSource::estimated;
+    } else {
+      p.velocity = SignalSource::measured;
+      p.acceleration = law.accel_source == AccelSource::oracle ? SignalSource::measured : SignalSource::estimated;
+      const double w_max = 0.5 / Ts;
+      if (p.motor_filter.bandwidth > w_max) p.motor_filter.bandwidth = w_max;
+      if (p.load_filter.bandwidth > w_max) p.load_filter.bandwidth = w_max;
+    }
     return p;
   }
-
 };
 
 
