@@ -1,11 +1,13 @@
 // lash/sim/sensors.hpp: encoder quantisation (floor to whole counts), seeded Gaussian noise, a delay
-// of whole samples, torque saturation, and SensorParams::validate() naming the field.
+// of whole samples, torque saturation, SensorParams::validate() naming the field, and what the
+// compensator is given with ideal sensors and with positions only.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "lash/io/config_error.hpp"
+#include "lash/realtime/compensator.hpp"
 #include "lash/sim/scenario.hpp"
 #include "lash/sim/sensors.hpp"
 
@@ -19,6 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 TEST(Sensors, IdealByDefault) {
   const SensorParams p;
   EXPECT_FALSE(p.active());
+  EXPECT_FALSE(p.positions_only());
   EXPECT_TRUE(p.validate().ok());
   SensorModel s(p);
   const auto m = s.sample(1.2345678901, -0.5);
@@ -121,6 +124,64 @@ TEST(Sensors, ValidateNamesTheField) {
   p = {};
   p.load_filter_bandwidth = 0;
   EXPECT_EQ(msg(p), "sensors.load_filter_bandwidth: must be finite and > 0 (got 0)");
+}
+
+TEST(Sensors, IdealSensorsMeasureVelocitiesAndTheOracleAcceleration) {
+  lash::ControllerParams<double> law;
+  SensorParams p;
+  p.torque_limit = 80.0;  // an actuator limit: active, but the sensors stay ideal
+  EXPECT_TRUE(p.active());
+  EXPECT_FALSE(p.positions_only());
+  law.accel_source = lash::AccelSource::oracle;
+  auto rp = p.compensator(law, 1e-3);
+  EXPECT_EQ(rp.velocity, lash::SignalSource::measured);
+  EXPECT_EQ(rp.acceleration, lash::SignalSource::measured);
+  EXPECT_EQ(rp.U_max, 80.0);
+  EXPECT_EQ(rp.sample_period, 1e-3);
+  EXPECT_EQ(rp.motor_filter.bandwidth, 300.0);  // below the cap 0.5 / Ts = 500 rad/s
+  law.accel_source = lash::AccelSource::filter;
+  rp = p.compensator(law, 1e-3);
+  EXPECT_EQ(rp.velocity, lash::SignalSource::measured);
+  EXPECT_EQ(rp.acceleration, lash::SignalSource::estimated);  // the law's own dirty derivative
+  // The unused estimators are capped at w Ts = 0.5, so that a slow sample rate configures.
+  rp = p.compensator(law, 1e-2);
+  EXPECT_EQ(rp.motor_filter.bandwidth, 50.0);
+  EXPECT_EQ(rp.load_filter.bandwidth, 50.0);
+  law.accel_source = lash::AccelSource::oracle;
+  EXPECT_TRUE(lash::RealtimeCompensator<double>().configure(p.compensator(law, 1e-2)).ok());
+}
+
+TEST(Sensors, NonIdealSensorsGivePositionsOnly) {
+  lash::ControllerParams<double> law;  // accel_source = oracle: overridden, no sensor measures it
+  for (int which = 0; which < 4; ++which) {
+    SensorParams p;
+    p.motor_filter_bandwidth = 1000.0;
+    if (which == 0) p.motor.counts_per_rev = 4096;
+    if (which == 1) p.load.noise_std = 1e-5;
+    if (which == 2) p.delay_samples = 1;
+    if (which == 3) p.realtime = true;
+    EXPECT_TRUE(p.positions_only()) << which;
+    const auto rp = p.compensator(law, 5e-4);
+    EXPECT_EQ(rp.velocity, lash::SignalSource::estimated) << which;
+    EXPECT_EQ(rp.acceleration, lash::SignalSource::estimated) << which;
+    EXPECT_EQ(rp.motor_filter.bandwidth, 1000.0) << which;  // as given, no cap
+    EXPECT_EQ(rp.U_max, std::numeric_limits<double>::infinity()) << which;
+  }
+}
+
+TEST(Sensors, EverySampledScenarioMeetsTheCompensatorsLimits) {
+  lash::sim::Scenario sc;  // ideal sensors
+  sc.simulation.sample_rate = 100.0;
+  EXPECT_NO_THROW(sc.validate());
+  sc.controller.accel_source = lash::AccelSource::filter;  // omega_a Ts = 200 * 0.01 = 2 > 1
+  try {
+    sc.validate();
+    FAIL() << "expected ConfigError";
+  } catch (const lash::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("too long for the acceleration filter"), std::string::npos) << e.what();
+  }
+  sc.simulation.sample_rate = 0.0;  // continuous: no sample period, no limit
+  EXPECT_NO_THROW(sc.validate());
 }
 
 TEST(Sensors, ScenarioRequiresASampledControllerAndAStableFilter) {

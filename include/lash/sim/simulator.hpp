@@ -2,14 +2,30 @@
 // Fixed-step simulation of the closed loop (plant + controller), Boost.Odeint steppers.
 //
 // Continuous controller (sample_rate = 0): the stacked 10-state ODE of lash/sim/closed_loop.hpp is
-// integrated with the chosen stepper, the controller evaluated at every stage.
-// Sampled controller (sample_rate > 0): at t_k = k Ts the controller reads the plant state, computes U
-// and advances its own states by one explicit-Euler step of length Ts (the discretisation a real-time
-// loop uses); U is held (zero-order hold) while the plant alone is integrated over Ts with the stepper.
+// integrated with the chosen stepper, the law evaluated at every stage on the true plant state and
+// the oracle load acceleration.
+//
+// Sampled controller (sample_rate > 0, Ts = 1/sample_rate, a whole number of steps dt): the controller
+// is the RealtimeCompensator<double> (lash/realtime/compensator.hpp), the code a hardware loop runs.
+// At t_k = k Ts it reads the sensors, step() computes U and advances its own state (exact zero-order
+// hold of the z_d filter, forward Euler of the observers, anti-wind-up under saturation); the actuator
+// applies U clipped to sensors.torque_limit, held until t_k+1, while the stepper integrates the plant
+// alone. The sensors (lash/sim/sensors.hpp) are
+//   ideal (no [sensors], or all of it ideal): the plant's exact theta_e, theta_s, their exact
+//     velocities and the exact load acceleration (S C - F)/Js at t_k, with no delay. The velocities are
+//     used as measured; the acceleration as measured for controller.accel_source = oracle, from the
+//     law's dirty-derivative filter of the exact load velocity for filter: the inputs of the
+//     continuous-time law, sampled at t_k, so that the discretisation (first order in Ts) is the only
+//     difference from it.
+//   non-ideal (quantised / noisy / delayed encoders, or sensors.realtime): encoder positions only; the
+//     compensator estimates velocities and acceleration itself.
+// Recorded rows: the plant columns are the true state; the controller columns are those of the last
+// sample (the compensator's diagnostics), U the torque applied.
 //
 // Divergence: after every step each state is checked for being finite and inside the bounds of
-// SimulationParams; the run then stops with status `diverged`, the time and the state's name. Rows
-// already recorded are finite; no non-finite value is ever recorded.
+// SimulationParams; the run then stops with status `diverged`, the time and the state's name (a
+// sampled law whose command or next state is non-finite, CompensatorStatus::numerical_fault, is
+// reported as state "U"). Rows already recorded are finite; no non-finite value is ever recorded.
 #include <cstddef>
 #include <string>
 
