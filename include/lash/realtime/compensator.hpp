@@ -1,80 +1,57 @@
 #pragma once
 // RealtimeCompensator<T>: the compensating controller of Merzouki et al. (2004) as a fixed-rate,
-// discrete-time component for a hardware control loop (docs/realtime.md).
+// discrete-time component for a hardware control loop: encoder positions in, a torque out, every Ts.
+// T = float or double. Guide, API tables and figures: docs/realtime.md.
 //
-//   configure(params)            non-real-time: validates (ParamError "field: reason (got value)"),
-//                                precomputes the discretisation. Never allocates either.
-//   reset(measurement, ref)      starts closed loop bumplessly: velocity filters at rest on the
-//                                measured positions (or at the measured velocities), observers at
-//                                their initial values, the z_d filter on z_d, so the first command is
-//                                the steady command for that state.
+//   configure(params)            non-real-time: validates (ParamError "field: reason (got value)") and
+//                                precomputes the discretisation. Never allocates, never throws.
+//   reset(measurement, ref)      bumpless start: velocity estimators at rest on the measured positions
+//                                (or at the measured velocities), observers at their initial values, the
+//                                z_d filter on z_d; the first command is the steady command of that state.
 //   reset(measurement, ref, U)   bumpless transfer from another controller commanding U: the first
-//                                command is U, the difference fades with the z_d filter (~50 ms).
-//   step(measurement, ref, out)  noexcept, allocation-free, no I/O, bounded time: writes the torque, a
-//                                status and the observer diagnostics into the caller's Command `out`
-//                                (the hot-path form: a driver owns one Command and reuses it). Every
-//                                field of `out` is overwritten on every path, faults included.
-//   step(measurement, ref)       the same, returning the Command by value (delegates; the result starts
-//                                as a copy of a blank member Command: a few ns more on x86-64 for the
-//                                232-byte copy; value-initialising it cost more, GCC zeroes it with
-//                                rep stosq).
+//                                command is U, the difference fades with the z_d filter.
+//   step(measurement, ref, out)  one sample into a caller-owned Command; every field of `out` is
+//                                overwritten on every path, faults included.
+//   step(measurement, ref)       the same, returning the Command by value.
 //
-// The control law is NOT re-implemented here: every sample calls CompensatingController<T>::evaluate
-// (law (31)/(32), observers (11), (35), (38); lash/control/compensating_controller.hpp) on the
-// measured positions and the estimated (or measured) velocities, then advances the controller state
-// xc = [mu_hat, j0_hat, z_f, dz_f, accel] over one sample period Ts:
-//   mu_hat, j0_hat, accel : forward Euler with the derivative evaluate() returns (nonlinear terms;
-//                           j Ts <= 1 and omega_a Ts <= 1 are required; forward Euler makes the
-//                           dirty derivative exact for ramps: y_k+1 = y_k + Ts omega_a (v_k - y_k)).
-//   z_f, dz_f             : exact zero-order-hold discretisation of the linear state-variable filter
-//                           x1' = x2, x2' = wf^2 (z_d - x1) - 2 zeta wf x2 with z_d held over the sample:
-//                           [x1 x2]_k+1 = Phi [x1 x2]_k + Gamma z_d,k  (Phi = e^(A Ts), computed at
-//                           configure; stable for every Ts).
-// The load acceleration the law needs (e_s'' in theta_ed', docs/model.md §5.6) is chosen by `acceleration`, which
-// overrides law.accel_source:
-//   estimated (default): the law's own dirty derivative (omega_a, state `accel`) of the load velocity
-//                        the law is given (law.accel_source := filter);
-//   measured           : Measurement::ddtheta_s (law.accel_source := oracle); when a sample carries no
-//                        (or a non-finite) acceleration, the tracking loop's a = ki e is used instead.
+// The control law is not re-implemented: every sample calls CompensatingController<T>::evaluate (law
+// (31)/(32), observers (11), (35), (38); lash/control/compensating_controller.hpp) on the measured
+// positions and the estimated (or measured) velocities [rad, rad/s], then advances the controller state
+// xc = [mu_hat, j0_hat, z_f, dz_f, accel] over Ts:
+//   mu_hat, j0_hat, accel : forward Euler, x_k+1 = x_k + Ts x'_k (configure() requires j Ts <= 1 and,
+//                           for the filtered acceleration, omega_a Ts <= 1; Euler makes the dirty
+//                           derivative y_k+1 = y_k + Ts omega_a (v_k - y_k) exact for ramps).
+//   z_f, dz_f             : exact zero-order hold of x1' = x2, x2' = wf^2 (z_d - x1) - 2 zeta wf x2 with
+//                           z_d held: [x1 x2]_k+1 = Phi [x1 x2]_k + Gamma z_d,k (lash/realtime/zoh.hpp).
+// The load acceleration of the law (e_s'' in theta_ed', docs/model.md §5.6) follows `acceleration`,
+// which overrides law.accel_source: estimated = the law's dirty derivative (filter); measured =
+// Measurement::ddtheta_s (oracle), or the load estimator's a when a sample carries none (or NaN).
 //
-// Measurement faults (never a non-finite torque; filter and observer states are kept, not poisoned):
-//   motor reading unusable (flag false, non-finite, or |theta - theta_pred| > n max_jump with
-//   theta_pred = last accepted reading + n Ts v_hat, n = samples since it)
-//       -> invalid_measurement, safe command `on_invalid` (hold last U, zero after max_hold_samples,
-//          or zero); all states frozen.
-//   load reading unusable -> load_encoder_lost, `on_load_lost`:
-//       dead_reckoning (default): theta_s := theta_s,last + n Ts v_s,last, theta_s' := v_s,last (held),
-//          mu_hat and j0_hat frozen; the law keeps running on the motor encoder, so the inner loop
-//          (PD on theta_e and -k1 e_z with e_z = K (theta_e - N0 theta_s) - z_f) keeps the actuator
-//          stiff around its operating point, bumpless at the loss. (Substituting theta_e/N0 for the
-//          load would be wrong: the law's load-velocity paths F_hat -> z_d -> Jm/K z_f'' and KD1 KD2
-//          e_s'' then feed the motor velocity and acceleration back positively and the loop diverges.)
-//       hold / zero: safe command as above (motor filter still updated).
-//   reference non-finite -> invalid_reference (safe command); non-finite law output -> numerical_fault
-//   (safe command, state not committed); not configured -> not_configured, U = 0.
-// Saturation |U| <= U_max (status saturated): conditional-integration anti-wind-up: mu_hat is not
-// integrated when its rate has the sign of the saturation (dU/dmu_hat > 0), j0_hat not when its rate
-// times sgn(dtheta) has it (dU/dj0_hat has the sign of tanh(c_hat dtheta/2)).
+// Faults (the torque is always finite; states are kept, never poisoned; statuses in status.hpp):
+//   motor reading unusable (flag, non-finite, or implausible: EncoderVelocityEstimator::plausible)
+//       -> invalid_measurement, safe command `on_invalid` (hold the last U for at most
+//          max_hold_samples, then zero; or zero); every state frozen.
+//   load reading unusable -> load_encoder_lost, `on_load_lost`: dead_reckoning (default) runs the law
+//       on theta_s,last + n Ts v_s,last with the velocity held and mu_hat, j0_hat frozen (the inner
+//       loop on theta_e keeps the actuator stiff; docs/realtime.md explains why theta_e / N0 is no
+//       substitute); hold / zero: safe command.
+//   non-finite reference -> invalid_reference; non-finite law output or next state -> numerical_fault
+//   (nothing committed); not configured -> not_configured, U = 0.
+// Saturation |U| <= U_max (status saturated) with conditional-integration anti-wind-up: mu_hat is not
+// integrated while its rate has the sign of the saturation (dU/dmu_hat > 0), j0_hat not while its
+// rate times sgn(dtheta) has it (dU/dj0_hat has the sign of tanh(c_hat dtheta / 2)).
+// Subnormals: the estimates and the controller state are flushed to zero below the smallest normal
+// number (a load at rest otherwise drives the velocity estimate into the subnormal range, which
+// carries no information and is slow on common FPUs); NaN and infinity are left alone.
 //
-// Subnormals: the encoder estimates (d, v, a) and the controller state are flushed to zero when their
-// magnitude drops below the smallest normal number (1.2e-38 float, 2.2e-308 double). A load at rest
-// with a constant reading otherwise drives the velocity estimate geometrically into the subnormal range,
-// where it stays (float: within ~500 samples) and every x86 operation on it is microcoded (step() took
-// 4x longer). Values that small carry no information for the law; the flush leaves NaN and inf alone.
-// The tanh of the law is lash::fast_tanh (lash/control/compensating_controller.hpp).
-//
-// Hot path (docs/performance.md, "Controller step"): step() forms the law's inputs and its two tanh
-// (CompensatingController::nonlinear_terms) first, from the readings as they came, so that the two
-// longest dependency chains start at the top of the call; the reading checks follow, and nothing is
-// committed before the final finiteness test (a lost load encoder recomputes inputs and terms). The
-// reference is not tested up front: a non-finite reference makes U non-finite, and the fault path then
-// reports invalid_reference (also when a reading is rejected in the same sample, as before). The
-// default configuration (estimated velocities and acceleration, tracking loops, compensated law with
-// DefaultSampledSwitches) runs a copy of the step with every configuration branch folded at compile
-// time; any other configuration runs the same code reading the switches (step_generic). The results
-// are bit-identical (test realtime.profile_identity). Define LASH_RT_GENERIC_ONLY to compile only the
-// generic copy (about 1.4 KB less at -Os on Cortex-M4F, slower on the default configuration).
-//
+// Real-time contract: step() and reset() are noexcept, allocation-free, do no I/O and take bounded
+// time; configure() is noexcept and allocation-free. One object per loop, not thread-safe.
+// Two compiled copies of the step: the default configuration (estimated velocities and acceleration,
+// tracking loops, the law's DefaultSampledSwitches) runs step_as<DefaultProfile> with every
+// configuration branch folded at compile time; any other runs step_generic. Their results are
+// bit-identical (test realtime.profile_identity). LASH_RT_GENERIC_ONLY compiles only the generic copy
+// (smaller code, a slower default configuration). How the step was shaped for speed:
+// docs/performance.md, "Controller step".
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -148,72 +125,29 @@ class RealtimeCompensator {
   /// Start closed loop on measurement `m`: bumpless (first command = steady command for that state).
   /// Needs both encoders valid and finite; returns ok, invalid_measurement, load_encoder_lost,
   /// invalid_reference or not_configured (then the compensator stays uninitialised).
-  CompensatorStatus reset(const Measurement<T>& m, const ReferenceSample<T>& ref = {}) noexcept {
-    if (!configured_) return CompensatorStatus::not_configured;
-    if (!all_finite(ref.theta_sd, ref.dtheta_sd, ref.ddtheta_sd)) return CompensatorStatus::invalid_reference;
-    if (!m.theta_e_valid || !std::isfinite(m.theta_e)) return CompensatorStatus::invalid_measurement;
-    if (!m.theta_s_valid || !std::isfinite(m.theta_s)) return CompensatorStatus::load_encoder_lost;
-    const T ve = (m.has_dtheta_e && std::isfinite(m.dtheta_e)) ? m.dtheta_e : T(0);
-    const T vs = (m.has_dtheta_s && std::isfinite(m.dtheta_s)) ? m.dtheta_s : T(0);
-    motor_.reset(m.theta_e, ve);
-    load_.reset(m.theta_s, vs);
-    ControllerInput<T> in;
-    in.theta_e = m.theta_e;
-    in.dtheta_e = ve;
-    in.theta_s = m.theta_s;
-    in.dtheta_s = vs;
-    in.ddtheta_s = T(0);
-    x_ = law_.initial_state(in, ref);
-    in_reset_ = in;
-    U_last_ = T(0);
-    hold_count_ = 0;
-    sample_ = 0;
-    initialised_ = true;
-    return CompensatorStatus::ok;
-  }
+  CompensatorStatus reset(const Measurement<T>& m, const ReferenceSample<T>& ref = {}) noexcept;
 
   /// Bumpless transfer from another controller that is commanding `U_now`: as reset(m, ref), then the
   /// z_d filter state is offset so that the first command equals U_now (U is affine in z_f with slope
   /// KP1/K + k1 - Jm wf^2/K); the difference then moves smoothly with the filter's own dynamics
-  /// (critically damped at omega_f: ~1.2x after 3 ms, < 1 % after 50 ms at omega_f = 200 rad/s).
+  /// (critically damped at omega_f: < 1 % after 50 ms at omega_f = 200 rad/s).
   /// Not possible in pure_pd mode (z_f unused): plain reset there.
-  CompensatorStatus reset(const Measurement<T>& m, const ReferenceSample<T>& ref, T U_now) noexcept {
-    const CompensatorStatus st = reset(m, ref);
-    if (st != CompensatorStatus::ok || !std::isfinite(U_now) || p_.law.mode == ControllerMode::pure_pd) return st;
-    ControllerOutput<T> o0, o1;
-    State dx{};
-    State x1 = x_;
-    law_.evaluate(x_, in_reset_, ref, o0, dx);
-    x1[ControllerIndex::z_f] += T(1);
-    law_.evaluate(x1, in_reset_, ref, o1, dx);
-    const T slope = o1.U - o0.U;
-    if (std::isfinite(slope) && std::fabs(slope) > T(1e-6)) {
-      const T U_target = clamp_abs(U_now, p_.U_max);
-      x_[ControllerIndex::z_f] += (U_target - o0.U) / slope;
-    }
-    U_last_ = U_now;
-    return st;
-  }
+  CompensatorStatus reset(const Measurement<T>& m, const ReferenceSample<T>& ref, T U_now) noexcept;
 
-  /// One control period, returning the command by value (delegates to step(m, ref, out)). Same
-  /// result as the out-parameter overload; costs a little more per call, because the returned
-  /// Command is first value-initialised by its default member initialisers (docs/performance.md).
+  /// One control period, returning the command by value: step(m, ref, out) on a copy of a blank
+  /// Command, field for field the same result (a little slower: the copy, docs/performance.md).
   Command<T> step(const Measurement<T>& m, const ReferenceSample<T>& ref) noexcept {
-    Command<T> c = blank_;  // a copy, not a value-initialisation (see blank_)
+    Command<T> c = blank_;
     step(m, ref, c);
     return c;
   }
 
-  /// One control period, writing the command into a caller-owned Command (the hot-path API: a
-  /// driver keeps one Command and passes it every sample, docs/realtime.md). EVERY field of `c`
-  /// (U, status, saturated and all of c.diag, law signals included) is overwritten on every path
-  /// (ok, saturated, load_encoder_lost and every fault / safe-command status, not_configured), so
-  /// a reused Command never carries a value of an earlier sample; the result is field-by-field the
-  /// one the by-value step() returns. `c` must not be, or lie inside, `m`, `ref` or this object.
+  /// One control period, writing the command into a caller-owned Command (the hot-path form: a
+  /// driver keeps one Command and passes it every sample). EVERY field of `c` (U, status, saturated
+  /// and all of c.diag, law signals included) is overwritten on every path (ok, saturated,
+  /// load_encoder_lost, every fault / safe-command status, not_configured), so a reused Command never
+  /// carries a value of an earlier sample. `c` must not be, or lie inside, `m`, `ref` or this object.
   /// If reset() has not succeeded yet, the first usable measurement resets.
-  /// Hot path: no copies of the filters or of the law's output (evaluate() writes straight into
-  /// c.diag.law), one finiteness test for the command, the law's derivative and the next state;
-  /// the fault paths are out of line (safe()).
   void step(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& LASH_RT_RESTRICT c) noexcept {
 #if defined(LASH_RT_GENERIC_ONLY)  // one copy of the step (smaller code, e.g. for firmware)
     step_generic(m, ref, c);
@@ -224,8 +158,7 @@ class RealtimeCompensator {
   }
 
   bool configured() const noexcept { return configured_; }
-  /// The configuration is the default one, for which step() runs its copy with the configuration
-  /// branches folded (unless built with LASH_RT_GENERIC_ONLY); results are the same either way.
+  /// The default configuration: step() runs its folded copy (unless LASH_RT_GENERIC_ONLY).
   bool default_profile() const noexcept { return default_profile_; }
   bool initialised() const noexcept { return initialised_; }
   const Params& params() const noexcept { return p_; }
@@ -234,15 +167,13 @@ class RealtimeCompensator {
   const State& state() const noexcept { return x_; }
   /// Last torque actually commanded (what `hold` repeats).
   T last_command() const noexcept { return U_last_; }
-  /// The ZOH matrices of the z_d filter (for tests and documentation).
+  /// The ZOH matrices of the z_d filter, row-major Phi and Gamma (lash/realtime/zoh.hpp).
   const std::array<T, 4>& zd_filter_phi() const noexcept { return Phi_; }
   const std::array<T, 2>& zd_filter_gamma() const noexcept { return Gamma_; }
 
  private:
-  /// Which configuration step_as() is compiled for: the default one (DefaultProfile: estimated
-  /// velocities and acceleration, tracking loops on both encoders, the law's DefaultSampledSwitches;
-  /// every configuration branch folded at compile time) or any (GenericProfile: the same code reading
-  /// the switches at run time). configure() chooses; the results are bit-identical.
+  /// The configuration step_as() is compiled for: the default one, every branch folded at compile
+  /// time, or any (the switches read at run time). configure() chooses; results are bit-identical.
   struct DefaultProfile {
     DefaultSampledSwitches law{};
     static constexpr bool measured_velocity = false, measured_acceleration = false, tracking_known = true;
@@ -264,10 +195,9 @@ class RealtimeCompensator {
   LASH_RT_INLINE void step_as(const Profile& pf, const Measurement<T>& m, const ReferenceSample<T>& ref,
                               Command<T>& LASH_RT_RESTRICT c) noexcept {
     if (LASH_RT_UNLIKELY(!initialised_) && !begin(m, ref, c)) return;  // unconfigured, or the bumpless start
-    // Order (docs/performance.md, "Controller step"): the hot path's law inputs and the two tanh of the
-    // law are formed first, from the readings as they came, so the two longest dependency chains (the
-    // tanh) start at the top of the call and overlap the checks below; a rejected reading is never
-    // committed, and with a lost load encoder the law inputs (and the terms) are recomputed.
+    // The law's inputs and its two tanh are formed first, from the readings as they came; the checks
+    // follow. A rejected reading is never committed; with a lost load encoder the inputs (and the
+    // terms) are recomputed (dead_reckon).
     using Diff = EncoderVelocityEstimator<T>;
     const typename Diff::Next mn = motor_.next(m.theta_e, Profile::tracking_known || motor_.tracking());
     const typename Diff::Next ln = load_.next(m.theta_s, Profile::tracking_known || load_.tracking());
@@ -288,11 +218,9 @@ class RealtimeCompensator {
     }
     typename Law::Nonlinear nl = law_.nonlinear_terms(pf.law, x_, in);
 
-    // A non-finite reference is not tested here: it makes U non-finite, and the probe below sends it
+    // A non-finite reference is not tested here: it makes U non-finite, and the test below sends it
     // to nonfinite(), which reports invalid_reference; the fault paths before that test it first.
-    // The fault word is assembled from a few flags at the end, not OR-ed in along the branches: with
-    // a dozen constant bit patterns flowing through the branches, GCC's PRE materialised every
-    // combination of them on the hot path (~130 instructions per call).
+    // The fault word is assembled from these flags once, at the end.
     const std::uint16_t fe = check_bits(m.theta_e, m.theta_e_valid, motor_, fault::motor_flag,
                                         fault::motor_nonfinite, fault::motor_jump);
     const std::uint16_t fs = check_bits(m.theta_s, m.theta_s_valid, load_, fault::load_flag,
@@ -338,9 +266,8 @@ class RealtimeCompensator {
     if (U > p_.U_max) { U = p_.U_max; sat = 1; }
     else if (U < -p_.U_max) { U = -p_.U_max; sat = -1; }
 
-    // Advance the controller state over Ts (see the header comment for the method).
+    // Advance the controller state over Ts (see the header comment for the method), as scalars.
     const T Ts = p_.sample_period;
-    // The next state as scalars (an array copy of x_ would live on the stack).
     using I = ControllerIndex;
     const T rate_mu = dx[I::mu_hat];
     const T rate_j0 = dx[I::j0_hat];
@@ -364,11 +291,9 @@ class RealtimeCompensator {
     // The law's command and the next state all finite, or nothing is committed. The derivatives dx
     // need no test of their own: each one that is used enters the next state, and every input of the
     // law (the reference included) reaches U through products with finite constants and sums, which
-    // keep a NaN or an infinity non-finite (IEEE arithmetic, as std::isfinite needs too). The two
-    // late values (U, mu_hat: the ends of the two tanh chains) are tested on their own, |v| <= max
-    // (false for NaN), so the test adds two operations to those chains; the four others as one sum,
-    // which is finite iff each is, except that a sum of finite values beyond the largest number
-    // (entries above 1/4 of it) counts as a fault too.
+    // keep a NaN or an infinity non-finite (IEEE arithmetic, as std::isfinite needs too). U and
+    // mu_hat are tested on their own, |v| <= max (false for NaN); the four others as one sum, which is
+    // finite iff each is, except that finite entries above 1/4 of the largest number count as a fault.
     constexpr T big = std::numeric_limits<T>::max();
     const T rest = (j0 + zf) + (dzf + acc);
     if (LASH_RT_UNLIKELY(!(std::fabs(out.U) <= big) || !(std::fabs(mu) <= big) || !(std::fabs(rest) <= big))) {
@@ -402,97 +327,35 @@ class RealtimeCompensator {
     return 0;
   }
 
+  // The start and fault paths (defined in compensator_start_and_faults.hpp), off the hot path.
   /// A rejected sample (motor reading unusable, or the load's with the hold / zero policy): when the
   /// reference is non-finite too, invalid_reference wins (as it would have had it been tested first).
   /// Both estimators skip the sample, except that the motor's accepts its reading `theta_e` with the
   /// estimates `*motor` when that is given (load lost, hold / zero). Out of line.
-  LASH_RT_COLD void rejected(Command<T>& c, const ReferenceSample<T>& ref, CompensatorStatus st,
+  LASH_RT_COLD inline void rejected(Command<T>& c, const ReferenceSample<T>& ref, CompensatorStatus st,
                              std::uint16_t faults, SafeCommand sc,
-                             const typename EncoderVelocityEstimator<T>::Next* motor, T theta_e) noexcept {
-    load_.skip();
-    if (reference_rejected(c, ref)) {
-      motor_.skip();
-      return;
-    }
-    if (motor != nullptr) motor_.commit(*motor, theta_e); else motor_.skip();
-    safe(c, st, faults, sc);
-  }
+                             const typename EncoderVelocityEstimator<T>::Next* motor, T theta_e) noexcept;
 
   /// A non-finite reference: the safe command with invalid_reference and fault::reference_nonfinite
   /// (the estimators are the caller's business), and true; false when the reference is finite.
-  bool reference_rejected(Command<T>& c, const ReferenceSample<T>& ref) noexcept {
-    if (all_finite(ref.theta_sd, ref.dtheta_sd, ref.ddtheta_sd)) return false;
-    safe(c, CompensatorStatus::invalid_reference, fault::reference_nonfinite, p_.on_invalid);
-    return true;
-  }
+  bool reference_rejected(Command<T>& c, const ReferenceSample<T>& ref) noexcept;
 
   /// The law's command or next state is non-finite: invalid_reference when the reference is, else
   /// numerical_fault with fault::output_nonfinite. Nothing is committed. Out of line.
-  LASH_RT_COLD void nonfinite(Command<T>& c, const ReferenceSample<T>& ref, std::uint16_t faults) noexcept {
-    motor_.skip();
-    load_.skip();
-    if (reference_rejected(c, ref)) return;
-    safe(c, CompensatorStatus::numerical_fault, static_cast<std::uint16_t>(faults | fault::output_nonfinite),
-         p_.on_invalid);
-  }
+  LASH_RT_COLD inline void nonfinite(Command<T>& c, const ReferenceSample<T>& ref, std::uint16_t faults) noexcept;
+
   /// step() before the first successful reset(): not_configured, or invalid_reference, or the bumpless
   /// start reset(m, ref) (true: go on with the step; when it fails, the safe command (zero) with the
   /// reasons, and false). Out of line (once per start).
-  LASH_RT_COLD bool begin(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& c) noexcept {
-    if (!configured_) {
-      c = Command<T>{};
-      return false;
-    }
-    if (reference_rejected(c, ref)) return false;
-    const CompensatorStatus rs = reset(m, ref);
-    if (rs == CompensatorStatus::ok) return true;
-    const std::uint16_t faults = static_cast<std::uint16_t>(
-        check_bits(m.theta_e, m.theta_e_valid, motor_, fault::motor_flag, fault::motor_nonfinite,
-                   fault::motor_jump) |
-        check_bits(m.theta_s, m.theta_s_valid, load_, fault::load_flag, fault::load_nonfinite, fault::load_jump));
-    safe(c, rs, faults, SafeCommand::zero);
-    return false;
-  }
+  LASH_RT_COLD inline bool begin(const Measurement<T>& m, const ReferenceSample<T>& ref, Command<T>& c) noexcept;
 
   /// Load encoder lost, dead_reckoning: the law runs on the dead-reckoned load position, the held
   /// velocity and zero acceleration; its transcendental terms follow. Out of line.
-  LASH_RT_COLD void dead_reckon(ControllerInput<T>& in, typename Law::Nonlinear& nl) const noexcept {
-    EncoderVelocityEstimator<T> lf = load_;
-    lf.skip();
-    in.theta_s = lf.extrapolate();
-    in.dtheta_s = lf.velocity();
-    in.ddtheta_s = T(0);
-    nl = law_.nonlinear_terms(x_, in);
-  }
+  LASH_RT_COLD inline void dead_reckon(ControllerInput<T>& in, typename Law::Nonlinear& nl) const noexcept;
 
   /// Safe command: hold the last command (at most max_hold_samples in a row, then zero) or zero.
   /// No state is advanced. Out of line: the fault paths stay off step()'s hot path.
-  LASH_RT_COLD void safe(Command<T>& c, CompensatorStatus st, std::uint16_t faults, SafeCommand sc) noexcept {
-    T U = T(0);
-    if (sc == SafeCommand::hold) {
-      if (hold_count_ >= p_.max_hold_samples) {
-        faults = static_cast<std::uint16_t>(faults | fault::hold_expired);
-      } else {
-        U = U_last_;
-      }
-    }
-    if (hold_count_ < 0xFFFFFFF0u) ++hold_count_;
-    U_last_ = U;
-    c.U = U;
-    c.status = st;
-    c.saturated = false;
-    c.diag = Diagnostics<T>{};
-    c.diag.law.mu_hat = x_[ControllerIndex::mu_hat];
-    c.diag.law.j0_hat = x_[ControllerIndex::j0_hat];
-    c.diag.law.z_f = x_[ControllerIndex::z_f];
-    c.diag.law.dz_f = x_[ControllerIndex::dz_f];
-    c.diag.law.U = U;
-    c.diag.dtheta_e_est = motor_.velocity();
-    c.diag.dtheta_s_est = load_.velocity();
-    c.diag.faults = faults;
-    c.diag.mu_frozen = c.diag.j0_frozen = true;
-    c.diag.sample = sample_;
-  }
+  LASH_RT_COLD inline void safe(Command<T>& c, CompensatorStatus st, std::uint16_t faults, SafeCommand sc) noexcept;
 
   /// Everything in the diagnostics but `law` (which evaluate() wrote in place).
   void fill(Diagnostics<T>& d, const ControllerInput<T>& in, std::uint16_t faults, bool mu_frozen,
@@ -522,13 +385,12 @@ class RealtimeCompensator {
   bool configured_ = false;
   bool initialised_ = false;
   bool default_profile_ = false;  ///< step() runs step_as(DefaultProfile) (configure())
-  /// A default Command the by-value step() copies its result from before overwriting every field.
-  /// Value-initialising the result instead made GCC zero its 232 bytes with rep stosq (slower than
-  /// the copy); copying out of a Command step() had just written stalled on store forwarding.
-  Command<T> blank_{};
+  Command<T> blank_{};  ///< the by-value step() starts from a copy of it (docs/performance.md)
 };
 
 }  // namespace lash
+
+#include "lash/realtime/compensator_start_and_faults.hpp"
 
 #undef LASH_RT_LIKELY
 #undef LASH_RT_UNLIKELY
