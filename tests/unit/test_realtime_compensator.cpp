@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -667,55 +668,20 @@ TYPED_TEST(RealtimeTyped, LoadAccelerationSources) {
   EXPECT_TRUE(std::isfinite(c.U));
 }
 
-// The tracking loop differentiates ramps exactly and parabolas' second derivative exactly in steady
-// state; the dirty derivative differentiates ramps exactly.
-TYPED_TEST(RealtimeTyped, VelocityFiltersOnRampsAndParabolas) {
-  using T = TypeParam;
-  const T Ts = T(1e-3);
-  lash::EncoderVelocityEstimator<T> tr, dd;
-  lash::VelocityFilterParams<T> pt, pd;
-  pd.kind = lash::VelocityFilterKind::dirty_derivative;
-  pd.bandwidth = T(200);
-  tr.configure(pt, Ts);
-  dd.configure(pd, Ts);
-  tr.reset(T(0), T(0));
-  dd.reset(T(0), T(0));
-  for (int k = 1; k <= 3000; ++k) {
-    const T t = T(k) * Ts;
-    tr.update(T(2) * t);
-    dd.update(T(2) * t);
-  }
-  EXPECT_NEAR(tr.velocity(), T(2), T(1e-4));
-  EXPECT_NEAR(dd.velocity(), T(2), T(1e-3));
-  tr.reset(T(0), T(0));
-  for (int k = 1; k <= 3000; ++k) {
-    const T t = T(k) * Ts;
-    tr.update(T(0.5) * T(3) * t * t);  // acceleration 3
-  }
-  // Steady state of the discrete type-2 loop under constant acceleration A: a = A exactly, velocity
-  // lag 2 zeta A / w - A Ts / 2 (the estimate belongs half a sample back).
-  // float: the input 1.5 t^2 = 13.5 rad itself is rounded to ~1e-6 rad, against an innovation
-  // A/w^2 = 3.3e-5 rad, and a = ki e is the instantaneous innovation: ~10 % noise on a; the velocity
-  // (an integral) stays within 1e-3.
-  EXPECT_NEAR(tr.acceleration(), T(3), (std::is_same_v<T, float> ? T(0.4) : T(1e-6)));
-  EXPECT_NEAR(tr.velocity(), T(9) - T(2) * T(3) / T(300) + T(3) * Ts / T(2),
-              (std::is_same_v<T, float> ? T(1e-3) : T(1e-6)));
-}
-
-// The ZOH matrices of the z_d filter equal the closed form e^{At} for zeta = 1.
-TEST(RealtimeDiscretisation, ZdFilterZohMatchesClosedForm) {
-  lash::RealtimeCompensator<double> c;
+// The compensator discretises the z_d filter with zoh_second_order(omega_f, zeta, Ts) (checked against
+// closed forms in tests/unit/test_zoh.cpp).
+TEST(RealtimeDiscretisation, ZdFilterUsesTheZoh) {
   lash::RealtimeParams<double> p;
+  p.law.filters.omega_f = 150.0;
+  p.law.filters.zeta = 0.8;
+  p.sample_period = 5e-4;
+  lash::RealtimeCompensator<double> c;
   ASSERT_TRUE(c.configure(p).ok());
-  const double w = 200, t = 1e-3, e = std::exp(-w * t);
-  const auto& P = c.zd_filter_phi();
-  const auto& G = c.zd_filter_gamma();
-  EXPECT_NEAR(P[0], e * (1 + w * t), 1e-12);
-  EXPECT_NEAR(P[1], e * t, 1e-12);
-  EXPECT_NEAR(P[2], -e * w * w * t, 1e-9);
-  EXPECT_NEAR(P[3], e * (1 - w * t), 1e-12);
-  EXPECT_NEAR(G[0], 1 - e * (1 + w * t), 1e-12);
-  EXPECT_NEAR(G[1], e * w * w * t, 1e-9);
+  std::array<double, 4> Phi{};
+  std::array<double, 2> Gamma{};
+  lash::zoh_second_order(150.0, 0.8, 5e-4, Phi, Gamma);
+  EXPECT_EQ(c.zd_filter_phi(), Phi);
+  EXPECT_EQ(c.zd_filter_gamma(), Gamma);
 }
 
 // Seeded random property test (seed 42): 200 000 samples of a plausible trajectory with random faults

@@ -1,12 +1,11 @@
-// Numerics of RealtimeCompensator<T>::step
-// (lash/realtime/compensator.hpp): subnormal flushing of the filter and controller states,
-// the one-comparison finiteness probe, and the split next()/commit() of the encoder differentiator.
+// Numerics of RealtimeCompensator<T>::step (lash/realtime/compensator.hpp): subnormal flushing of the
+// estimates and the controller state, and the finiteness test before anything is committed. The
+// encoder velocity estimator's own tests: tests/unit/test_encoder_velocity_estimator.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <random>
 
 #include "lash/realtime/compensator.hpp"
 
@@ -37,8 +36,8 @@ TYPED_TEST(StepNumerics, FlushSubnormal) {
 }
 
 // A load at rest with a constant (quantised) position reading: the tracking loop's velocity estimate
-// decays geometrically. Before the flush it reached and stayed in the subnormal range (float: after
-// ~500 samples), where every x86 operation on it is microcoded (step() median 200 ns instead of 50).
+// decays geometrically. Without the flush it would reach and stay in the subnormal range (float: after
+// ~500 samples), which carries no information and is slow on x86 (docs/performance.md).
 TYPED_TEST(StepNumerics, NoSubnormalsAtRest) {
   using T = TypeParam;
   lash::RealtimeParams<T> p;
@@ -67,37 +66,6 @@ TYPED_TEST(StepNumerics, NoSubnormalsAtRest) {
   EXPECT_EQ(cmd.diag.dtheta_s_est, T(0));
   EXPECT_EQ(cmd.diag.dtheta_e_est, T(0));
   EXPECT_TRUE(std::isfinite(cmd.U));
-}
-
-// next() + commit() is update(): the same estimates, bit for bit, for both filter kinds, with gaps.
-TYPED_TEST(StepNumerics, NextCommitEqualsUpdate) {
-  using T = TypeParam;
-  for (auto kind : {lash::VelocityFilterKind::tracking, lash::VelocityFilterKind::dirty_derivative}) {
-    lash::VelocityFilterParams<T> fp;
-    fp.kind = kind;
-    lash::EncoderVelocityEstimator<T> a, b;
-    a.configure(fp, T(1e-3));
-    b.configure(fp, T(1e-3));
-    a.reset(T(1), T(0.5));
-    b.reset(T(1), T(0.5));
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<double> u(-1e-3, 1e-3);
-    T theta = T(1);
-    for (int k = 0; k < 2000; ++k) {
-      theta += T(5e-4) + static_cast<T>(u(rng));
-      if (k % 97 == 3) {  // gaps of 1 and 6 samples (the latter re-seeds)
-        const int n = (k % 2 == 0) ? 1 : 6;
-        for (int i = 0; i < n; ++i) { a.skip(); b.skip(); }
-      }
-      const auto nx = a.next(theta);
-      a.commit(nx, theta);
-      b.update(theta);
-      ASSERT_EQ(a.velocity(), b.velocity()) << k;
-      ASSERT_EQ(a.acceleration(), b.acceleration()) << k;
-      ASSERT_EQ(a.position(), b.position()) << k;
-      ASSERT_EQ(a.velocity(), nx.v);
-    }
-  }
 }
 
 // A non-finite measured acceleration is replaced by the estimate (flagged); an overflow inside the law

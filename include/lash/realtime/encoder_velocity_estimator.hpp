@@ -1,20 +1,36 @@
 #pragma once
 // EncoderVelocityEstimator<T>: velocity and acceleration of one shaft from its encoder positions,
 // sampled at a fixed period Ts, with a plausibility check for jumps and dead reckoning over gaps.
+// Units: positions rad, velocities rad/s, accelerations rad/s^2, Ts s. T = float or double.
+// RealtimeCompensator runs one per encoder; it is a public component and can be used on its own:
 //
-// Velocities from encoder positions (per encoder, VelocityFilterParams):
-//   tracking         : discrete type-2 tracking loop (the "PLL" of ODrive-style encoder estimators,
-//                      the discrete counterpart of the state-variable differentiator
-//                      v/theta = w^2 s / (s^2 + 2 zeta w s + w^2)):
-//                        p_pred = p + n Ts v;  e = theta - p_pred;  p = p_pred + Ts kp e;  v += Ts ki e
-//                        kp = 2 zeta w, ki = w^2, acceleration estimate a = ki e,
-//                      n = samples since the last accepted reading. Exact in steady state for position
-//                      ramps (velocity) and parabolas (acceleration). Stable iff
-//                      0 < 2 zeta w Ts < 2 and 4 - 4 zeta w Ts - (w Ts)^2 > 0 (checked by validate).
-//   dirty_derivative : p += w Ts (theta - p) with v = (p_new - p_old)/Ts (first-order lag w, exact for
-//                      ramps), acceleration = backward difference of v. Requires w Ts <= 1.
+//   EncoderVelocityEstimator<float> est;
+//   est.configure(params, Ts, max_jump);        // non-real-time; params.validate(Ts) first
+//   est.reset(theta0, v0);                      // at rest (v0 = 0) or at a known velocity
+//   every Ts:  if (reading_ok && est.plausible(theta)) est.update(theta); else est.skip();
+//              use est.velocity(), est.acceleration(), est.position()
 //
-// Real-time safe: noexcept, no allocation, no I/O. C++17; T = float or double.
+// update(theta) is next(theta) followed by commit(): next() computes the estimates without changing
+// the estimator, so that a caller can reject the sample afterwards and skip() instead.
+//
+// Kinds (VelocityFilterParams::kind), n = samples since the last accepted reading (1 without a gap):
+//   tracking (default): a discrete type-2 tracking loop (the "PLL" of encoder velocity estimators,
+//     the discrete counterpart of the state-variable differentiator v/theta = w^2 s/(s^2 + 2 zeta w s + w^2)):
+//       p_pred = p + n Ts v;  e = theta - p_pred;  p = p_pred + Ts kp e;  v += Ts ki e;  a = ki e,
+//     kp = 2 zeta w, ki = w^2. In steady state it is exact for position ramps (v) and parabolas (a;
+//     v then lags by 2 zeta A / w - A Ts / 2 at constant acceleration A). Stable iff 0 < 2 zeta w Ts < 2
+//     and 4 - 4 zeta w Ts - (w Ts)^2 > 0 (validate(); at zeta = 1: w Ts < 2 (sqrt 2 - 1) = 0.828).
+//   dirty_derivative: p = theta + (1 - w Ts)^n (p - theta), v = (p_new - p_old) / (n Ts) (a first-order
+//     lag at w, exact for ramps in steady state), a = backward difference of v. Requires w Ts <= 1.
+// Gaps (skip()): the estimates are kept. plausible(theta) accepts |theta - (last + n Ts v)| <= n max_jump,
+// and any finite reading after more than kLockoutGap samples without one. After more than kResyncGap
+// samples the next accepted reading re-seeds: p = theta, v = (theta - last) / (n Ts), a = 0.
+// Numerics: p is stored as an offset from the last accepted reading and innovations are formed from
+// the increment theta - last, which is exact in floating point for nearby values: a float estimator
+// on a 30 rad angle resolves innovations far below the 1.9e-6 rad spacing of floats near 30.
+// Estimates below the smallest normal number are flushed to zero (lash::flush_subnormal).
+// Real-time: noexcept, no allocation, no I/O; bounded time (after a gap the dirty derivative takes at
+// most 64 multiplications for (1 - w Ts)^n).
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -26,11 +42,12 @@ namespace lash {
 
 enum class VelocityFilterKind : std::uint8_t { tracking = 0, dirty_derivative = 1 };
 
+/// Settings of one estimator. validate(Ts) checks them against the sample period Ts [s].
 template <typename T>
 struct VelocityFilterParams {
   VelocityFilterKind kind = VelocityFilterKind::tracking;
   T bandwidth = T(300);  ///< w [rad/s]
-  T zeta = T(1);         ///< tracking loop damping [-]
+  T zeta = T(1);         ///< tracking loop damping [-] (unused by dirty_derivative)
 
   ParamError validate(T Ts) const noexcept {
     if (static_cast<int>(kind) > 1)
@@ -51,17 +68,15 @@ struct VelocityFilterParams {
   }
 };
 
-/// Velocity (and acceleration) estimator from one encoder's positions (see the header comment).
-/// `last`/`gap`: the last accepted reading and the samples since (plausibility, dead reckoning).
-/// Numerics: the position estimate is stored as an offset d from the last accepted reading, the
-/// position it was last advanced on (p = last + d), and innovations are formed from the increment
-/// theta - last, which is exact in floating point for nearby values. A float filter on a 30 rad motor
-/// angle therefore resolves 1e-9 rad innovations instead of the 2e-6 rad spacing of floats near 30.
-/// The loop constants -(1 - Ts kp), Ts ki and 1 - w Ts are products formed once by configure(), in
-/// the same order as the formulas above (same roundings).
+/// Velocity and acceleration estimator of one encoder (see the header comment). State: the position
+/// estimate as the offset d from the last accepted reading (p = last + d), v, a, the last accepted
+/// reading and the samples since (gap). The loop constants -(1 - Ts kp), Ts ki and 1 - w Ts are
+/// formed once by configure(), in the same order as the formulas above (same roundings).
 template <typename T>
 class EncoderVelocityEstimator {
  public:
+  /// Set the kind, bandwidth and damping (precondition: p.validate(Ts).ok()), the sample period Ts
+  /// and the plausibility bound max_jump [rad per sample; infinity: no check]. Keeps the estimates.
   void configure(const VelocityFilterParams<T>& p, T Ts, T max_jump = std::numeric_limits<T>::infinity()) noexcept {
     max_jump_ = max_jump;
     jump_check_ = std::isfinite(max_jump);
@@ -74,6 +89,7 @@ class EncoderVelocityEstimator {
     Ts_ki_ = Ts_ * ki_;
     lag_ = T(1) - alpha_;
   }
+  /// Start on the reading `theta` at velocity `velocity` (position estimate = theta, a = 0, no gap).
   void reset(T theta, T velocity) noexcept {
     d_ = T(0);
     v_ = velocity;
@@ -81,28 +97,29 @@ class EncoderVelocityEstimator {
     last_ = theta;
     gap_ = 0;
   }
-  /// Plausibility of a finite reading: |theta - (last + n Ts v)| <= n max_jump, n = samples since the
-  /// last accepted reading (a fast but smooth motion passes; the bound grows over a gap).
-  /// After more than kLockoutGap samples without an accepted reading any finite reading is accepted
-  /// (and re-seeds the estimator): a wrong prediction cannot lock an encoder out for good.
+  /// After more than kLockoutGap samples without an accepted reading, every reading is plausible (and
+  /// the next update re-seeds): a wrong prediction cannot lock an encoder out for good.
   static constexpr std::uint32_t kLockoutGap = 8;
-  /// The bound max_jump [rad per sample] (infinity: no check), set by configure().
+  /// Plausibility of a finite reading: |theta - (last + n Ts v)| <= n max_jump, n = gap() + 1 (a fast
+  /// but smooth motion passes; the bound grows over a gap). Always true without a bound.
   bool plausible(T theta) const noexcept {
     if (!jump_check_ || gap_ > kLockoutGap) return true;
     const T n = static_cast<T>(gap_ + 1u);
     return std::fabs((theta - last_) - n * Ts_ * v_) <= max_jump_ * n;
   }
-  /// Dead-reckoned position now: last accepted reading advanced at the held velocity.
+  /// Dead-reckoned position now: the last accepted reading advanced at the held velocity, last + gap Ts v.
   T extrapolate() const noexcept { return last_ + static_cast<T>(gap_) * Ts_ * v_; }
-  /// Accept a real reading and update the estimates. After a gap of more than kResyncGap samples the
-  /// estimator is re-seeded (position = reading, velocity = mean velocity over the gap) instead of
-  /// feeding the whole dead-reckoning error into the loop as one innovation.
+  /// After a gap of more than kResyncGap samples the next accepted reading re-seeds the estimator
+  /// (position = reading, velocity = mean velocity over the gap, a = 0) instead of feeding the whole
+  /// dead-reckoning error into the loop as one innovation.
   static constexpr std::uint32_t kResyncGap = 4;
+  /// The next accepted reading re-seeds (gap() > kResyncGap).
   bool resyncs_next() const noexcept { return gap_ > kResyncGap; }
-  /// The estimates after accepting `theta` (position offset d, velocity, acceleration; base = theta).
+  /// The estimates after accepting a reading: position offset d from it, velocity, acceleration.
   struct Next {
     T d, v, a;
   };
+  /// The estimates update(theta) would commit; the estimator is not changed.
   Next next(T theta) const noexcept { return next(theta, kind_ == VelocityFilterKind::tracking); }
   /// The same, with `tracking` == (kind is tracking) given: a constant folds the kind test away.
   Next next(T theta, bool tracking) const noexcept {
@@ -134,16 +151,17 @@ class EncoderVelocityEstimator {
     last_ = theta;
     gap_ = 0;
   }
+  /// Accept the reading `theta`: commit(next(theta), theta).
   void update(T theta) noexcept { commit(next(theta), theta); }
   /// No usable reading this sample: estimates kept (not poisoned), the gap grows.
   void skip() noexcept {
     if (gap_ < 0xFFFFFFF0u) ++gap_;
   }
-  T velocity() const noexcept { return v_; }
-  T acceleration() const noexcept { return a_; }
-  T position() const noexcept { return last_ + d_; }
-  T last() const noexcept { return last_; }
-  std::uint32_t gap() const noexcept { return gap_; }
+  T velocity() const noexcept { return v_; }      ///< [rad/s]
+  T acceleration() const noexcept { return a_; }  ///< [rad/s^2]
+  T position() const noexcept { return last_ + d_; }  ///< position estimate p [rad]
+  T last() const noexcept { return last_; }       ///< last accepted reading [rad]
+  std::uint32_t gap() const noexcept { return gap_; }  ///< samples since the last accepted reading
   bool tracking() const noexcept { return kind_ == VelocityFilterKind::tracking; }
 
  private:
@@ -152,12 +170,10 @@ class EncoderVelocityEstimator {
   T max_jump_ = std::numeric_limits<T>::infinity();
   T Ts_ = T(1e-3), kp_ = T(0), ki_ = T(0), alpha_ = T(0);
   T neg_decay_ = T(-1), Ts_ki_ = T(0), lag_ = T(1);  // -(1 - Ts kp), Ts ki, 1 - w Ts (configure)
-  // Estimates: position offset from last_, velocity, acceleration; the last accepted reading. The
-  // estimator is advanced exactly when a reading is accepted, so one counter (gap_) serves both the
-  // plausibility bound and the n of the next update.
+  // The estimator is advanced exactly when a reading is accepted, so one counter (gap_) serves both
+  // the plausibility bound and the n of the next update.
   T d_ = T(0), v_ = T(0), a_ = T(0), last_ = T(0);
   std::uint32_t gap_ = 0;
 };
-
 
 }  // namespace lash

@@ -1,14 +1,20 @@
 #pragma once
-// Exact zero-order-hold discretisation of the second-order state-variable filter used on z_d.
-// Non-real-time (called by configure()), but noexcept and allocation-free. C++17.
+// Exact zero-order-hold discretisation of the second-order state-variable filter of the law
+// (docs/model.md §5.6), which RealtimeCompensator applies to z_d. Called by configure(): noexcept,
+// allocation-free, bounded time (at most 60 squarings). C++17, T = float or double.
 #include <array>
 #include <cmath>
 
 namespace lash {
 
-/// Exact ZOH discretisation of x1' = x2, x2' = w^2 (u - x1) - 2 zeta w x2 over Ts:
-/// x_k+1 = Phi x_k + Gamma u_k. Computed in normalised coordinates (x2 / w) by scaling and squaring
-/// of the augmented 3x3 matrix exponential (Taylor order 12). Non-real-time (configure) helper.
+/// Exact ZOH discretisation over Ts [s] of
+///   x1' = x2,  x2' = w^2 (u - x1) - 2 zeta w x2    (w [rad/s] > 0, zeta > 0; u held over the sample):
+///   x_k+1 = Phi x_k + Gamma u_k,  Phi = e^{A Ts} (row-major: Phi[0] Phi[1] / Phi[2] Phi[3]),
+///   Gamma = integral_0^Ts e^{A s} B ds,  A = [[0, 1], [-w^2, -2 zeta w]],  B = [0, w^2].
+/// Stable for every Ts (the eigenvalues of Phi are e^{lambda Ts}, lambda those of A). Computed as the
+/// exponential of the augmented 3x3 matrix Ts [[A, B], [0, 0]] in the normalised coordinates
+/// y = [x1, x2 / w, u] (entries of order w Ts), by scaling to a norm <= 1/4, a Taylor series of order
+/// 12 and squaring back (tests/unit/test_zoh.cpp: closed forms to 1e-12 relative in double).
 template <typename T>
 inline void zoh_second_order(T w, T zeta, T Ts, std::array<T, 4>& Phi, std::array<T, 2>& Gamma) noexcept {
   using M3 = std::array<T, 9>;
