@@ -26,7 +26,7 @@ struct RealtimeParams {
   VelocityFilterParams<T> motor_filter{};
   VelocityFilterParams<T> load_filter{};
   SignalSource velocity = SignalSource::estimated;      ///< measured: Measurement velocities when present
-  SignalSource acceleration = SignalSource::estimated;  ///< overrides law.accel_source (see above)
+  SignalSource acceleration = SignalSource::estimated;  ///< overrides law.accel_source (compensator.hpp)
   T U_max = std::numeric_limits<T>::infinity();         ///< torque limit [N m]
   T max_jump_e = std::numeric_limits<T>::infinity();    ///< plausibility bound per sample [rad]
   T max_jump_s = std::numeric_limits<T>::infinity();    ///< [rad]
