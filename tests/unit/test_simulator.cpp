@@ -224,7 +224,9 @@ void expect_simulator_is_the_compensator(lash::sim::Scenario sc) {
     for (int i = 0; i < per_sample; ++i) rk4.do_step(held, x, static_cast<double>(step + i) * dt, dt);
   }
   EXPECT_EQ(res.trajectory.size(), static_cast<std::size_t>(std::llround(sc.simulation.duration / 1e-3)) + 1);
-  if (std::isfinite(sc.sensors.torque_limit)) EXPECT_GT(saturated, 10u);  // the anti-wind-up path is exercised
+  if (std::isfinite(sc.sensors.torque_limit)) {
+    EXPECT_GT(saturated, 10u);  // the anti-wind-up path is exercised
+  }
 }
 
 TEST(Simulator, SampledWithIdealSensorsIsTheRealtimeCompensator) {
