@@ -61,7 +61,7 @@ Pair run_file(const std::string& file, bool sensors_in_code, double duration = 0
   Pair p;
   for (auto run_spec : lash::io::expand_runs(f)) {
     if (sensors_in_code) run_spec.scenario.sensors = bench_sensors();
-    EXPECT_TRUE(run_spec.scenario.sensors.active()) << file;
+    EXPECT_TRUE(run_spec.scenario.sensors.positions_only()) << file;
     p.torque_limit = run_spec.scenario.sensors.torque_limit;
     (run_spec.name == "baseline" ? p.baseline : p.compensated) = run(run_spec.scenario);
   }

@@ -140,20 +140,27 @@ TEST(Simulator, NonFiniteStateIsCaughtAsDivergence) {
 TEST(Simulator, SampledControllerApproachesContinuous) {
   auto cont = lash::test::paper_simulation(20.0);
   const auto rc = lash::sim::simulate(cont);
-  auto samp = cont;
-  samp.simulation.sample_rate = 5000.0;  // 2 integration steps per sample
-  const auto rs = lash::sim::simulate(samp);
   ASSERT_TRUE(rc.ok());
-  ASSERT_TRUE(rs.ok());
-  ASSERT_EQ(rc.trajectory.size(), rs.trajectory.size());
-  double worst = 0, peak = 0;
-  for (std::size_t i = 0; i < rc.trajectory.size(); ++i) {
-    worst = std::max(worst, std::fabs(rc.trajectory.at(i, Column::e_s) - rs.trajectory.at(i, Column::e_s)));
+  double peak = 0;
+  for (std::size_t i = 0; i < rc.trajectory.size(); ++i)
     peak = std::max(peak, std::fabs(rc.trajectory.at(i, Column::e_s)));
-  }
-  // First-order in Ts: measured 0.79 % of the peak at 5 kHz (the exact ZOH of the z_d filter lags the
-  // continuous filter by about Ts/2 more than an Euler update of it would: 0.20 %).
-  EXPECT_LT(worst, 0.05 * peak);
+  auto worst_at = [&](double fs) {
+    auto samp = cont;
+    samp.simulation.sample_rate = fs;
+    const auto rs = lash::sim::simulate(samp);
+    EXPECT_TRUE(rs.ok());
+    EXPECT_EQ(rc.trajectory.size(), rs.trajectory.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < std::min(rc.trajectory.size(), rs.trajectory.size()); ++i)
+      worst = std::max(worst, std::fabs(rc.trajectory.at(i, Column::e_s) - rs.trajectory.at(i, Column::e_s)));
+    return worst;
+  };
+  const double w5 = worst_at(5000.0);   // 2 integration steps per sample
+  const double w25 = worst_at(2500.0);  // 4
+  // The sampled controller (ideal sensors) differs from the continuous one by its discretisation
+  // alone, which is first order in Ts: measured 0.79 % of the peak at 5 kHz, 1.57 % at 2.5 kHz.
+  EXPECT_LT(w5, 0.02 * peak);
+  EXPECT_NEAR(w25 / w5, 2.0, 0.2);
   // The held command is piecewise constant: within one sample period U does not change.
   auto slow = cont;
   slow.simulation.duration = 0.05;
