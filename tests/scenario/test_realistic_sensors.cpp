@@ -61,7 +61,7 @@ Pair run_file(const std::string& file, bool sensors_in_code, double duration = 0
   Pair p;
   for (auto run_spec : lash::io::expand_runs(f)) {
     if (sensors_in_code) run_spec.scenario.sensors = bench_sensors();
-    EXPECT_TRUE(run_spec.scenario.sensors.active()) << file;
+    EXPECT_TRUE(run_spec.scenario.sensors.positions_only()) << file;
     p.torque_limit = run_spec.scenario.sensors.torque_limit;
     (run_spec.name == "baseline" ? p.baseline : p.compensated) = run(run_spec.scenario);
   }
@@ -120,8 +120,9 @@ TEST(RealisticSensors, SeededAndReproducible) {
   EXPECT_TRUE(differs);
 }
 
-// Ideal sensors through the realtime path (realtime = true) stay close to the ideal sampled path:
-// the only differences are the velocity filters and the discretisation (docs/realtime.md).
+// Ideal encoders read as positions only (realtime = true: velocities from the compensator's tracking
+// loops) stay close to ideal sensors (exact velocities and acceleration): the only difference is the
+// velocity estimation (measured at 2 kHz: static error 0.00389 vs 0.00427 rad; docs/realtime.md).
 TEST(RealisticSensors, IdealSensorsThroughTheRealtimePath) {
   auto f = lash::io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + "/paper-experiment.toml", {},
                                         {{"simulation.sample_rate", "2000.0"}});
