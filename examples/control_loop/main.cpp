@@ -30,7 +30,7 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = lash::pi;
 
 /// What an encoder driver returns: raw counts and a validity flag per channel.
 struct EncoderCounts {

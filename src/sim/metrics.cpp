@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lash/control/paper_constants.hpp"
+
 namespace lash::sim {
 
 Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
@@ -13,7 +15,7 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
   m.kind = tracking ? "tracking" : "regulation";
   const double t_end = traj.at(traj.size() - 1, Column::t);
   const double t_begin = traj.at(0, Column::t);
-  const double span = tracking ? 2.0 * sc.reference.period() : 2.0;
+  const double span = tracking ? 2.0 * sc.reference.period() : paper::claims::steady_window;
   m.window_end = t_end;
   m.window_start = std::max(t_begin, t_end - span);
 

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <limits>
 
+#include "lash/control/presets.hpp"
 #include "lash/realtime/compensator.hpp"
 
 namespace {
@@ -91,12 +92,8 @@ void run(const char* name, const lash::RealtimeParams<T>& p) {
 template <typename T>
 lash::RealtimeParams<T> paper_params() {
   lash::RealtimeParams<T> p;
-  p.law.model.K = T(2);
-  p.law.model.j0 = T(0.48);
-  p.law.gains = {T(1), T(0.01), T(10), T(5), T(1)};
-  p.law.backlash_observer.k2 = T(0.02);
-  p.law.backlash_observer.k3 = T(1);
-  p.law.backlash_observer.j0_hat0 = T(0.24);
+  lash::PlantParams<T> plant;  // only the controller's side is used
+  lash::apply_paper_experiment(plant, p.law);
   p.sample_period = T(1e-3);
   p.max_jump_e = T(0.3);
   p.max_jump_s = T(0.05);

@@ -7,7 +7,7 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = lash::pi;
 
 TEST(Friction, ContactModelF1MatchesQuadrature) {
   // F1 = integral_{-a}^{a} a mu P(x) dx  (3)-(4)  =  pi P0 a^2 mu / 2  (7).

@@ -115,7 +115,7 @@ TEST(PaperConstants, DerivedValuesAreThePapers) {
   EXPECT_EQ(paper::simulation::j0_hat0, 0.05);     // 0.5 j0
   EXPECT_EQ(paper::experiment::j0_hat0, 0.24);
   EXPECT_EQ(paper::experiment::theta_s0, -1.5707963267948966);
-  EXPECT_EQ(paper::kPi, lash::pi);
+  EXPECT_EQ(lash::pi, 3.141592653589793);
 }
 
 // The defaults of every parameter struct are the paper's simulation (docs/model.md §7.1, §7.4).

@@ -10,10 +10,9 @@
 // checks that every shipped scenario's effective values equal the constants below.
 //
 // C++17, constexpr, standard library only (usable on the firmware side). Units in brackets.
-namespace lash::paper {
+#include "lash/core/math.hpp"
 
-/// pi, written once for the constants below (lash/core/math.hpp has the general lash::pi).
-inline constexpr double kPi = 3.14159265358979323846;
+namespace lash::paper {
 
 // ---- the plant (docs/model.md §7.1; the experiment, §7.2, changes K and j0 only) ---------------------
 inline constexpr double Jm = 0.000972;  ///< motor inertia [kg m^2] (printed "N m^2", docs/model.md §8.2)
@@ -59,7 +58,7 @@ inline constexpr double j0 = 0.48;   ///< dead-zone magnitude [rad]
 inline constexpr double KP1 = 1.0, KD1 = 0.01, KP2 = 10.0, KD2 = 5.0, k1 = 1.0;  ///< law (31)
 inline constexpr double k2 = 0.02, k3 = 1.0;      ///< backlash observer (24)
 inline constexpr double j0_hat0 = j0_hat0_fraction * j0;  ///< 0.24 rad
-inline constexpr double theta_s0 = -kPi / 2;      ///< initial load position [rad], at rest
+inline constexpr double theta_s0 = -lash::pi / 2;      ///< initial load position [rad], at rest
 inline constexpr double target = 0.0;             ///< theta_s^d for t >= 0 [rad] (a step of amplitude 0)
 inline constexpr double duration = 20.0;          ///< [s] (Figs 12-14) [A]
 }  // namespace experiment
