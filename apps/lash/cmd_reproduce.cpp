@@ -70,7 +70,7 @@ int run_reproduce(const ReproduceOptions& o) {
   if (!dir) {
     std::string tried;
     for (const auto& c : lash::io::scenario_dir_candidates()) tried += (tried.empty() ? "" : ", ") + c.string();
-    throw lash::ConfigError("scenario folder", "not found (set LASH_DATA_DIR to the folder holding scenarios/)",
+    throw lash::io::ConfigError("scenario folder", "not found (set LASH_DATA_DIR to the folder holding scenarios/)",
                             "looked in " + tried);
   }
   std::vector<lash::io::ScenarioFile> files;

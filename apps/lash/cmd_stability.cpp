@@ -30,7 +30,8 @@
 #include "lash/analysis/routh.hpp"
 #include "lash/analysis/stability_limits.hpp"
 #include "lash/control/presets.hpp"
-#include "lash/io/config_error.hpp"
+#include "lash/io/error.hpp"
+#include "lash/io/output.hpp"
 #include "lash/io/scenario.hpp"
 
 namespace lash::cli {
@@ -152,7 +153,7 @@ Setup build_setup(const StabilityOptions& o) {
     set_parameter(s.params, p, parse_number(kv.substr(eq + 1), "--param " + kv));
   }
   s.side = o.side == "neg" ? Side::negative : Side::positive;
-  throw_if_invalid(s.params.validate(), "controller");
+  io::throw_if_invalid(s.params.validate(), "controller");
   return s;
 }
 
@@ -318,19 +319,11 @@ int run_stability(const StabilityOptions& o) {
   if (axes.size() == 2) {
     const StabilityMap map = stability_map(s.params, s.side, axes[0], axes[1]);
     const fs::path dir(o.out);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) throw ConfigError("--out", "cannot create the folder", o.out);
-    const fs::path csv = dir / "stability_map.csv", tmp = dir / ".stability_map.csv.tmp";
-    {
-      std::ofstream f(tmp);
-      if (!f) throw ConfigError("--out", "cannot write", tmp.string());
-      write_csv(f, map);
-      f.close();
-      if (!f) throw ConfigError("--out", "cannot write", tmp.string());
-    }
-    fs::rename(tmp, csv, ec);
-    if (ec) throw ConfigError("--out", "cannot rename " + tmp.string(), csv.string());
+    io::prepare_output_dir(dir, "--out");  // throws io::OutputError (exit status 3)
+    const fs::path csv = dir / "stability_map.csv";
+    std::ostringstream text_csv;
+    write_csv(text_csv, map);
+    io::write_file_atomic(csv, text_csv.str());
     json mj = {{"csv", csv.string()},
                {"x", {{"parameter", to_string(axes[0].parameter)}, {"lo", axes[0].lo}, {"hi", axes[0].hi}, {"n", axes[0].n}, {"log", axes[0].log}}},
                {"y", {{"parameter", to_string(axes[1].parameter)}, {"lo", axes[1].lo}, {"hi", axes[1].hi}, {"n", axes[1].n}, {"log", axes[1].log}}},

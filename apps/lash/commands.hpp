@@ -5,21 +5,24 @@
 //   static lash::cli::Registrar reg{"routh", [](CLI::App& root) -> lash::cli::Runner { ... }};
 //
 // The setup function adds a CLI11 subcommand to `root` and returns the function that runs it (called
-// only when that subcommand was chosen). A runner returns the exit status; it may throw
-// lash::ConfigError (exit 2, message on stderr) or lash::cli::UsageError (exit 2).
+// only when that subcommand was chosen). A runner returns the exit status; it may throw any
+// lash::io::Error (lash/io/error.hpp: its exit status, message on stderr), e.g. lash::cli::UsageError (2).
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "lash/io/error.hpp"
+
 namespace lash::cli {
 
 using Runner = std::function<int()>;
 using Setup = std::function<Runner(CLI::App& root)>;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+/// A bad command line (exit status 2): a ConfigError whose message is the whole text.
+struct UsageError : io::ConfigError {
+  explicit UsageError(const std::string& message) : io::ConfigError("", message, "") {}
 };
 
 struct Entry {

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "lash/io/config_error.hpp"
+#include "lash/io/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"lash: friction and backlash compensation for geared electrical actuators"};
@@ -38,15 +38,12 @@ int main(int argc, char** argv) {
   try {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
-  } catch (const lash::ConfigError& e) {
+  } catch (const lash::io::Error& e) {  // ConfigError / UsageError: 2, OutputError: 3 (README.md)
     std::cerr << "lash: error: " << e.what() << "\n";
-    return 2;
-  } catch (const lash::cli::UsageError& e) {
-    std::cerr << "lash: error: " << e.what() << "\n";
-    return 2;
+    return static_cast<int>(e.exit_status());
   } catch (const std::exception& e) {
     std::cerr << "lash: internal error: " << e.what() << "\n";
-    return 1;
+    return static_cast<int>(lash::io::ExitStatus::internal);
   }
   return 2;
 }

@@ -14,9 +14,11 @@ ErrorSystem::ErrorSystem(const ControllerParams<double>& params, Side side)
 
 ErrorSystem::ErrorSystem(const ControllerParams<double>& params, Side side, J0ObserverVariant variant) {
   const ParamError e = params.validate();
-  if (!e.ok())
-    throw std::invalid_argument(std::string("controller.") + e.field + ": " + e.reason + " (got " +
-                                std::to_string(e.value) + ")");
+  if (!e.ok()) {
+    char msg[ParamError::kMessageSize];
+    e.format(msg, sizeof msg, "controller");
+    throw std::invalid_argument(msg);
+  }
   const NominalModel<double>& m = params.model;
   const Gains<double>& g = params.gains;
   c_.Js = m.Js;

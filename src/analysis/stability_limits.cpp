@@ -2,6 +2,8 @@
 #include "lash/analysis/stability_limits.hpp"
 
 #include <algorithm>
+#include <array>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,36 +12,78 @@
 namespace lash::analysis {
 
 namespace {
-struct Name {
-  Parameter p;
-  const char* name;
-};
-constexpr Name kNames[] = {{Parameter::KP1, "KP1"}, {Parameter::KD1, "KD1"}, {Parameter::KP2, "KP2"},
-                           {Parameter::KD2, "KD2"}, {Parameter::k1, "k1"},   {Parameter::k0, "k0"},
-                           {Parameter::k2, "k2"},   {Parameter::k3, "k3"},   {Parameter::j, "j"},
-                           {Parameter::Gk0, "Gk0"}, {Parameter::G, "G"},     {Parameter::Js, "Js"},
-                           {Parameter::Jm, "Jm"},   {Parameter::K, "K"},     {Parameter::N0, "N0"},
-                           {Parameter::fm, "fm"},   {Parameter::lambda, "lambda"}, {Parameter::v_s, "v_s"}};
+
+using Params = ControllerParams<double>;
+
+/// The ControllerParams field a parameter is, or nullptr for the derived ones (j, Gk0).
+double* field_of(Params& p, Parameter w) noexcept {
+  switch (w) {
+    case Parameter::KP1: return &p.gains.KP1;
+    case Parameter::KD1: return &p.gains.KD1;
+    case Parameter::KP2: return &p.gains.KP2;
+    case Parameter::KD2: return &p.gains.KD2;
+    case Parameter::k1: return &p.gains.k1;
+    case Parameter::k0: return &p.friction_observer.k0;
+    case Parameter::k2: return &p.backlash_observer.k2;
+    case Parameter::k3: return &p.backlash_observer.k3;
+    case Parameter::G: return &p.model.G;
+    case Parameter::Js: return &p.model.Js;
+    case Parameter::Jm: return &p.model.Jm;
+    case Parameter::K: return &p.model.K;
+    case Parameter::N0: return &p.model.N0;
+    case Parameter::fm: return &p.model.fm;
+    case Parameter::lambda: return &p.friction_observer.lambda;
+    case Parameter::v_s: return &p.model.v_s;
+    case Parameter::j:
+    case Parameter::Gk0:
+      return nullptr;
+  }
+  return nullptr;
+}
+
+constexpr Parameter kAll[] = {Parameter::KP1, Parameter::KD1, Parameter::KP2, Parameter::KD2, Parameter::k1,
+                              Parameter::k0,  Parameter::k2,  Parameter::k3,  Parameter::j,   Parameter::Gk0,
+                              Parameter::G,   Parameter::Js,  Parameter::Jm,  Parameter::K,   Parameter::N0,
+                              Parameter::fm,  Parameter::lambda, Parameter::v_s};
+constexpr std::size_t kCount = sizeof kAll / sizeof kAll[0];
+
+/// The schema of a field parameter (its key is the parameter's name, its range the admissible
+/// domain); key == nullptr for the derived ones.
+const schema::Field& schema_of(Parameter w) noexcept {
+  static const schema::Field none{nullptr, "", "", schema::Range{}, nullptr};
+  static const auto table = [] {
+    std::array<schema::Field, kCount> t{};
+    t.fill(none);
+    const Params p;
+    for (std::size_t i = 0; i < kCount; ++i)
+      if (const double* f = field_of(const_cast<Params&>(p), kAll[i])) t[i] = schema::field_of(p, *f);
+    return t;
+  }();
+  for (std::size_t i = 0; i < kCount; ++i)
+    if (kAll[i] == w) return table[i];
+  return none;
+}
+
 }  // namespace
 
 const char* to_string(Parameter p) noexcept {
-  for (const auto& n : kNames)
-    if (n.p == p) return n.name;
-  return "?";
+  switch (p) {  // derived quantities, not struct fields
+    case Parameter::j: return "j";
+    case Parameter::Gk0: return "Gk0";
+    default: break;
+  }
+  const char* key = schema_of(p).key;
+  return key != nullptr ? key : "?";
 }
 
 std::optional<Parameter> parse_parameter(std::string_view name) noexcept {
-  for (const auto& n : kNames)
-    if (name == n.name) return n.p;
+  for (const Parameter p : kAll)
+    if (name == to_string(p)) return p;
   return std::nullopt;
 }
 
 const std::vector<Parameter>& all_parameters() {
-  static const std::vector<Parameter> v = [] {
-    std::vector<Parameter> r;
-    for (const auto& n : kNames) r.push_back(n.p);
-    return r;
-  }();
+  static const std::vector<Parameter> v(std::begin(kAll), std::end(kAll));
   return v;
 }
 
@@ -52,61 +96,33 @@ const std::vector<Parameter>& gain_parameters() {
 
 double get_parameter(const ControllerParams<double>& p, Parameter w) noexcept {
   switch (w) {
-    case Parameter::KP1: return p.gains.KP1;
-    case Parameter::KD1: return p.gains.KD1;
-    case Parameter::KP2: return p.gains.KP2;
-    case Parameter::KD2: return p.gains.KD2;
-    case Parameter::k1: return p.gains.k1;
-    case Parameter::k0: return p.friction_observer.k0;
-    case Parameter::k2: return p.backlash_observer.k2;
-    case Parameter::k3: return p.backlash_observer.k3;
     case Parameter::j: return p.friction_pole();
     case Parameter::Gk0: return p.model.G * p.friction_observer.k0;
-    case Parameter::G: return p.model.G;
-    case Parameter::Js: return p.model.Js;
-    case Parameter::Jm: return p.model.Jm;
-    case Parameter::K: return p.model.K;
-    case Parameter::N0: return p.model.N0;
-    case Parameter::fm: return p.model.fm;
-    case Parameter::lambda: return p.friction_observer.lambda;
-    case Parameter::v_s: return p.model.v_s;
+    default: break;
   }
-  return std::numeric_limits<double>::quiet_NaN();
+  const double* f = field_of(const_cast<Params&>(p), w);
+  return f != nullptr ? *f : std::numeric_limits<double>::quiet_NaN();
 }
 
 void set_parameter(ControllerParams<double>& p, Parameter w, double v) noexcept {
   switch (w) {
-    case Parameter::KP1: p.gains.KP1 = v; break;
-    case Parameter::KD1: p.gains.KD1 = v; break;
-    case Parameter::KP2: p.gains.KP2 = v; break;
-    case Parameter::KD2: p.gains.KD2 = v; break;
-    case Parameter::k1: p.gains.k1 = v; break;
-    case Parameter::k0: p.friction_observer.k0 = v; break;
-    case Parameter::k2: p.backlash_observer.k2 = v; break;
-    case Parameter::k3: p.backlash_observer.k3 = v; break;
-    case Parameter::j: p.friction_observer.lambda = v * p.model.v_s; break;
-    case Parameter::Gk0: p.friction_observer.k0 = v / p.model.G; break;
-    case Parameter::G: p.model.G = v; break;
-    case Parameter::Js: p.model.Js = v; break;
-    case Parameter::Jm: p.model.Jm = v; break;
-    case Parameter::K: p.model.K = v; break;
-    case Parameter::N0: p.model.N0 = v; break;
-    case Parameter::fm: p.model.fm = v; break;
-    case Parameter::lambda: p.friction_observer.lambda = v; break;
-    case Parameter::v_s: p.model.v_s = v; break;
+    case Parameter::j: p.friction_observer.lambda = v * p.model.v_s; return;
+    case Parameter::Gk0: p.friction_observer.k0 = v / p.model.G; return;
+    default: break;
   }
+  if (double* f = field_of(p, w)) *f = v;
 }
 
 DomainKind domain_of(Parameter p) noexcept {
   switch (p) {
-    case Parameter::Js: case Parameter::Jm: case Parameter::K: case Parameter::N0: case Parameter::G:
-    case Parameter::v_s: case Parameter::lambda: case Parameter::j:
-      return DomainKind::positive;
-    case Parameter::k1:
-      return DomainKind::real;
-    default:
-      return DomainKind::nonnegative;
+    case Parameter::j: return DomainKind::positive;        // lambda / v_s, both > 0
+    case Parameter::Gk0: return DomainKind::nonnegative;   // G > 0, k0 >= 0
+    default: break;
   }
+  const schema::Range& r = schema_of(p).range;
+  if (r.lo_bound == schema::Bound::open && r.lo == 0.0) return DomainKind::positive;
+  if (r.lo_bound == schema::Bound::closed && r.lo == 0.0) return DomainKind::nonnegative;
+  return DomainKind::real;
 }
 
 const char* to_string(BoundKind k) noexcept {

@@ -52,7 +52,7 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
 }
 
 void prepare_output_dir(const fs::path& dir, const std::string& what) {
-  if (dir.empty()) throw OutputError(what, "must not be empty", "got \"\"");
+  if (dir.empty()) throw ConfigError(what, "must not be empty", "got \"\"");
   std::error_code ec;
   const bool exists = fs::exists(dir, ec);
   if (exists && !fs::is_directory(dir, ec))

@@ -1,27 +1,21 @@
 // Scenario files (TOML) <-> lash::sim::Scenario. Format: docs/scenarios.md.
 //
-// ONE PLACE PER STRUCT. Each parameter struct has a `describe(V& v, Struct& s)` function below that
-// lists its fields with their TOML key:
+// ONE SCHEMA PER STRUCT. Each parameter struct declares its fields once, beside the struct, in a
+// `describe(V& v, Struct& s)` function (lash/core/schema.hpp):
 //
-//     v.number("j0", b.j0);                       // double
-//     v.integer("decimation", s.decimation);      // int
-//     v.boolean("projection", o.projection);      // bool
-//     v.enumeration("model", b.model, kBacklashModels);   // enum, spelled by a {name, value} table
-//     v.table("backlash", p.backlash);            // nested struct -> [plant.backlash]
+//     v.number({"j0", "rad", "dead-zone magnitude", schema::positive()}, b.j0);
+//     v.enumeration({"model", "", "transmission law"}, b.model, kBacklashModelNames);
+//     v.table({"backlash", "dead zone"}, p.backlash);          // nested struct -> [plant.backlash]
 //
-// The same description drives every visitor: Reader (TOML -> struct, with type checks, unknown-key
-// detection and suggestions), TomlWriter (struct -> TOML, used for round trips), JsonWriter (struct ->
-// run.json) and KeyLister (the list of key paths). `--set key=value` overrides are merged into the TOML
-// document before reading, so they go through the same table and give the same errors.
+// The same description drives every visitor here: Reader (TOML -> struct, with type checks,
+// unknown-key detection and suggestions), TomlWriter (struct -> TOML, used for round trips),
+// JsonWriter (struct -> run.json) and KeyLister (key paths, units, defaults, ranges); validate() of
+// each struct checks the ranges with the same key paths. `--set key=value` overrides are merged into
+// the TOML document before reading, so they go through the same table and give the same errors.
 //
-// To add a struct (e.g. a [sensors] table with SensorParams, or torque-saturation keys):
-//   1. add the field to lash::sim::Scenario (or the owning struct) with a default and a validate();
-//   2. write `template <class V> void describe(V& v, SensorParams<double>& s) { v.number("noise", s.noise); ... }`
-//      here (and an enum name table if it has enums);
-//   3. add `v.table("sensors", s.sensors);` to describe(V&, sim::Scenario&) (or a v.number(...) line to
-//      the owning struct's describe for single keys such as controller.U_max).
-// Nothing else changes: reading, writing, --set, run.json and the suggestions follow. Document the
-// keys in docs/scenarios.md.
+// To add a key: add the field with its default to the struct and one line to its describe(); the
+// reader, the writers, --set, run.json, the suggestions and the range check follow. Document it in
+// docs/scenarios.md (tests/unit/test_schema.cpp checks the key table there against the schema).
 #include "lash/io/scenario.hpp"
 
 #include <algorithm>
@@ -38,226 +32,27 @@
 #include <toml++/toml.h>
 
 #include "lash/control/presets.hpp"
-#include "lash/io/config_error.hpp"
+#include "lash/io/error.hpp"
 
 namespace lash::io {
 namespace {
 
-// ------------------------------------------------------------------ enum spellings
-template <typename E>
-struct EnumName {
-  std::string_view name;
-  E value;
-};
-
-constexpr std::array<EnumName<FrictionModel>, 4> kFrictionModels{{{"tustin_level", FrictionModel::tustin_level},
-                                                                 {"tustin_excess", FrictionModel::tustin_excess},
-                                                                 {"tustin_gauss", FrictionModel::tustin_gauss},
-                                                                 {"paper_dynamic", FrictionModel::paper_dynamic}}};
-constexpr std::array<EnumName<BacklashModel>, 2> kBacklashModels{
-    {{"sigmoid", BacklashModel::sigmoid}, {"deadzone", BacklashModel::deadzone}}};
-constexpr std::array<EnumName<DeadzoneHalfwidth>, 2> kHalfwidths{
-    {{"j0", DeadzoneHalfwidth::j0}, {"4j0", DeadzoneHalfwidth::four_j0}}};
-constexpr std::array<EnumName<LoadTorqueScaling>, 2> kScalings{
-    {{"paper", LoadTorqueScaling::paper}, {"physical", LoadTorqueScaling::physical}}};
-constexpr std::array<EnumName<ControllerMode>, 3> kModes{{{"compensated", ControllerMode::compensated},
-                                                         {"observers_off", ControllerMode::observers_off},
-                                                         {"pure_pd", ControllerMode::pure_pd}}};
-constexpr std::array<EnumName<ControllerMode>, 2> kBaselineModes{
-    {{"observers_off", ControllerMode::observers_off}, {"pure_pd", ControllerMode::pure_pd}}};
-constexpr std::array<EnumName<AccelSource>, 2> kAccelSources{
-    {{"oracle", AccelSource::oracle}, {"filter", AccelSource::filter}}};
-constexpr std::array<EnumName<MuNominal>, 2> kMuNominals{
-    {{"printed", MuNominal::printed}, {"consistent", MuNominal::consistent}}};
-constexpr std::array<EnumName<J0ObserverVariant>, 2> kVariants{
-    {{"A", J0ObserverVariant::A}, {"B", J0ObserverVariant::B}}};
-constexpr std::array<EnumName<CMode>, 3> kCModes{
-    {{"fixed_initial", CMode::fixed_initial}, {"online", CMode::online}, {"true", CMode::oracle}}};
-constexpr std::array<EnumName<ReferenceKind>, 2> kReferenceKinds{
-    {{"sine", ReferenceKind::sine}, {"step", ReferenceKind::step}}};
-constexpr std::array<EnumName<sim::Integrator>, 5> kIntegrators{{{"euler", sim::Integrator::euler},
-                                                                 {"rk4", sim::Integrator::rk4},
-                                                                 {"dopri5", sim::Integrator::dopri5},
-                                                                 {"rosenbrock4", sim::Integrator::rosenbrock4},
-                                                                 {"auto", sim::Integrator::auto_switch}}};
-
-template <typename E, std::size_t N>
-std::string_view name_of(const std::array<EnumName<E>, N>& names, E v) noexcept {
-  for (const auto& n : names)
-    if (n.value == v) return n.name;
-  return "?";
-}
-
-// ------------------------------------------------------------------ the key table (one place)
-template <class V>
-void describe(V& v, FrictionParams<double>& f) {
-  v.enumeration("model", f.model, kFrictionModels);
-  v.number("a0", f.a0);
-  v.number("a1", f.a1);
-  v.number("a2", f.a2);
-  v.number("v_s", f.v_s);
-  v.number("eps", f.eps);
-  v.number("stick_band", f.stick_band);
-  v.number("G", f.G);
-  v.number("lambda", f.lambda);
-}
-
-template <class V>
-void describe(V& v, BacklashParams<double>& b) {
-  v.enumeration("model", b.model, kBacklashModels);
-  v.number("j0", b.j0);
-  v.enumeration("deadzone_halfwidth", b.deadzone_halfwidth, kHalfwidths);
-}
-
-template <class V>
-void describe(V& v, PlantParams<double>& p) {
-  v.number("Jm", p.Jm);
-  v.number("fm", p.fm);
-  v.number("Js", p.Js);
-  v.number("K", p.K);
-  v.number("N0", p.N0);
-  v.enumeration("load_torque_scaling", p.load_torque_scaling, kScalings);
-  v.table("friction", p.friction);
-  v.table("backlash", p.backlash);
-}
-
-template <class V>
-void describe(V& v, NominalModel<double>& m) {
-  v.number("Jm", m.Jm);
-  v.number("fm", m.fm);
-  v.number("Js", m.Js);
-  v.number("K", m.K);
-  v.number("N0", m.N0);
-  v.number("a0", m.a0);
-  v.number("a2", m.a2);
-  v.number("G", m.G);
-  v.number("v_s", m.v_s);
-  v.number("j0", m.j0);
-  v.enumeration("load_torque_scaling", m.load_torque_scaling, kScalings);
-}
-
-template <class V>
-void describe(V& v, Gains<double>& g) {
-  v.number("KP1", g.KP1);
-  v.number("KD1", g.KD1);
-  v.number("KP2", g.KP2);
-  v.number("KD2", g.KD2);
-  v.number("k1", g.k1);
-}
-
-template <class V>
-void describe(V& v, FrictionObserverParams<double>& o) {
-  v.number("k0", o.k0);
-  v.number("lambda", o.lambda);
-  v.enumeration("mu_nominal", o.mu_nominal, kMuNominals);
-  v.number("mu_hat0", o.mu_hat0);
-  v.number("eps", o.eps);
-}
-
-template <class V>
-void describe(V& v, BacklashObserverParams<double>& o) {
-  v.enumeration("variant", o.variant, kVariants);
-  v.number("k2", o.k2);
-  v.number("k3", o.k3);
-  v.number("j0_hat0", o.j0_hat0);
-  v.enumeration("c_mode", o.c_mode, kCModes);
-  v.number("j0_min", o.j0_min);
-  v.boolean("projection", o.projection);
-  v.number("j0_max", o.j0_max);
-  v.boolean("regressor", o.regressor);
-}
-
-template <class V>
-void describe(V& v, FilterParams<double>& f) {
-  v.number("omega_f", f.omega_f);
-  v.number("zeta", f.zeta);
-  v.number("omega_a", f.omega_a);
-}
-
-template <class V>
-void describe(V& v, ControllerParams<double>& c) {
-  v.enumeration("mode", c.mode, kModes);
-  v.number("outer_loop_sign", c.outer_loop_sign);
-  v.enumeration("accel_source", c.accel_source, kAccelSources);
-  v.table("model", c.model);
-  v.table("gains", c.gains);
-  v.table("friction_observer", c.friction_observer);
-  v.table("backlash_observer", c.backlash_observer);
-  v.table("filters", c.filters);
-}
-
-template <class V>
-void describe(V& v, ReferenceParams<double>& r) {
-  v.enumeration("kind", r.kind, kReferenceKinds);
-  v.number("amplitude", r.amplitude);
-  v.number("frequency", r.frequency);
-  v.number("phase", r.phase);
-  v.number("offset", r.offset);
-  v.number("t0", r.t0);
-}
-
-template <class V>
-void describe(V& v, sim::InitialState& s) {
-  v.number("theta_s", s.theta_s);
-  v.number("dtheta_s", s.dtheta_s);
-  v.optional_number("theta_e", s.theta_e);
-  v.number("dtheta_e", s.dtheta_e);
-  v.number("mu", s.mu);
-}
-
-template <class V>
-void describe(V& v, sim::SimulationParams& s) {
-  v.number("duration", s.duration);
-  v.number("dt", s.dt);
-  v.number("sample_rate", s.sample_rate);
-  v.integer("decimation", s.decimation);
-  v.enumeration("integrator", s.integrator, kIntegrators);
-  v.number("rtol", s.rtol);
-  v.number("atol", s.atol);
-  v.number("max_position", s.max_position);
-  v.number("max_velocity", s.max_velocity);
-  v.number("max_state", s.max_state);
-}
-
-// [sensors]: encoders, delay, actuator limit and the realtime compensator's estimator bandwidths
-// (lash/sim/sensors.hpp, docs/realtime.md).
-template <class V>
-void describe(V& v, sim::EncoderParams& e) {
-  v.number("counts_per_rev", e.counts_per_rev);
-  v.number("noise_std", e.noise_std);
-}
-
-template <class V>
-void describe(V& v, sim::SensorParams& s) {
-  v.table("motor", s.motor);
-  v.table("load", s.load);
-  v.integer("delay_samples", s.delay_samples);
-  v.integer("seed", s.seed);
-  v.number("torque_limit", s.torque_limit);
-  v.boolean("realtime", s.realtime);
-  v.number("motor_filter_bandwidth", s.motor_filter_bandwidth);
-  v.number("load_filter_bandwidth", s.load_filter_bandwidth);
-}
+// The schema of every parameter struct is declared beside the struct (describe(), lash/core/schema.hpp);
+// only the file-level [runs] table is described here.
+constexpr schema::EnumName<ControllerMode> kBaselineModeNames[] = {{"observers_off", ControllerMode::observers_off},
+                                                                   {"pure_pd", ControllerMode::pure_pd}};
 
 template <class V>
 void describe(V& v, RunPlan& r) {
-  v.boolean("baseline", r.baseline);
-  v.boolean("compensated", r.compensated);
-  v.enumeration("baseline_mode", r.baseline_mode, kBaselineModes);
+  v.boolean({"baseline", "", "run the baseline (\"before compensation\")"}, r.baseline);
+  v.boolean({"compensated", "", "run the compensated controller"}, r.compensated);
+  v.enumeration({"baseline_mode", "", "the baseline controller"}, r.baseline_mode, kBaselineModeNames);
 }
 
-template <class V>
-void describe(V& v, sim::Scenario& s) {
-  v.text("name", s.name);
-  v.text("description", s.description);
-  v.table("plant", s.plant);
-  // [controller.model] keys the file does not give default to the plant's values as read.
-  v.derive([&s] { s.controller.model = NominalModel<double>::from_plant(s.plant); });
-  v.table("controller", s.controller);
-  v.table("reference", s.reference);
-  v.table("initial", s.initial);
-  v.table("simulation", s.simulation);
-  v.table("sensors", s.sensors);
+template <class E, std::size_t N>
+std::string_view enum_text(const schema::EnumName<E> (&names)[N], E v) noexcept {
+  const char* n = schema::name_of(names, v);
+  return n != nullptr ? std::string_view(n) : std::string_view("?");
 }
 
 // Top-level keys that are not Scenario fields. `preset` is read before everything else (the preset
@@ -362,39 +157,71 @@ std::string value_text(const toml::node& n) {
 }
 
 // ------------------------------------------------------------------ visitors
-/// Lists every key path.
+/// The range of a field as a phrase ("finite and > 0"), "" when any value is valid.
+std::string range_text(const schema::Field& f) {
+  if (!f.range.checked()) return std::string();
+  char buf[160];
+  f.range.describe(buf, sizeof buf, f.note);
+  std::string r(buf);
+  const std::string must = "must be ";
+  return r.rfind(must, 0) == 0 ? r.substr(must.size()) : r;
+}
+
+/// Lists every key with its schema (KeyInfo); the struct visited is default-constructed, so the
+/// values seen are the defaults.
 struct KeyLister {
   std::string prefix;
-  std::vector<std::string>* out;
-  void add(std::string_view k) { out->push_back(join(prefix, k)); }
-  void number(std::string_view k, double&) { add(k); }
-  void integer(std::string_view k, int&) { add(k); }
-  void boolean(std::string_view k, bool&) { add(k); }
-  void optional_number(std::string_view k, std::optional<double>&) { add(k); }
-  void text(std::string_view k, std::string&) { add(k); }
+  std::vector<KeyInfo>* out;
+  void add(const schema::Field& f, std::string type, std::string def, std::string range) {
+    out->push_back({join(prefix, f.key), std::move(type), f.unit, std::move(def), std::move(range), f.description});
+  }
+  template <typename T>
+  void number(const schema::Field& f, T& x) { add(f, "number", format_number(static_cast<double>(x)), range_text(f)); }
+  template <typename I>
+  void integer(const schema::Field& f, I& x) { add(f, "integer", std::to_string(x), range_text(f)); }
+  void boolean(const schema::Field& f, bool& x) { add(f, "bool", x ? "true" : "false", ""); }
+  void optional_number(const schema::Field& f, std::optional<double>& x) {
+    add(f, "number", x ? format_number(*x) : std::string(), range_text(f));
+  }
+  void text(const schema::Field& f, std::string& x) { add(f, "string", quote_str(x), ""); }
   template <typename E, std::size_t N>
-  void enumeration(std::string_view k, E&, const std::array<EnumName<E>, N>&) { add(k); }
+  void enumeration(const schema::Field& f, E& x, const schema::EnumName<E> (&names)[N]) {
+    std::string type;
+    for (std::size_t i = 0; i < N; ++i) type += std::string(i ? " | " : "") + names[i].name;
+    add(f, "string", quote_str(enum_text(names, x)), "one of " + type);
+  }
   template <typename S>
-  void table(std::string_view k, S& s) {
-    KeyLister sub{join(prefix, k), out};
+  void table(const schema::Table& t, S& s) {
+    KeyLister sub{join(prefix, t.key), out};
     describe(sub, s);
   }
   template <typename F>
   void derive(F&&) {}
 };
 
-std::vector<std::string> all_key_paths() {
-  std::vector<std::string> keys;
+std::vector<KeyInfo> scenario_key_table() {
+  std::vector<KeyInfo> keys;
   KeyLister l{"", &keys};
   sim::Scenario s;
   describe(l, s);
+  return keys;
+}
+
+/// Every key path: the Scenario schema's, then the file-level keys.
+std::vector<std::string> all_key_paths() {
+  std::vector<std::string> keys;
+  for (const auto& k : scenario_key_table()) keys.push_back(k.key);
+  std::vector<KeyInfo> runs;
+  KeyLister l{"", &runs};
   RunPlan r;
-  l.table("runs", r);
+  l.table({"runs", ""}, r);
+  for (const auto& k : runs) keys.push_back(k.key);
   keys.emplace_back("preset");
   return keys;
 }
 
 /// Reads one TOML table into a struct. `tbl` may be null (table absent: keep the current values).
+/// Types and names are checked here; ranges afterwards by the structs' validate() (the same schema).
 struct Reader {
   const toml::table* tbl = nullptr;
   std::string prefix;
@@ -406,94 +233,91 @@ struct Reader {
   }
   std::string path(std::string_view k) const { return join(prefix, k); }
 
-  void number(std::string_view k, double& x) {
-    const toml::node* n = find(k);
-    if (!n) return;
-    if (auto i = n->as_integer()) {
-      x = static_cast<double>(i->get());
-    } else if (auto f = n->as_floating_point()) {
-      x = f->get();
-    } else {
-      type_error(path(k), "a number", *n);
-    }
-  }
-  void optional_number(std::string_view k, std::optional<double>& x) {
-    const toml::node* n = find(k);
+  template <typename T>
+  void number(const schema::Field& f, T& x) {
+    const toml::node* n = find(f.key);
     if (!n) return;
     double v = 0.0;
-    number_from(k, *n, v);
+    number_from(f.key, *n, v);
+    x = static_cast<T>(v);
+  }
+  void optional_number(const schema::Field& f, std::optional<double>& x) {
+    const toml::node* n = find(f.key);
+    if (!n) return;
+    double v = 0.0;
+    number_from(f.key, *n, v);
     x = v;
   }
   void number_from(std::string_view k, const toml::node& n, double& x) {
     if (auto i = n.as_integer()) {
       x = static_cast<double>(i->get());
-    } else if (auto f = n.as_floating_point()) {
-      x = f->get();
+    } else if (auto fp = n.as_floating_point()) {
+      x = fp->get();
     } else {
       type_error(path(k), "a number", n);
     }
   }
-  void integer(std::string_view k, int& x) {
-    const toml::node* n = find(k);
+  template <typename I>
+  void integer(const schema::Field& f, I& x) {
+    const toml::node* n = find(f.key);
     if (!n) return;
     double v = 0.0;
     if (auto i = n->as_integer()) {
       v = static_cast<double>(i->get());
-    } else if (auto f = n->as_floating_point(); f && std::isfinite(f->get()) && std::floor(f->get()) == f->get()) {
-      v = f->get();
+    } else if (auto fp = n->as_floating_point(); fp && std::isfinite(fp->get()) && std::floor(fp->get()) == fp->get()) {
+      v = fp->get();
     } else {
-      type_error(path(k), "an integer", *n);
+      type_error(path(f.key), "an integer", *n);
     }
-    if (v < static_cast<double>(std::numeric_limits<int>::min()) ||
-        v > static_cast<double>(std::numeric_limits<int>::max()))
-      throw ConfigError(path(k), "is out of the integer range", "got " + value_text(*n));
-    x = static_cast<int>(v);
+    if (v < static_cast<double>(std::numeric_limits<I>::min()) || v > static_cast<double>(std::numeric_limits<I>::max()))
+      throw ConfigError(path(f.key), "is out of the integer range", "got " + value_text(*n));
+    x = static_cast<I>(v);
   }
-  void boolean(std::string_view k, bool& x) {
-    const toml::node* n = find(k);
+  void boolean(const schema::Field& f, bool& x) {
+    const toml::node* n = find(f.key);
     if (!n) return;
     if (auto b = n->as_boolean()) {
       x = b->get();
     } else {
-      type_error(path(k), "true or false", *n);
+      type_error(path(f.key), "true or false", *n);
     }
   }
-  void text(std::string_view k, std::string& x) {
-    const toml::node* n = find(k);
+  void text(const schema::Field& f, std::string& x) {
+    const toml::node* n = find(f.key);
     if (!n) return;
-    if (auto s = n->as_string()) {
-      x = s->get();
+    if (auto str = n->as_string()) {
+      x = str->get();
     } else {
-      type_error(path(k), "a string", *n);
+      type_error(path(f.key), "a string", *n);
     }
   }
   template <typename E, std::size_t N>
-  void enumeration(std::string_view k, E& x, const std::array<EnumName<E>, N>& names) {
-    const toml::node* n = find(k);
+  void enumeration(const schema::Field& f, E& x, const schema::EnumName<E> (&names)[N]) {
+    const toml::node* n = find(f.key);
     if (!n) return;
     std::string expected = "one of";
     for (std::size_t i = 0; i < N; ++i) expected += std::string(i ? ", " : " ") + quote_str(names[i].name);
     std::string word;
-    if (auto s = n->as_string()) {
-      word = s->get();
+    if (auto str = n->as_string()) {
+      word = str->get();
     } else if (auto b = n->as_boolean()) {
       word = b->get() ? "true" : "false";  // c_mode = true (unquoted) is accepted for "true"
     } else {
-      type_error(path(k), expected.c_str(), *n);
+      type_error(path(f.key), expected.c_str(), *n);
     }
     for (const auto& e : names) {
-      if (e.name == word) {
+      if (word == e.name) {
         x = e.value;
         return;
       }
     }
-    throw ConfigError(path(k), "expected " + expected, "got " + describe_node(*n));
+    throw ConfigError(path(f.key), "expected " + expected, "got " + describe_node(*n));
   }
   template <typename S>
-  void table(std::string_view k, S& s) {
-    const toml::node* n = find(k);
-    if (n && !n->is_table()) type_error(path(k), "a table", *n);
-    Reader sub{n ? n->as_table() : nullptr, path(k)};
+  void table(const schema::Table& t, S& s) {
+    const toml::node* n = find(t.key);
+    if (n && !n->is_table()) type_error(path(t.key), "a table", *n);
+    Reader sub{n ? n->as_table() : nullptr, path(t.key)};
     describe(sub, s);
     sub.check_unknown();
   }
@@ -530,23 +354,25 @@ struct Reader {
 /// Struct -> toml::table.
 struct TomlWriter {
   toml::table* tbl;
-  void number(std::string_view k, double& x) { tbl->insert_or_assign(k, x); }
-  void integer(std::string_view k, int& x) { tbl->insert_or_assign(k, static_cast<int64_t>(x)); }
-  void boolean(std::string_view k, bool& x) { tbl->insert_or_assign(k, x); }
-  void optional_number(std::string_view k, std::optional<double>& x) {
-    if (x) tbl->insert_or_assign(k, *x);
+  template <typename T>
+  void number(const schema::Field& f, T& x) { tbl->insert_or_assign(f.key, static_cast<double>(x)); }
+  template <typename I>
+  void integer(const schema::Field& f, I& x) { tbl->insert_or_assign(f.key, static_cast<int64_t>(x)); }
+  void boolean(const schema::Field& f, bool& x) { tbl->insert_or_assign(f.key, x); }
+  void optional_number(const schema::Field& f, std::optional<double>& x) {
+    if (x) tbl->insert_or_assign(f.key, *x);
   }
-  void text(std::string_view k, std::string& x) { tbl->insert_or_assign(k, x); }
+  void text(const schema::Field& f, std::string& x) { tbl->insert_or_assign(f.key, x); }
   template <typename E, std::size_t N>
-  void enumeration(std::string_view k, E& x, const std::array<EnumName<E>, N>& names) {
-    tbl->insert_or_assign(k, std::string(name_of(names, x)));
+  void enumeration(const schema::Field& f, E& x, const schema::EnumName<E> (&names)[N]) {
+    tbl->insert_or_assign(f.key, std::string(enum_text(names, x)));
   }
   template <typename S>
-  void table(std::string_view k, S& s) {
+  void table(const schema::Table& t, S& s) {
     toml::table sub;
     TomlWriter w{&sub};
     describe(w, s);
-    tbl->insert_or_assign(k, std::move(sub));
+    tbl->insert_or_assign(t.key, std::move(sub));
   }
   template <typename F>
   void derive(F&&) {}
@@ -555,25 +381,28 @@ struct TomlWriter {
 /// Struct -> JSON (same names and nesting).
 struct JsonWriter {
   nlohmann::json* j;
-  void number(std::string_view k, double& x) {
-    (*j)[std::string(k)] = std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(format_number(x));
+  template <typename T>
+  void number(const schema::Field& f, T& x) {
+    const double v = static_cast<double>(x);
+    (*j)[f.key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(format_number(v));
   }
-  void integer(std::string_view k, int& x) { (*j)[std::string(k)] = x; }
-  void boolean(std::string_view k, bool& x) { (*j)[std::string(k)] = x; }
-  void optional_number(std::string_view k, std::optional<double>& x) {
-    (*j)[std::string(k)] = x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+  template <typename I>
+  void integer(const schema::Field& f, I& x) { (*j)[f.key] = x; }
+  void boolean(const schema::Field& f, bool& x) { (*j)[f.key] = x; }
+  void optional_number(const schema::Field& f, std::optional<double>& x) {
+    (*j)[f.key] = x ? nlohmann::json(*x) : nlohmann::json(nullptr);
   }
-  void text(std::string_view k, std::string& x) { (*j)[std::string(k)] = x; }
+  void text(const schema::Field& f, std::string& x) { (*j)[f.key] = x; }
   template <typename E, std::size_t N>
-  void enumeration(std::string_view k, E& x, const std::array<EnumName<E>, N>& names) {
-    (*j)[std::string(k)] = std::string(name_of(names, x));
+  void enumeration(const schema::Field& f, E& x, const schema::EnumName<E> (&names)[N]) {
+    (*j)[f.key] = std::string(enum_text(names, x));
   }
   template <typename S>
-  void table(std::string_view k, S& s) {
+  void table(const schema::Table& t, S& s) {
     nlohmann::json sub = nlohmann::json::object();
     JsonWriter w{&sub};
     describe(w, s);
-    (*j)[std::string(k)] = std::move(sub);
+    (*j)[t.key] = std::move(sub);
   }
   template <typename F>
   void derive(F&&) {}
@@ -656,7 +485,7 @@ RunPlan read_runs(const toml::node* n, const toml::node* baseline_mode) {
     toml::table tmp;
     tmp.insert_or_assign("baseline", *baseline_mode);
     Reader rd{&tmp, ""};
-    rd.enumeration("baseline", r.baseline_mode, kBaselineModes);
+    rd.enumeration({"baseline", "", ""}, r.baseline_mode, kBaselineModeNames);
   }
   if (!n) return r;
   if (const toml::array* a = n->as_array()) {
@@ -693,10 +522,13 @@ RunPlan read_runs(const toml::node* n, const toml::node* baseline_mode) {
 }  // namespace
 
 // ------------------------------------------------------------------ public API
-std::string_view to_string(ControllerMode m) noexcept { return name_of(kModes, m); }
-std::string_view to_string(sim::Integrator i) noexcept { return name_of(kIntegrators, i); }
+std::string_view to_string(ControllerMode m) noexcept { return enum_text(kControllerModeNames, m); }
+std::string_view to_string(sim::Integrator i) noexcept { return enum_text(sim::kIntegratorNames, i); }
 
 std::vector<std::string> known_keys() { return all_key_paths(); }
+std::vector<KeyInfo> key_table() { return scenario_key_table(); }
+
+void validate(const sim::Scenario& scenario) { throw_if_invalid(scenario.validate()); }
 
 Override parse_override(std::string_view text) {
   const std::size_t eq = text.find('=');
@@ -755,7 +587,7 @@ ScenarioFile parse_scenario_file(std::string_view text, const std::string& sourc
                       "got " + quote_str(out.scenario.name));
 
   // 3. ranges.
-  out.scenario.validate();
+  validate(out.scenario);
   return out;
 }
 

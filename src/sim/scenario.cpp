@@ -1,8 +1,8 @@
 #include "lash/sim/scenario.hpp"
 
 #include <cmath>
-
-#include "lash/io/config_error.hpp"
+#include <cstdio>
+#include <cstring>
 
 namespace lash::sim {
 
@@ -12,71 +12,77 @@ int SimulationParams::steps_per_sample() const noexcept {
 }
 
 ParamError SimulationParams::validate() const noexcept {
-  LASH_RETURN_IF_INVALID(detail::require_positive("duration", duration));
-  LASH_RETURN_IF_INVALID(detail::require_positive("dt", dt));
-  if (dt > duration) return {"dt", "must not exceed duration", dt};
-  if (!(sample_rate >= 0.0) || !std::isfinite(sample_rate))
-    return {"sample_rate", "must be finite and >= 0 (0 = continuous)", sample_rate};
+  LASH_RETURN_IF_INVALID(schema::check_fields(*this));
+  if (dt > duration) return schema::error(*this, dt, "must not exceed duration", dt);
   if (sample_rate > 0.0) {
     const double ratio = 1.0 / (sample_rate * dt);
     if (ratio < 1.0 - 1e-9)
-      return {"sample_rate", "is faster than the integration step can serve (needs 1/(sample_rate*dt) >= 1)",
-              sample_rate};
+      return schema::error(*this, sample_rate,
+                           "is faster than the integration step can serve (needs 1/(sample_rate*dt) >= 1)", sample_rate);
     if (std::fabs(ratio - std::round(ratio)) > 1e-6 * ratio)
-      return {"sample_rate", "must make 1/(sample_rate*dt) a whole number of integration steps", sample_rate};
+      return schema::error(*this, sample_rate, "must make 1/(sample_rate*dt) a whole number of integration steps",
+                           sample_rate);
   }
-  if (decimation < 1) return {"decimation", "must be >= 1", static_cast<double>(decimation)};
-  if (static_cast<int>(integrator) < 0 || static_cast<int>(integrator) > 4)
-    return {"integrator", "unknown integrator", static_cast<double>(static_cast<int>(integrator))};
-  if (is_adaptive(integrator)) {
-    if (!(rtol > 0.0) || !(rtol < 1.0)) return {"rtol", "must be in (0, 1)", rtol};
-    if (!(atol > 0.0) || !std::isfinite(atol)) return {"atol", "must be finite and > 0", atol};
-    if (sample_rate > 0.0)
-      return {"integrator",
-              "rosenbrock4 and auto are adaptive and need a continuous-time controller (sample_rate = 0)",
-              static_cast<double>(static_cast<int>(integrator))};
-  }
-  LASH_RETURN_IF_INVALID(detail::require_positive("max_position", max_position));
-  LASH_RETURN_IF_INVALID(detail::require_positive("max_velocity", max_velocity));
-  LASH_RETURN_IF_INVALID(detail::require_positive("max_state", max_state));
+  if (is_adaptive(integrator) && sample_rate > 0.0)
+    return schema::error(*this, integrator,
+                         "rosenbrock4 and auto are adaptive and need a continuous-time controller (sample_rate = 0)",
+                         schema::enum_value(integrator), schema::name_of(kIntegratorNames, integrator));
   return {};
 }
 
-ParamError InitialState::validate() const noexcept {
-  LASH_RETURN_IF_INVALID(detail::require_finite("theta_s", theta_s));
-  LASH_RETURN_IF_INVALID(detail::require_finite("dtheta_s", dtheta_s));
-  if (theta_e) LASH_RETURN_IF_INVALID(detail::require_finite("theta_e", *theta_e));
-  LASH_RETURN_IF_INVALID(detail::require_finite("dtheta_e", dtheta_e));
-  LASH_RETURN_IF_INVALID(detail::require_finite("mu", mu));
-  return {};
+ParamError InitialState::validate() const noexcept { return schema::check_fields(*this); }
+
+namespace {
+
+/// "prefix.rest" of `path` when it starts with `prefix` followed by a dot, else nullptr.
+const char* after_prefix(const char* path, const char* prefix) noexcept {
+  const std::size_t n = std::strlen(prefix);
+  return std::strncmp(path, prefix, n) == 0 && path[n] == '.' ? path + n + 1 : nullptr;
 }
 
-void Scenario::validate() const {
-  throw_if_invalid(plant.validate(), "plant");
-  throw_if_invalid(controller.validate(), "controller");
-  throw_if_invalid(reference.validate(), "reference");
-  throw_if_invalid(initial.validate(), "initial");
-  throw_if_invalid(simulation.validate(), "simulation");
-  throw_if_invalid(sensors.validate(), "sensors");
-  if (sensors.active()) {
-    // Sensors and the torque limit act through the RealtimeCompensator, which is a sampled controller.
-    if (!(simulation.sample_rate > 0.0))
-      throw ConfigError("simulation.sample_rate",
-                        "must be > 0 when [sensors] are active (the realtime compensator is sampled)",
-                        "got " + format_number(simulation.sample_rate));
-    if (is_adaptive(simulation.integrator))
-      throw ConfigError("simulation.integrator", "must be a fixed-step integrator when [sensors] are active",
-                        simulation.integrator == Integrator::rosenbrock4 ? "got rosenbrock4" : "got auto");
-    const double Ts = simulation.dt * simulation.steps_per_sample();
-    const ConfigureResult r = RealtimeCompensator<double>().configure(sensors.compensator(controller, Ts));
-    if (!r.ok()) {
-      std::string key;
-      if (r.prefix == nullptr) key = std::string("simulation.sample_rate (realtime ") + r.error.field + ")";
-      else if (std::string(r.prefix) == "law") key = std::string("controller.") + r.error.field;
-      else key = std::string("sensors.") + r.prefix + "_bandwidth";
-      throw ConfigError(key, r.error.reason, "got " + format_number(r.error.value));
-    }
+}  // namespace
+
+ParamError Scenario::validate() const noexcept {
+  LASH_RETURN_IF_INVALID(schema::check_fields(*this));
+  if (!sensors.active()) return {};
+
+  // Sensors and the torque limit act through the RealtimeCompensator, which is a sampled controller.
+  const char* simulation_key = schema::key_of(*this, simulation);
+  if (!(simulation.sample_rate > 0.0))
+    return schema::error(simulation, simulation.sample_rate,
+                         "must be > 0 when [sensors] are active (the realtime compensator is sampled)",
+                         simulation.sample_rate)
+        .prepend(simulation_key);
+  if (is_adaptive(simulation.integrator))
+    return schema::error(simulation, simulation.integrator, "must be a fixed-step integrator when [sensors] are active",
+                         schema::enum_value(simulation.integrator),
+                         schema::name_of(kIntegratorNames, simulation.integrator))
+        .prepend(simulation_key);
+
+  // The compensator the simulator will configure: report its errors under the scenario key that sets
+  // the offending value (the law is the controller table, the filter bandwidths are sensors keys, the
+  // rest follows from the sample period).
+  const double Ts = simulation.dt * simulation.steps_per_sample();
+  const RealtimeParams<double> rp = sensors.compensator(controller, Ts);
+  ParamError e = rp.validate();
+  if (e.ok()) return {};
+  if (const char* rest = after_prefix(e.field, schema::key_of(rp, rp.law))) {
+    ParamError out(rest, e.reason, e.value, e.value_name);
+    return out.prepend(schema::key_of(*this, controller));
   }
+  const char* bandwidth = nullptr;
+  if (after_prefix(e.field, schema::key_of(rp, rp.motor_filter)))
+    bandwidth = schema::key_of(sensors, sensors.motor_filter_bandwidth);
+  else if (after_prefix(e.field, schema::key_of(rp, rp.load_filter)))
+    bandwidth = schema::key_of(sensors, sensors.load_filter_bandwidth);
+  if (bandwidth != nullptr) {
+    ParamError out(bandwidth, e.reason, e.value);
+    return out.prepend(schema::key_of(*this, sensors));
+  }
+  char reason[ParamError::kMessageSize];
+  std::snprintf(reason, sizeof reason, "gives the realtime compensator a %s that is %s", e.field, e.reason);
+  ParamError out(schema::key_of(simulation, simulation.sample_rate), reason, e.value);
+  return out.prepend(simulation_key);
 }
 
 }  // namespace lash::sim

@@ -4,6 +4,7 @@
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <cmath>
+#include <stdexcept>
 
 #include "lash/realtime/compensator.hpp"
 #include "lash/sim/closed_loop.hpp"
@@ -188,7 +189,11 @@ const char* state_name(int index) noexcept {
 }
 
 SimulationResult simulate(const Scenario& scenario) {
-  scenario.validate();
+  if (const ParamError e = scenario.validate(); !e.ok()) {
+    char msg[ParamError::kMessageSize];
+    e.format(msg, sizeof msg);
+    throw std::invalid_argument(msg);
+  }
   switch (scenario.simulation.integrator) {
     case Integrator::euler:
       return run<EulerStepper>(scenario, 1);

@@ -8,8 +8,8 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <stdexcept>
 
-#include "lash/io/config_error.hpp"
 #include "lash/integrators/auto_switch.hpp"
 #include "lash/sim/simulator.hpp"
 #include "paper_cases.hpp"
@@ -164,16 +164,16 @@ TEST(AutoSwitch, RestrictionsNameTheField) {
   sc.simulation.rtol = 2.0;
   try {
     (void)lash::sim::simulate(sc);
-    FAIL() << "expected ConfigError";
-  } catch (const lash::ConfigError& e) {
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("simulation.rtol"), std::string::npos) << e.what();
   }
   sc.simulation.rtol = 1e-6;
   sc.simulation.sample_rate = 1000.0;  // adaptive integrators need the continuous-time controller
   try {
     (void)lash::sim::simulate(sc);
-    FAIL() << "expected ConfigError";
-  } catch (const lash::ConfigError& e) {
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("simulation.integrator"), std::string::npos) << e.what();
   }
 }

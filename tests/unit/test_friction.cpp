@@ -88,14 +88,14 @@ TEST(Friction, ValidateNamesTheField) {
   p.v_s = 0.0;
   auto e = p.validate();
   ASSERT_FALSE(e.ok());
-  EXPECT_STREQ(e.field, "friction.v_s");
+  EXPECT_STREQ(e.field, "v_s");  // relative to FrictionParams; PlantParams prepends "friction."
   EXPECT_DOUBLE_EQ(e.value, 0.0);
   p = {};
   p.a2 = -1;
-  EXPECT_STREQ(p.validate().field, "friction.a2");
+  EXPECT_STREQ(p.validate().field, "a2");
   p = {};
   p.eps = std::nan("");
-  EXPECT_STREQ(p.validate().field, "friction.eps");
+  EXPECT_STREQ(p.validate().field, "eps");
 }
 
 }  // namespace

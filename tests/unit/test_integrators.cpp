@@ -11,8 +11,8 @@
 #include <functional>
 #include <random>
 #include <vector>
+#include <stdexcept>
 
-#include "lash/io/config_error.hpp"
 #include "lash/sim/closed_loop_jacobian.hpp"
 #include "lash/sim/simulator.hpp"
 #include "lash/integrators/rodas4.hpp"
@@ -250,19 +250,19 @@ TEST(Rosenbrock4, InvalidSettingsNameTheField) {
   sc.simulation.rtol = 0.0;
   try {
     (void)lash::sim::simulate(sc);
-    FAIL() << "expected ConfigError";
-  } catch (const lash::ConfigError& e) {
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("simulation.rtol"), std::string::npos) << e.what();
   }
   sc.simulation.rtol = 1e-6;
   sc.simulation.atol = -1.0;
-  EXPECT_THROW((void)lash::sim::simulate(sc), lash::ConfigError);
+  EXPECT_THROW((void)lash::sim::simulate(sc), std::invalid_argument);
   sc.simulation.atol = 1e-6;
   sc.simulation.sample_rate = 1000.0;  // sampled controllers keep the fixed-step integrators
   try {
     (void)lash::sim::simulate(sc);
-    FAIL() << "expected ConfigError";
-  } catch (const lash::ConfigError& e) {
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("simulation.integrator"), std::string::npos) << e.what();
   }
 }

@@ -114,7 +114,8 @@ TEST(OutputDir, UnderARegularFileIsAnErrorNamingThePath) {
   try {
     lash::io::prepare_output_dir(out);
     FAIL() << "no exception";
-  } catch (const lash::ConfigError& e) {  // OutputError is a ConfigError: exit status 2 in the CLI
+  } catch (const lash::io::OutputError& e) {  // an output failure: exit status 3 in the CLI
+    EXPECT_EQ(e.exit_status(), lash::io::ExitStatus::output);
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("--out:", 0), 0u) << m;
     EXPECT_NE(m.find(out.string()), std::string::npos) << m;
@@ -122,7 +123,7 @@ TEST(OutputDir, UnderARegularFileIsAnErrorNamingThePath) {
   try {
     lash::io::prepare_output_dir(d.path / "file");
     FAIL() << "no exception";
-  } catch (const lash::ConfigError& e) {
+  } catch (const lash::io::OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("is not a directory"), std::string::npos) << e.what();
   }
 }

@@ -1,5 +1,5 @@
-// One test per invalid parameter: each validate() names the field (full key path once prefixed by the
-// scenario) and the offending value.
+// One test per invalid parameter: Scenario::validate() names the field by its full key path and
+// the offending value, and the io layer turns it into the same message as an exception.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +7,8 @@
 #include <limits>
 #include <string>
 
-#include "lash/io/config_error.hpp"
+#include "lash/io/error.hpp"
+#include "lash/io/scenario.hpp"
 #include "lash/sim/scenario.hpp"
 
 namespace {
@@ -25,17 +26,27 @@ class InvalidParameter : public ::testing::TestWithParam<BadCase> {};
 TEST_P(InvalidParameter, MessageNamesKeyAndValue) {
   const BadCase& c = GetParam();
   lash::sim::Scenario sc;
-  ASSERT_NO_THROW(sc.validate());
+  ASSERT_TRUE(sc.validate().ok());
+  ASSERT_NO_THROW(lash::io::validate(sc));
   c.spoil(sc);
+  const lash::ParamError pe = sc.validate();
+  ASSERT_FALSE(pe.ok()) << c.key;
+  EXPECT_STREQ(pe.field, c.key);
+  if (std::isfinite(c.value)) EXPECT_EQ(pe.value, c.value);
+  else EXPECT_TRUE(std::isnan(pe.value));
   try {
-    sc.validate();
+    lash::io::validate(sc);
     FAIL() << "no error for " << c.key;
-  } catch (const lash::ConfigError& e) {
+  } catch (const lash::io::ConfigError& e) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind(std::string(c.key) + ": ", 0), 0u) << msg;
     EXPECT_EQ(e.key(), c.key);
-    if (std::isfinite(c.value)) EXPECT_NE(msg.find("(got " + lash::format_number(c.value) + ")"), std::string::npos) << msg;
+    EXPECT_EQ(e.exit_status(), lash::io::ExitStatus::bad_input);
+    if (std::isfinite(c.value)) EXPECT_NE(msg.find("(got " + lash::io::format_number(c.value) + ")"), std::string::npos) << msg;
     else EXPECT_NE(msg.find("(got nan)"), std::string::npos) << msg;
+    char buf[lash::ParamError::kMessageSize];
+    pe.format(buf, sizeof buf);
+    EXPECT_EQ(msg, buf);  // one formatter
   }
 }
 
@@ -93,7 +104,7 @@ TEST(ValidParameters, SampleRatesTheStepServes) {
   lash::sim::Scenario sc;
   for (double fs : {10000.0, 5000.0, 1000.0, 2500.0, 100.0}) {
     sc.simulation.sample_rate = fs;
-    EXPECT_NO_THROW(sc.validate()) << fs;
+    EXPECT_TRUE(sc.validate().ok()) << fs;
     EXPECT_EQ(sc.simulation.steps_per_sample(), static_cast<int>(std::lround(1e4 / fs)));
   }
 }

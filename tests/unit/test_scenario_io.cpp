@@ -9,10 +9,10 @@
 #include <string>
 
 #include "lash/control/presets.hpp"
-#include "lash/io/config_error.hpp"
+#include "lash/io/error.hpp"
 #include "lash/io/scenario.hpp"
 
-using lash::ConfigError;
+using lash::io::ConfigError;
 using lash::io::Override;
 using lash::io::parse_scenario;
 using lash::io::parse_scenario_file;

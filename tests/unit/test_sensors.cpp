@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "lash/io/config_error.hpp"
+#include "lash/io/scenario.hpp"
 #include "lash/sim/scenario.hpp"
 #include "lash/sim/sensors.hpp"
 
@@ -97,8 +97,8 @@ TEST(Sensors, Saturation) {
 TEST(Sensors, ValidateNamesTheField) {
   auto msg = [](const SensorParams& p) {
     try {
-      lash::throw_if_invalid(p.validate(), "sensors");
-    } catch (const lash::ConfigError& e) {
+      lash::io::throw_if_invalid(p.validate(), "sensors");
+    } catch (const lash::io::ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("ok");
@@ -127,23 +127,23 @@ TEST(Sensors, ScenarioRequiresASampledControllerAndAStableFilter) {
   lash::sim::Scenario sc;
   sc.sensors.load.counts_per_rev = 65536;
   try {
-    sc.validate();
+    lash::io::validate(sc);
     FAIL() << "expected ConfigError";
-  } catch (const lash::ConfigError& e) {
+  } catch (const lash::io::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("simulation.sample_rate: must be > 0 when [sensors] are active", 0), 0u)
         << e.what();
   }
   sc.simulation.sample_rate = 1000;
   sc.sensors.motor_filter_bandwidth = 2000;  // w Ts = 2: the tracking loop is unstable at 1 kHz
   try {
-    sc.validate();
+    lash::io::validate(sc);
     FAIL() << "expected ConfigError";
-  } catch (const lash::ConfigError& e) {
+  } catch (const lash::io::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("sensors.motor_filter_bandwidth: is too high for the sample period", 0), 0u)
         << e.what();
   }
   sc.sensors.motor_filter_bandwidth = 300;
-  EXPECT_NO_THROW(sc.validate());
+  EXPECT_NO_THROW(lash::io::validate(sc));
 }
 
 }  // namespace

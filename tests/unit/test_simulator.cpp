@@ -4,9 +4,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "lash/io/config_error.hpp"
 #include "lash/sim/closed_loop.hpp"
 #include "lash/sim/simulator.hpp"
 #include "paper_cases.hpp"
@@ -165,16 +165,16 @@ TEST(Simulator, RejectsBadSimulationSettings) {
   sc.simulation.sample_rate = 3000.0;  // 1/(3000 * 1e-4) = 3.33 steps
   try {
     (void)lash::sim::simulate(sc);
-    FAIL() << "expected ConfigError";
-  } catch (const lash::ConfigError& e) {
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("simulation.sample_rate"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("3000"), std::string::npos) << e.what();
   }
   sc.simulation.sample_rate = 20000.0;  // faster than the step
-  EXPECT_THROW((void)lash::sim::simulate(sc), lash::ConfigError);
+  EXPECT_THROW((void)lash::sim::simulate(sc), std::invalid_argument);
   sc.simulation.sample_rate = 0.0;
   sc.simulation.dt = -1e-4;
-  EXPECT_THROW((void)lash::sim::simulate(sc), lash::ConfigError);
+  EXPECT_THROW((void)lash::sim::simulate(sc), std::invalid_argument);
 }
 
 TEST(Simulator, DeterministicAndCountsWork) {

@@ -5,13 +5,17 @@
 // lash/analysis/error_system.hpp) is `stable` (all six roots in Re p < 0). Marginal counts as not
 // stable. The other parameters stay at their values in the ControllerParams given.
 //
-// Parameter names (one per quantity, as in the scenario files and the CLI):
+// Parameters (one per quantity). Those that are ControllerParams fields take their name and their
+// admissible domain from the field's schema (lash/control/controller_params.hpp), so they read as in
+// the scenario files and the CLI:
 //   KP1 KD1 KP2 KD2 k1        gains (gains.*)
 //   k0 k2 k3                  observer gains (friction_observer.k0, backlash_observer.k2/k3)
+//   G Js Jm K N0 fm v_s       nominal model (model.*); lambda (friction_observer.lambda)
+// Two are derived quantities:
 //   j                         friction pole lambda / v_s [1/s]; set by scaling friction_observer.lambda
 //   Gk0                       G k0 [N m/(rad s)]; set as k0 = value / model.G
-//   G Js Jm K N0 fm v_s       nominal model (model.*); lambda (friction_observer.lambda)
-// Admissible domain: Js Jm K N0 G v_s lambda j > 0; k1 any real; all others >= 0.
+// Admissible domain: range > 0 -> positive, >= 0 -> nonnegative, otherwise real (today: Js Jm K N0 G
+// v_s lambda j > 0; k1 any real; all others >= 0).
 //
 // stability_limits(): scans the admissible domain on a log grid around the nominal value (nominal
 // * 10^(+-decades), `points_per_decade` points per decade, plus 0 when admissible; base 1 when the

@@ -4,6 +4,7 @@
 // C++17, no allocation, usable on embedded targets.
 #include "lash/core/math.hpp"
 #include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
 #include "lash/model/plant.hpp"
 
 namespace lash {
@@ -14,10 +15,22 @@ enum class ControllerMode {
   observers_off = 1,  ///< "before compensation": same law with F_hat = w_hat = 0
   pure_pd = 2         ///< U = -KP1 (theta_e - theta_eref) - KD1 (theta_e' - theta_eref'), z_d = 0
 };
+constexpr schema::EnumName<ControllerMode> kControllerModeNames[] = {{"compensated", ControllerMode::compensated},
+                                                                     {"observers_off", ControllerMode::observers_off},
+                                                                     {"pure_pd", ControllerMode::pure_pd}};
 enum class MuNominal { printed = 0, consistent = 1 };        ///< docs/model.md §3.3
+constexpr schema::EnumName<MuNominal> kMuNominalNames[] = {{"printed", MuNominal::printed},
+                                                           {"consistent", MuNominal::consistent}};
 enum class J0ObserverVariant { A = 0, B = 1 };               ///< docs/model.md §4.3
-enum class CMode { fixed_initial = 0, online = 1, oracle = 2 };  ///< docs/model.md §4.2 (`true` in TOML = oracle)
+constexpr schema::EnumName<J0ObserverVariant> kJ0ObserverVariantNames[] = {{"A", J0ObserverVariant::A},
+                                                                           {"B", J0ObserverVariant::B}};
+enum class CMode { fixed_initial = 0, online = 1, oracle = 2 };  ///< docs/model.md §4.2
+/// The oracle is spelled "true" in scenario files (c_hat from the true j0).
+constexpr schema::EnumName<CMode> kCModeNames[] = {
+    {"fixed_initial", CMode::fixed_initial}, {"online", CMode::online}, {"true", CMode::oracle}};
 enum class AccelSource { oracle = 0, filter = 1 };           ///< docs/model.md §5.6
+constexpr schema::EnumName<AccelSource> kAccelSourceNames[] = {{"oracle", AccelSource::oracle},
+                                                               {"filter", AccelSource::filter}};
 
 /// The model the controller believes in ("supposed known" quantities). Defaults equal the plant's.
 template <typename T>
@@ -30,19 +43,7 @@ struct NominalModel {
   T j0 = T(0.1);  ///< true dead-zone magnitude, used only by c_mode = true (oracle) [rad]
   LoadTorqueScaling load_torque_scaling = LoadTorqueScaling::paper;
 
-  ParamError validate() const noexcept {
-    LASH_RETURN_IF_INVALID(detail::require_positive("model.Jm", Jm));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("model.fm", fm));
-    LASH_RETURN_IF_INVALID(detail::require_positive("model.Js", Js));
-    LASH_RETURN_IF_INVALID(detail::require_positive("model.K", K));
-    LASH_RETURN_IF_INVALID(detail::require_positive("model.N0", N0));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("model.a0", a0));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("model.a2", a2));
-    LASH_RETURN_IF_INVALID(detail::require_positive("model.G", G));
-    LASH_RETURN_IF_INVALID(detail::require_positive("model.v_s", v_s));
-    LASH_RETURN_IF_INVALID(detail::require_positive("model.j0", j0));
-    return {};
-  }
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
   /// The nominal model of a plant: what a controller "supposed to know" the plant would use.
   static NominalModel from_plant(const PlantParams<T>& p) noexcept {
     NominalModel m;
@@ -57,14 +58,7 @@ struct NominalModel {
 template <typename T>
 struct Gains {
   T KP1 = T(15), KD1 = T(0.5), KP2 = T(15), KD2 = T(0.3), k1 = T(1);
-  ParamError validate() const noexcept {
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("gains.KP1", KP1));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("gains.KD1", KD1));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("gains.KP2", KP2));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("gains.KD2", KD2));
-    LASH_RETURN_IF_INVALID(detail::require_finite("gains.k1", k1));
-    return {};
-  }
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
 };
 
 /// Friction observer, eq. (11): mu_hat' = -j mu_hat + j mu_c sgn_eps(theta_s') - k0 e_s.
@@ -75,13 +69,7 @@ struct FrictionObserverParams {
   MuNominal mu_nominal = MuNominal::consistent;
   T mu_hat0 = T(0);    ///< initial estimate
   T eps = T(1e-3);     ///< sign smoothing of the observer [rad/s]; 0 = exact sign
-  ParamError validate() const noexcept {
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction_observer.k0", k0));
-    LASH_RETURN_IF_INVALID(detail::require_positive("friction_observer.lambda", lambda));
-    LASH_RETURN_IF_INVALID(detail::require_finite("friction_observer.mu_hat0", mu_hat0));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction_observer.eps", eps));
-    return {};
-  }
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
 };
 
 /// Backlash-magnitude observer, eq. (38): j0_hat' = -k2 e_s - k3 e_s' (A) or -k2 e_s' - k3 e_s (B).
@@ -97,13 +85,9 @@ struct BacklashObserverParams {
   T j0_max = T(1);           ///< [rad]
   bool regressor = false;    ///< multiply (38) by tanh(c_hat dtheta / 2) (docs/model.md §4.4)
   ParamError validate() const noexcept {
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("backlash_observer.k2", k2));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("backlash_observer.k3", k3));
-    LASH_RETURN_IF_INVALID(detail::require_positive("backlash_observer.j0_hat0", j0_hat0));
-    LASH_RETURN_IF_INVALID(detail::require_positive("backlash_observer.j0_min", j0_min));
-    LASH_RETURN_IF_INVALID(detail::require_positive("backlash_observer.j0_max", j0_max));
+    LASH_RETURN_IF_INVALID(schema::check_fields(*this));
     if (projection && j0_hat0 > j0_max)
-      return {"backlash_observer.j0_hat0", "must be <= j0_max when projection is on", static_cast<double>(j0_hat0)};
+      return schema::error(*this, j0_hat0, "must be <= j0_max when projection is on", static_cast<double>(j0_hat0));
     return {};
   }
 };
@@ -114,12 +98,7 @@ struct FilterParams {
   T omega_f = T(200);  ///< z_d filter natural frequency [rad/s]
   T zeta = T(1);       ///< z_d filter damping [-]
   T omega_a = T(200);  ///< acceleration dirty-derivative bandwidth [rad/s]
-  ParamError validate() const noexcept {
-    LASH_RETURN_IF_INVALID(detail::require_positive("filters.omega_f", omega_f));
-    LASH_RETURN_IF_INVALID(detail::require_positive("filters.zeta", zeta));
-    LASH_RETURN_IF_INVALID(detail::require_positive("filters.omega_a", omega_a));
-    return {};
-  }
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
 };
 
 template <typename T>
@@ -133,17 +112,8 @@ struct ControllerParams {
   BacklashObserverParams<T> backlash_observer{};
   FilterParams<T> filters{};
 
-  ParamError validate() const noexcept {
-    if (static_cast<int>(mode) < 0 || static_cast<int>(mode) > 2)
-      return {"mode", "unknown controller mode", static_cast<double>(static_cast<int>(mode))};
-    LASH_RETURN_IF_INVALID(detail::require_sign("outer_loop_sign", outer_loop_sign));
-    LASH_RETURN_IF_INVALID(model.validate());
-    LASH_RETURN_IF_INVALID(gains.validate());
-    LASH_RETURN_IF_INVALID(friction_observer.validate());
-    LASH_RETURN_IF_INVALID(backlash_observer.validate());
-    LASH_RETURN_IF_INVALID(filters.validate());
-    return {};
-  }
+  /// Field ranges, then every nested table (describe() below).
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
 
   /// Friction-filter pole j = lambda / |v_s| [1/s] (docs/model.md §3.2).
   T friction_pole() const noexcept { return friction_observer.lambda / model.v_s; }
@@ -154,5 +124,78 @@ struct ControllerParams {
                                                               : model.a0 / model.G;
   }
 };
+
+// ------------------------------------------------------------------ schema (lash/core/schema.hpp)
+template <class V, class T>
+void describe(V& v, NominalModel<T>& m) {
+  v.number({"Jm", "kg m^2", "motor inertia", schema::positive()}, m.Jm);
+  v.number({"fm", "N m s/rad", "motor viscous friction", schema::nonnegative()}, m.fm);
+  v.number({"Js", "kg m^2", "load inertia", schema::positive()}, m.Js);
+  v.number({"K", "N m/rad", "link stiffness", schema::positive()}, m.K);
+  v.number({"N0", "", "reduction ratio", schema::positive()}, m.N0);
+  v.number({"a0", "N m", "Coulomb torque, for mu_c", schema::nonnegative()}, m.a0);
+  v.number({"a2", "N m s/rad", "viscous coefficient in F_hat", schema::nonnegative()}, m.a2);
+  v.number({"G", "N m", "torque per unit mu, pi P0 a^2 / 2", schema::positive()}, m.G);
+  v.number({"v_s", "rad/s", "Stribeck velocity, j = lambda / v_s", schema::positive()}, m.v_s);
+  v.number({"j0", "rad", "true dead-zone magnitude, used only by c_mode = true", schema::positive()}, m.j0);
+  v.enumeration({"load_torque_scaling", "", "S the controller assumes: paper (1) or physical (N0)"},
+                m.load_torque_scaling, kLoadTorqueScalingNames);
+}
+
+template <class V, class T>
+void describe(V& v, Gains<T>& g) {
+  v.number({"KP1", "N m/rad", "inner (motor) PD, proportional", schema::nonnegative()}, g.KP1);
+  v.number({"KD1", "N m s/rad", "inner PD, derivative", schema::nonnegative()}, g.KD1);
+  v.number({"KP2", "rad/rad", "outer (load) PD, proportional", schema::nonnegative()}, g.KP2);
+  v.number({"KD2", "s", "outer PD, derivative", schema::nonnegative()}, g.KD2);
+  v.number({"k1", "", "link-torque error gain (multiplies e_z)", schema::finite()}, g.k1);
+}
+
+template <class V, class T>
+void describe(V& v, FrictionObserverParams<T>& o) {
+  v.number({"k0", "1/(rad s)", "observer gain (G k0 = 1)", schema::nonnegative()}, o.k0);
+  v.number({"lambda", "rad/s^2", "filter constant, j = lambda / v_s", schema::positive()}, o.lambda);
+  v.enumeration({"mu_nominal", "", "mu_c: printed (pi a0 / (2 a^2 P0)) or consistent (a0 / G)"}, o.mu_nominal,
+                kMuNominalNames);
+  v.number({"mu_hat0", "", "initial estimate mu_hat(0)", schema::finite()}, o.mu_hat0);
+  v.number({"eps", "rad/s", "sign smoothing of the observer, 0 = exact sign", schema::nonnegative()}, o.eps);
+}
+
+template <class V, class T>
+void describe(V& v, BacklashObserverParams<T>& o) {
+  v.enumeration({"variant", "", "A: j0_hat' = -k2 e_s - k3 e_s'; B: -k2 e_s' - k3 e_s"}, o.variant,
+                kJ0ObserverVariantNames);
+  v.number({"k2", "", "observer gain", schema::nonnegative()}, o.k2);
+  v.number({"k3", "", "observer gain", schema::nonnegative()}, o.k3);
+  v.number({"j0_hat0", "rad", "initial estimate j0_hat(0)", schema::positive()}, o.j0_hat0);
+  v.enumeration({"c_mode", "", "c_hat: fixed_initial, online (1/(2 max(j0_hat, j0_min))) or true (oracle)"},
+                o.c_mode, kCModeNames);
+  v.number({"j0_min", "rad", "floor of j0_hat for c_mode = online", schema::positive()}, o.j0_min);
+  v.boolean({"projection", "", "keep j0_hat in [0, j0_max]"}, o.projection);
+  v.number({"j0_max", "rad", "upper bound of the projection", schema::positive()}, o.j0_max);
+  v.boolean({"regressor", "", "multiply (38) by tanh(c_hat dtheta / 2)"}, o.regressor);
+}
+
+template <class V, class T>
+void describe(V& v, FilterParams<T>& f) {
+  v.number({"omega_f", "rad/s", "z_d state-variable filter natural frequency", schema::positive()}, f.omega_f);
+  v.number({"zeta", "", "z_d filter damping", schema::positive()}, f.zeta);
+  v.number({"omega_a", "rad/s", "dirty-derivative bandwidth of the load acceleration", schema::positive()}, f.omega_a);
+}
+
+template <class V, class T>
+void describe(V& v, ControllerParams<T>& c) {
+  v.enumeration({"mode", "", "compensated, observers_off (F_hat = w_hat = 0) or pure_pd"}, c.mode,
+                kControllerModeNames);
+  v.number({"outer_loop_sign", "", "s_out of eq. (32): +1 printed, -1 corrected", schema::unit_sign()},
+           c.outer_loop_sign);
+  v.enumeration({"accel_source", "", "load acceleration for the law: oracle (the plant's) or filter"},
+                c.accel_source, kAccelSourceNames);
+  v.table({"model", "what the controller believes about the plant"}, c.model);
+  v.table({"gains", "PD gains and k1 (docs/model.md §5.3)"}, c.gains);
+  v.table({"friction_observer", "friction observer, eq. (11)"}, c.friction_observer);
+  v.table({"backlash_observer", "backlash-magnitude observer, eq. (38)"}, c.backlash_observer);
+  v.table({"filters", "derivative filters (docs/model.md §5.6)"}, c.filters);
+}
 
 }  // namespace lash

@@ -8,6 +8,7 @@
 
 #include "lash/core/math.hpp"
 #include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
 
 namespace lash {
 
@@ -19,6 +20,8 @@ struct ReferenceSample {
 };
 
 enum class ReferenceKind { sine = 0, step = 1 };
+constexpr schema::EnumName<ReferenceKind> kReferenceKindNames[] = {{"sine", ReferenceKind::sine},
+                                                                   {"step", ReferenceKind::step}};
 
 template <typename T>
 struct ReferenceParams {
@@ -29,19 +32,28 @@ struct ReferenceParams {
   T offset = T(0);        ///< [rad]
   T t0 = T(0);            ///< step time [s]
 
+  /// Field ranges, then: a sine needs a frequency > 0.
   ParamError validate() const noexcept {
-    if (static_cast<int>(kind) < 0 || static_cast<int>(kind) > 1)
-      return {"kind", "unknown reference kind", static_cast<double>(static_cast<int>(kind))};
-    LASH_RETURN_IF_INVALID(detail::require_finite("amplitude", amplitude));
-    if (kind == ReferenceKind::sine) LASH_RETURN_IF_INVALID(detail::require_positive("frequency", frequency));
-    LASH_RETURN_IF_INVALID(detail::require_finite("phase", phase));
-    LASH_RETURN_IF_INVALID(detail::require_finite("offset", offset));
-    LASH_RETURN_IF_INVALID(detail::require_finite("t0", t0));
+    LASH_RETURN_IF_INVALID(schema::check_fields(*this));
+    if (kind == ReferenceKind::sine && !(frequency > T(0)))
+      return schema::error(*this, frequency, "must be finite and > 0 for a sine", static_cast<double>(frequency));
     return {};
   }
   /// Period of a sine reference [s] (0 for a step).
   T period() const noexcept { return kind == ReferenceKind::sine ? T(1) / frequency : T(0); }
 };
+
+/// Schema of ReferenceParams (lash/core/schema.hpp): [reference].
+template <class V, class T>
+void describe(V& v, ReferenceParams<T>& r) {
+  v.enumeration({"kind", "", "sine: offset + A sin(2 pi f t + phase); step: offset + A for t >= t0"}, r.kind,
+                kReferenceKindNames);
+  v.number({"amplitude", "rad", "A", schema::finite()}, r.amplitude);
+  v.number({"frequency", "Hz", "sine frequency", schema::finite()}, r.frequency);
+  v.number({"phase", "rad", "sine phase", schema::finite()}, r.phase);
+  v.number({"offset", "rad", "constant added to the reference", schema::finite()}, r.offset);
+  v.number({"t0", "s", "step time", schema::finite()}, r.t0);
+}
 
 template <typename T>
 inline ReferenceSample<T> sample_reference(const ReferenceParams<T>& r, T t) noexcept {

@@ -1,51 +1,104 @@
 #pragma once
-// ParamError: the outcome of a parameter struct's validate().
+// ParamError: the outcome of a parameter struct's validate(), and the one formatter of
+// "key.path: reason (got value)" messages.
 //
-// Library headers used on embedded targets (model/, control/) cannot throw or allocate, so validate()
-// returns a value: the failing field's path (relative to the struct's owner, e.g. "backlash.j0"), a
-// reason ("must be > 0") and the offending value. An empty field means "valid". The C++20 layer
-// (lash/io/config_error.hpp) turns it into "plant.backlash.j0: must be > 0 (got -0.1)".
+// Library headers used on embedded targets (core/, model/, control/, realtime/) cannot throw or
+// allocate, so validate() returns a value: the dotted key path of the failing field relative to the
+// struct validate() was called on ("backlash.j0" from PlantParams, "j0" from BacklashParams), a
+// reason ("must be finite and > 0") and the offending value. The path and the reason are held in
+// fixed buffers (nested structs prepend their key on the way out; no allocation), truncated if they
+// ever exceed them. An empty path means "valid".
 //
-// Real-time: all functions here are constexpr/noexcept, no allocation. C++17-compatible.
-#include <cmath>
+// format_message() is the single place that lays out "key: reason (detail)"; ParamError::format()
+// and the io layer's exceptions (lash/io/error.hpp) both use it.
+//
+// Real-time: noexcept, no allocation (snprintf into caller buffers). C++17.
+#include <cstddef>
+#include <cstdio>
 
 namespace lash {
 
+/// "key: reason (detail)" into buf (snprintf semantics: returns the length it needed). An empty or
+/// null key gives "reason (detail)"; an empty or null detail drops the parentheses.
+inline int format_message(char* buf, std::size_t n, const char* key, const char* reason, const char* detail) noexcept {
+  const bool has_key = key != nullptr && key[0] != '\0';
+  const bool has_detail = detail != nullptr && detail[0] != '\0';
+  const char* r = reason != nullptr ? reason : "";
+  if (has_key && has_detail) return std::snprintf(buf, n, "%s: %s (%s)", key, r, detail);
+  if (has_key) return std::snprintf(buf, n, "%s: %s", key, r);
+  if (has_detail) return std::snprintf(buf, n, "%s (%s)", r, detail);
+  return std::snprintf(buf, n, "%s", r);
+}
+
+/// A number as messages and config files spell it: %.12g ("0.1", "-0.001", "inf", "nan").
+inline int format_number(char* buf, std::size_t n, double v) noexcept { return std::snprintf(buf, n, "%.12g", v); }
+
 struct ParamError {
-  const char* field = nullptr;   ///< dotted path of the offending field; nullptr when valid
-  const char* reason = nullptr;  ///< e.g. "must be > 0"
-  double value = 0.0;            ///< the offending value (enums: their integer value)
-  constexpr bool ok() const noexcept { return field == nullptr; }
+  static constexpr std::size_t kPathSize = 80;
+  static constexpr std::size_t kReasonSize = 160;
+  /// A buffer this large always holds format()'s message (with a prefix of up to 63 characters).
+  static constexpr std::size_t kMessageSize = 384;
+
+  char field[kPathSize] = {};     ///< dotted key path of the offending field; empty when valid
+  char reason[kReasonSize] = {};  ///< e.g. "must be finite and > 0"
+  double value = 0.0;             ///< the offending value (enums: their integer value)
+  const char* value_name = nullptr;  ///< enums: the value's name when it has one (static storage)
+
+  ParamError() noexcept = default;
+  ParamError(const char* key, const char* why, double got, const char* got_name = nullptr) noexcept
+      : value(got), value_name(got_name) {
+    copy(field, kPathSize, key);
+    copy(reason, kReasonSize, why);
+  }
+
+  bool ok() const noexcept { return field[0] == '\0'; }
+
+  /// Make the path relative to the owner of this struct: "j0" -> "backlash.j0".
+  ParamError& prepend(const char* key) noexcept {
+    if (ok() || key == nullptr || key[0] == '\0') return *this;
+    char old[kPathSize];
+    copy(old, kPathSize, field);
+    std::size_t at = append(field, kPathSize, 0, key);
+    at = append(field, kPathSize, at, ".");
+    append(field, kPathSize, at, old);
+    return *this;
+  }
+
+  /// "[prefix.]field: reason (got value)", or "ok". Returns snprintf's result.
+  int format(char* buf, std::size_t n, const char* prefix = nullptr) const noexcept {
+    if (ok()) return std::snprintf(buf, n, "ok");
+    char key[kPathSize + 64];
+    std::size_t at = 0;
+    if (prefix != nullptr && prefix[0] != '\0') at = append(key, sizeof key, append(key, sizeof key, 0, prefix), ".");
+    append(key, sizeof key, at, field);
+    char detail[64];
+    format_detail(detail, sizeof detail);
+    return format_message(buf, n, key, reason, detail);
+  }
+  /// The parenthesised part of the message: "got -0.1", "got rosenbrock4".
+  int format_detail(char* buf, std::size_t n) const noexcept {
+    if (value_name != nullptr) return std::snprintf(buf, n, "got %s", value_name);
+    char number[40];
+    format_number(number, sizeof number, value);
+    return std::snprintf(buf, n, "got %s", number);
+  }
+
+ private:
+  static void copy(char* dst, std::size_t n, const char* src) noexcept { append(dst, n, 0, src); }
+  /// Write src at dst[at], truncating to the buffer; returns the new length.
+  static std::size_t append(char* dst, std::size_t n, std::size_t at, const char* src) noexcept {
+    if (src == nullptr) src = "";
+    for (; at + 1 < n && *src != '\0'; ++at, ++src) dst[at] = *src;
+    if (at < n) dst[at] = '\0';
+    return at;
+  }
 };
 
-namespace detail {
-template <typename T>
-inline ParamError require_positive(const char* field, T v) noexcept {
-  if (!(v > T(0)) || !std::isfinite(v)) return {field, "must be finite and > 0", static_cast<double>(v)};
-  return {};
-}
-template <typename T>
-inline ParamError require_nonnegative(const char* field, T v) noexcept {
-  if (!(v >= T(0)) || !std::isfinite(v)) return {field, "must be finite and >= 0", static_cast<double>(v)};
-  return {};
-}
-template <typename T>
-inline ParamError require_finite(const char* field, T v) noexcept {
-  if (!std::isfinite(v)) return {field, "must be finite", static_cast<double>(v)};
-  return {};
-}
-template <typename T>
-inline ParamError require_sign(const char* field, T v) noexcept {
-  if (!(v == T(1) || v == T(-1))) return {field, "must be +1 or -1", static_cast<double>(v)};
-  return {};
-}
-}  // namespace detail
-
 /// Evaluate a ParamError-returning expression and return it from the caller if it failed.
-#define LASH_RETURN_IF_INVALID(expr)              \
-  do {                                            \
-    const ::lash::ParamError lash_err_ = (expr);  \
-    if (!lash_err_.ok()) return lash_err_;        \
+#define LASH_RETURN_IF_INVALID(expr)             \
+  do {                                           \
+    const ::lash::ParamError lash_err_ = (expr); \
+    if (!lash_err_.ok()) return lash_err_;       \
   } while (0)
 
 }  // namespace lash

@@ -4,7 +4,7 @@
 //
 // Atomic write: the content goes to `<name>.tmp.<pid>` in the destination folder, is flushed and
 // closed, then renamed over `<name>` (std::filesystem::rename, atomic on POSIX within a file system).
-// On any failure the temporary file is removed and OutputError is thrown; the destination is never
+// On any failure the temporary file is removed and OutputError (lash/io/error.hpp, exit status 3) is thrown; the destination is never
 // left half-written.
 #include <filesystem>
 #include <optional>
@@ -14,19 +14,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lash/io/config_error.hpp"
+#include "lash/io/error.hpp"
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 #include "lash/sim/trajectory.hpp"
 
 namespace lash::io {
-
-/// A file or folder that cannot be created or written. Derives from ConfigError so the CLI reports it
-/// with exit status 2 ("--out: cannot create directory (/proc/lash: ...)").
-class OutputError : public ConfigError {
- public:
-  using ConfigError::ConfigError;
-};
 
 /// Write `content` to `path` atomically (temporary file in the same folder + rename).
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);

@@ -6,7 +6,10 @@
 // The preset is the file's top-level `preset` key unless the caller passes one (a CLI --preset wins).
 // [controller.model] fields that the file does not give default to the plant's values as read.
 //
-// Every failure is a lash::ConfigError whose message names the full key path and the value:
+// Keys, units, ranges and defaults come from the structs' schemas (describe() beside each struct,
+// lash/core/schema.hpp); this layer adds only file-level keys (preset, runs, baseline).
+//
+// Every failure is a lash::io::ConfigError whose message names the full key path and the value:
 //   "plant.Js: expected a number (got string \"abc\")"
 //   "plant.backlash.jo: unknown key (did you mean plant.backlash.j0?) (got 0.2)"
 //   "plant.backlash.j0: must be finite and > 0 (got -0.1)"
@@ -21,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lash/control/controller_params.hpp"
+#include "lash/io/error.hpp"
 #include "lash/sim/scenario.hpp"
 
 namespace lash::io {
@@ -58,9 +62,13 @@ struct NamedRun {
   sim::Scenario scenario;
 };
 
+/// Throw ConfigError for the first invalid field of `scenario` (Scenario::validate()), e.g.
+/// "plant.backlash.j0: must be finite and > 0 (got -0.1)".
+void validate(const sim::Scenario& scenario);
+
 /// Parse scenario text. `source` names it in messages. `preset`, when given, overrides the file's
 /// `preset` key; `overrides` are applied after the file's keys, through the same key table.
-/// The result is validated (Scenario::validate()).
+/// The result is validated (io::validate()).
 ScenarioFile parse_scenario_file(std::string_view text, const std::string& source,
                                  const std::optional<std::string>& preset = {},
                                  const std::vector<Override>& overrides = {});
@@ -84,8 +92,21 @@ std::string scenario_to_toml(const sim::Scenario& scenario);
 /// initial.theta_e as null when unset).
 nlohmann::json scenario_to_json(const sim::Scenario& scenario);
 
-/// Every key path the format knows (e.g. "plant.backlash.j0"), for documentation and suggestions.
+/// Every key path the format knows (e.g. "plant.backlash.j0"), for documentation and suggestions:
+/// the schema's keys of sim::Scenario, then the file-level keys (runs.*, preset).
 std::vector<std::string> known_keys();
+
+/// One key of the scenario format as its struct's schema declares it.
+struct KeyInfo {
+  std::string key;            ///< full path, "plant.backlash.j0"
+  std::string type;           ///< number | integer | bool | string | one of the enum's names ("sine | step")
+  std::string unit;           ///< "rad", "" when dimensionless
+  std::string default_value;  ///< as written in a scenario file ("0.1", "\"sine\"", "false"); "" when unset
+  std::string range;          ///< "finite and > 0", "in (0, 1)", "" when any value is valid
+  std::string description;
+};
+/// The schema of sim::Scenario, key by key, in file order (defaults of a default-constructed Scenario).
+std::vector<KeyInfo> key_table();
 
 /// Enum spellings shared by the loader and the writers.
 std::string_view to_string(ControllerMode m) noexcept;

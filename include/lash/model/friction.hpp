@@ -16,11 +16,16 @@
 
 #include "lash/core/math.hpp"
 #include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
 #include "lash/model/sign.hpp"
 
 namespace lash {
 
 enum class FrictionModel { tustin_level = 0, tustin_excess = 1, tustin_gauss = 2, paper_dynamic = 3 };
+constexpr schema::EnumName<FrictionModel> kFrictionModelNames[] = {{"tustin_level", FrictionModel::tustin_level},
+                                                                   {"tustin_excess", FrictionModel::tustin_excess},
+                                                                   {"tustin_gauss", FrictionModel::tustin_gauss},
+                                                                   {"paper_dynamic", FrictionModel::paper_dynamic}};
 
 template <typename T>
 struct FrictionParams {
@@ -34,19 +39,8 @@ struct FrictionParams {
   T G = T(16);        ///< paper_dynamic: torque per unit mu, G = pi P0 a^2 / 2 [N m]
   T lambda = T(1);    ///< paper_dynamic: filter constant, j = lambda / v_s [rad/s^2]
 
-  ParamError validate() const noexcept {
-    if (static_cast<int>(model) < 0 || static_cast<int>(model) > 3)
-      return {"friction.model", "unknown friction model", static_cast<double>(static_cast<int>(model))};
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.a0", a0));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.a1", a1));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.a2", a2));
-    LASH_RETURN_IF_INVALID(detail::require_positive("friction.v_s", v_s));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.eps", eps));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("friction.stick_band", stick_band));
-    LASH_RETURN_IF_INVALID(detail::require_positive("friction.G", G));
-    LASH_RETURN_IF_INVALID(detail::require_positive("friction.lambda", lambda));
-    return {};
-  }
+  /// Field ranges (describe() below).
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
 
   /// Break-away (static) friction level |F(0+)| [N m].
   T static_level() const noexcept {
@@ -57,6 +51,20 @@ struct FrictionParams {
   /// paper_dynamic nominal friction coefficient mu_c = a0 / G.
   T mu_c() const noexcept { return a0 / G; }
 };
+
+/// Schema of FrictionParams (lash/core/schema.hpp): names, units, ranges of [plant.friction].
+template <class V, class T>
+void describe(V& v, FrictionParams<T>& p) {
+  v.enumeration({"model", "", "friction law (docs/model.md §2.3)"}, p.model, kFrictionModelNames);
+  v.number({"a0", "N m", "Coulomb torque", schema::nonnegative()}, p.a0);
+  v.number({"a1", "N m", "stiction torque (tustin_excess: excess over a0)", schema::nonnegative()}, p.a1);
+  v.number({"a2", "N m s/rad", "viscous coefficient", schema::nonnegative()}, p.a2);
+  v.number({"v_s", "rad/s", "Stribeck velocity", schema::positive()}, p.v_s);
+  v.number({"eps", "rad/s", "sign smoothing, 0 = exact sign", schema::nonnegative()}, p.eps);
+  v.number({"stick_band", "rad/s", "Karnopp stick band, 0 = off", schema::nonnegative()}, p.stick_band);
+  v.number({"G", "N m", "paper_dynamic: torque per unit mu, pi P0 a^2 / 2", schema::positive()}, p.G);
+  v.number({"lambda", "rad/s^2", "paper_dynamic: filter constant, j = lambda / v_s", schema::positive()}, p.lambda);
+}
 
 /// Static (memoryless) part of the friction torque for velocity v, before any stick handling [N m].
 /// For paper_dynamic this is G*mu + a2 v with the given internal state mu.

@@ -3,9 +3,13 @@
 //   paper    J_s theta_s'' + F = C       (eq. 20a as printed; S = 1)
 //   physical J_s theta_s'' + F = N0 C    (the gear multiplies the torque by its ratio; S = N0)
 // C++17, constexpr.
+#include "lash/core/schema.hpp"
+
 namespace lash {
 
 enum class LoadTorqueScaling { paper = 0, physical = 1 };
+constexpr schema::EnumName<LoadTorqueScaling> kLoadTorqueScalingNames[] = {{"paper", LoadTorqueScaling::paper},
+                                                                           {"physical", LoadTorqueScaling::physical}};
 
 /// The factor S on C in the load equation: 1 (paper) or N0 (physical).
 template <typename T>

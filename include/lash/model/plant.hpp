@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 
+#include "lash/core/schema.hpp"
 #include "lash/model/friction.hpp"
 #include "lash/model/load_torque_scaling.hpp"
 #include "lash/model/transmission.hpp"
@@ -30,19 +31,25 @@ struct PlantParams {
   FrictionParams<T> friction{};
   BacklashParams<T> backlash{};
 
-  ParamError validate() const noexcept {
-    LASH_RETURN_IF_INVALID(detail::require_positive("Jm", Jm));
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative("fm", fm));
-    LASH_RETURN_IF_INVALID(detail::require_positive("Js", Js));
-    LASH_RETURN_IF_INVALID(detail::require_positive("K", K));
-    LASH_RETURN_IF_INVALID(detail::require_positive("N0", N0));
-    LASH_RETURN_IF_INVALID(friction.validate());
-    LASH_RETURN_IF_INVALID(backlash.validate());
-    return {};
-  }
+  /// Field ranges, then friction and backlash (describe() below).
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
   /// Factor S on C in the load equation.
   T load_scale() const noexcept { return load_torque_scale(load_torque_scaling, N0); }
 };
+
+/// Schema of PlantParams (lash/core/schema.hpp): [plant].
+template <class V, class T>
+void describe(V& v, PlantParams<T>& p) {
+  v.number({"Jm", "kg m^2", "motor inertia", schema::positive()}, p.Jm);
+  v.number({"fm", "N m s/rad", "motor viscous friction", schema::nonnegative()}, p.fm);
+  v.number({"Js", "kg m^2", "load inertia", schema::positive()}, p.Js);
+  v.number({"K", "N m/rad", "link stiffness", schema::positive()}, p.K);
+  v.number({"N0", "", "reduction ratio", schema::positive()}, p.N0);
+  v.enumeration({"load_torque_scaling", "", "S in Js theta_s'' + F = S C: paper (S = 1) or physical (S = N0)"},
+                p.load_torque_scaling, kLoadTorqueScalingNames);
+  v.table({"friction", "load friction (docs/model.md §2.3)"}, p.friction);
+  v.table({"backlash", "dead zone of the transmission (docs/model.md §2.2)"}, p.backlash);
+}
 
 /// Indices of the plant state vector.
 struct PlantIndex {

@@ -16,11 +16,16 @@
 
 #include "lash/core/fast_tanh.hpp"
 #include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
 
 namespace lash {
 
 enum class BacklashModel { sigmoid = 0, deadzone = 1, none = 2 };
+constexpr schema::EnumName<BacklashModel> kBacklashModelNames[] = {
+    {"sigmoid", BacklashModel::sigmoid}, {"deadzone", BacklashModel::deadzone}, {"none", BacklashModel::none}};
 enum class DeadzoneHalfwidth { j0 = 0, four_j0 = 1 };
+constexpr schema::EnumName<DeadzoneHalfwidth> kDeadzoneHalfwidthNames[] = {{"j0", DeadzoneHalfwidth::j0},
+                                                                           {"4j0", DeadzoneHalfwidth::four_j0}};
 
 template <typename T>
 struct BacklashParams {
@@ -28,14 +33,20 @@ struct BacklashParams {
   T j0 = T(0.1);  ///< dead-zone magnitude (half-width) [rad]
   DeadzoneHalfwidth deadzone_halfwidth = DeadzoneHalfwidth::j0;  ///< deadzone model only: h = j0 or 4 j0
 
-  ParamError validate() const noexcept {
-    if (static_cast<int>(model) < 0 || static_cast<int>(model) > 2)
-      return {"backlash.model", "unknown backlash model", static_cast<double>(static_cast<int>(model))};
-    LASH_RETURN_IF_INVALID(detail::require_positive("backlash.j0", j0));
-    return {};
-  }
+  /// Field ranges (describe() below).
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
   T halfwidth() const noexcept { return deadzone_halfwidth == DeadzoneHalfwidth::four_j0 ? T(4) * j0 : j0; }
 };
+
+/// Schema of BacklashParams (lash/core/schema.hpp): [plant.backlash].
+template <class V, class T>
+void describe(V& v, BacklashParams<T>& p) {
+  v.enumeration({"model", "", "transmission law: sigmoid (eq. 15), deadzone (exact), none (linear spring)"}, p.model,
+                kBacklashModelNames);
+  v.number({"j0", "rad", "dead-zone magnitude (half-width)", schema::positive()}, p.j0);
+  v.enumeration({"deadzone_halfwidth", "", "deadzone model only: half-width h = j0 or 4 j0"}, p.deadzone_halfwidth,
+                kDeadzoneHalfwidthNames);
+}
 
 /// The paper's sigmoid term: w = -4 K j0 tanh(c dtheta / 2), eq. (18) and (35) [N m].
 template <typename T>

@@ -124,13 +124,7 @@ class RealtimeCompensator {
     configured_ = false;
     initialised_ = false;
     ConfigureResult r;
-    r.error = p.law.validate();
-    if (!r.error.ok()) { r.prefix = "law"; return r; }
-    r.error = p.motor_filter.validate(p.sample_period);
-    if (!r.error.ok()) { r.prefix = "motor_filter"; return r; }
-    r.error = p.load_filter.validate(p.sample_period);
-    if (!r.error.ok()) { r.prefix = "load_filter"; return r; }
-    r.error = p.validate();
+    r.error = p.validate();  // key paths from RealtimeParams' schema: "law.gains.KP1", "motor_filter.bandwidth"
     if (!r.error.ok()) return r;
     p_ = p;
     p_.law.accel_source = p.acceleration == SignalSource::measured ? AccelSource::oracle : AccelSource::filter;

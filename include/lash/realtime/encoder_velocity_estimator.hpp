@@ -21,10 +21,13 @@
 
 #include "lash/core/math.hpp"
 #include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
 
 namespace lash {
 
 enum class VelocityFilterKind : std::uint8_t { tracking = 0, dirty_derivative = 1 };
+constexpr schema::EnumName<VelocityFilterKind> kVelocityFilterKindNames[] = {
+    {"tracking", VelocityFilterKind::tracking}, {"dirty_derivative", VelocityFilterKind::dirty_derivative}};
 
 template <typename T>
 struct VelocityFilterParams {
@@ -32,24 +35,34 @@ struct VelocityFilterParams {
   T bandwidth = T(300);  ///< w [rad/s]
   T zeta = T(1);         ///< tracking loop damping [-]
 
+  /// Field ranges (describe() below).
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
+  /// Field ranges, then stability of the filter at sample period Ts.
   ParamError validate(T Ts) const noexcept {
-    if (static_cast<int>(kind) > 1)
-      return {"kind", "unknown velocity filter kind", static_cast<double>(static_cast<int>(kind))};
-    LASH_RETURN_IF_INVALID(detail::require_positive("bandwidth", bandwidth));
-    LASH_RETURN_IF_INVALID(detail::require_positive("zeta", zeta));
+    LASH_RETURN_IF_INVALID(validate());
     const T x = bandwidth * Ts;
     if (kind == VelocityFilterKind::dirty_derivative) {
-      if (x > T(1)) return {"bandwidth", "must satisfy bandwidth * sample_period <= 1", static_cast<double>(bandwidth)};
+      if (x > T(1))
+        return schema::error(*this, bandwidth, "must satisfy bandwidth * sample_period <= 1",
+                             static_cast<double>(bandwidth));
     } else {
       const T alpha = T(2) * zeta * x;
       if (!(alpha < T(2)) || !(T(4) - T(2) * alpha - x * x > T(0)))
-        return {"bandwidth",
-                "is too high for the sample period (tracking loop unstable: needs 4 - 4 zeta w Ts - (w Ts)^2 > 0)",
-                static_cast<double>(bandwidth)};
+        return schema::error(*this, bandwidth,
+                             "is too high for the sample period (tracking loop unstable: needs 4 - 4 zeta w Ts - (w Ts)^2 > 0)",
+                             static_cast<double>(bandwidth));
     }
     return {};
   }
 };
+
+/// Schema of VelocityFilterParams (lash/core/schema.hpp).
+template <class V, class T>
+void describe(V& v, VelocityFilterParams<T>& p) {
+  v.enumeration({"kind", "", "tracking (type-2 loop) or dirty_derivative"}, p.kind, kVelocityFilterKindNames);
+  v.number({"bandwidth", "rad/s", "filter bandwidth w", schema::positive()}, p.bandwidth);
+  v.number({"zeta", "", "tracking loop damping", schema::positive()}, p.zeta);
+}
 
 /// Velocity (and acceleration) estimator from one encoder's positions (see the header comment).
 /// `last`/`gap`: the last accepted reading and the samples since (plausibility, dead reckoning).

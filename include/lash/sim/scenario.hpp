@@ -1,12 +1,16 @@
 #pragma once
 // A scenario: everything one simulation run needs (plant, controller, reference, initial state,
-// integration settings). Plain values; validate() throws lash::ConfigError naming the key path
-// exactly as it is spelled in a scenario TOML file (docs/scenarios.md).
+// integration settings). Plain values. The schema (describe() of each struct, lash/core/schema.hpp)
+// names every key exactly as a scenario TOML file spells it (docs/scenarios.md); validate() returns
+// the first invalid field as a ParamError with its full key path ("plant.backlash.j0"). The io layer
+// (lash/io/scenario.hpp) turns it into an exception and a message.
 #include <optional>
 #include <string>
 
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
+#include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
 #include "lash/model/plant.hpp"
 #include "lash/sim/sensors.hpp"
 
@@ -21,6 +25,11 @@ namespace lash::sim {
 /// RODAS4 while it is, switched on a spectral-radius test (lash/integrators/auto_switch.hpp); same
 /// tolerances, rows and restrictions as rosenbrock4.
 enum class Integrator { euler = 0, rk4 = 1, dopri5 = 2, rosenbrock4 = 3, auto_switch = 4 };
+constexpr schema::EnumName<Integrator> kIntegratorNames[] = {{"euler", Integrator::euler},
+                                                             {"rk4", Integrator::rk4},
+                                                             {"dopri5", Integrator::dopri5},
+                                                             {"rosenbrock4", Integrator::rosenbrock4},
+                                                             {"auto", Integrator::auto_switch}};
 
 /// Whether the integrator chooses its own steps (rtol/atol; rows from dense output).
 constexpr bool is_adaptive(Integrator i) noexcept {
@@ -41,8 +50,28 @@ struct SimulationParams {
 
   /// Integration steps per controller sample (1 when continuous). Valid only after validate().
   int steps_per_sample() const noexcept;
+  /// Field ranges, then the rules between dt, duration, sample_rate and the integrator.
   ParamError validate() const noexcept;
 };
+
+/// Schema of SimulationParams (lash/core/schema.hpp): [simulation].
+template <class V>
+void describe(V& v, SimulationParams& s) {
+  v.number({"duration", "s", "simulated time", schema::positive()}, s.duration);
+  v.number({"dt", "s", "integration step", schema::positive()}, s.dt);
+  v.number({"sample_rate", "Hz", "controller rate; 0 = continuous-time controller", schema::nonnegative(),
+            "0 = continuous"},
+           s.sample_rate);
+  v.integer({"decimation", "", "record every N integration steps", schema::at_least(1)}, s.decimation);
+  v.enumeration({"integrator", "", "euler, rk4, dopri5 (fixed step); rosenbrock4, auto (adaptive)"}, s.integrator,
+                kIntegratorNames);
+  v.number({"rtol", "", "rosenbrock4 / auto: relative tolerance per step", schema::open_interval(0.0, 1.0)}, s.rtol);
+  v.number({"atol", "", "rosenbrock4 / auto: absolute tolerance per step", schema::positive()}, s.atol);
+  v.number({"max_position", "rad", "divergence bound on |theta_e|, |theta_s|", schema::positive()}, s.max_position);
+  v.number({"max_velocity", "rad/s", "divergence bound on |dtheta_e|, |dtheta_s|", schema::positive()},
+           s.max_velocity);
+  v.number({"max_state", "", "divergence bound on every other state", schema::positive()}, s.max_state);
+}
 
 struct InitialState {
   double theta_s = 0.0;                ///< [rad]
@@ -52,6 +81,17 @@ struct InitialState {
   double mu = 0.0;                     ///< paper_dynamic friction state
   ParamError validate() const noexcept;
 };
+
+/// Schema of InitialState (lash/core/schema.hpp): [initial].
+template <class V>
+void describe(V& v, InitialState& s) {
+  v.number({"theta_s", "rad", "load position", schema::finite()}, s.theta_s);
+  v.number({"dtheta_s", "rad/s", "load velocity", schema::finite()}, s.dtheta_s);
+  v.optional_number({"theta_e", "rad", "motor position; default N0 theta_s (no link deflection)", schema::finite()},
+                    s.theta_e);
+  v.number({"dtheta_e", "rad/s", "motor velocity (not implied by dtheta_s)", schema::finite()}, s.dtheta_e);
+  v.number({"mu", "", "paper_dynamic friction state", schema::finite()}, s.mu);
+}
 
 struct Scenario {
   std::string name = "scenario";
@@ -63,8 +103,10 @@ struct Scenario {
   SimulationParams simulation{};
   SensorParams sensors{};  ///< encoders, delay, torque limit (defaults: ideal; lash/sim/sensors.hpp)
 
-  /// Throws lash::ConfigError("plant.backlash.j0: must be finite and > 0 (got -0.1)") etc.
-  void validate() const;
+  /// The first invalid field with its full key path ("plant.backlash.j0: must be finite and > 0",
+  /// value -0.1), then the rules that tie the tables together (sensors need a sampled controller and
+  /// a compensator that is stable at its sample period). ok() when the scenario can run.
+  ParamError validate() const noexcept;
   /// Tracking (sine reference) or regulation (step).
   bool is_tracking() const noexcept { return reference.kind == ReferenceKind::sine; }
   /// The plant state at t = 0 from `initial` (theta_e defaults to N0 theta_s: no link deflection).
@@ -78,5 +120,20 @@ struct Scenario {
     return x;
   }
 };
+
+/// Schema of Scenario: the tables of a scenario file.
+template <class V>
+void describe(V& v, Scenario& s) {
+  v.text({"name", "", "names the output folder OUT/<name>/"}, s.name);
+  v.text({"description", "", "free text, copied to run.json"}, s.description);
+  v.table({"plant", "the actuator (docs/model.md §2)"}, s.plant);
+  // Readers: [controller.model] keys that are not given take the plant's values as read.
+  v.derive([&s] { s.controller.model = NominalModel<double>::from_plant(s.plant); });
+  v.table({"controller", "the compensating controller (docs/model.md §3-§5)"}, s.controller);
+  v.table({"reference", "desired load position"}, s.reference);
+  v.table({"initial", "initial plant state"}, s.initial);
+  v.table({"simulation", "integration settings"}, s.simulation);
+  v.table({"sensors", "encoders, delay and torque limit of the sampled bench"}, s.sensors);
+}
 
 }  // namespace lash::sim

@@ -23,23 +23,34 @@
 #include "lash/realtime/compensator.hpp"
 #include "lash/core/math.hpp"
 #include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
 
 namespace lash::sim {
 
 struct EncoderParams {
   double counts_per_rev = 0.0;  ///< counts per revolution of this shaft; 0 = ideal (no quantisation)
   double noise_std = 0.0;       ///< Gaussian noise on the angle before quantisation [rad]
-  /// `counts_key`/`noise_key`: the field names to report (e.g. "motor_counts_per_rev").
-  ParamError validate(const char* counts_key, const char* noise_key) const noexcept {
-    if (!(counts_per_rev >= 0.0) || !std::isfinite(counts_per_rev))
-      return {counts_key, "must be finite and >= 0 (0 = ideal)", counts_per_rev};
-    if (counts_per_rev > 0.0 && counts_per_rev < 4.0) return {counts_key, "must be >= 4 (or 0 = ideal)", counts_per_rev};
-    LASH_RETURN_IF_INVALID(detail::require_nonnegative(noise_key, noise_std));
-    return {};
-  }
+  /// Field ranges (describe() below), then: a quantising encoder has at least 4 counts.
+  ParamError validate() const noexcept;
   bool ideal() const noexcept { return counts_per_rev == 0.0 && noise_std == 0.0; }
   double quantum() const noexcept { return counts_per_rev > 0.0 ? 2.0 * pi / counts_per_rev : 0.0; }
 };
+
+/// Schema of EncoderParams (lash/core/schema.hpp): [sensors.motor], [sensors.load].
+template <class V>
+void describe(V& v, EncoderParams& e) {
+  v.number({"counts_per_rev", "", "counts per revolution of this shaft", schema::nonnegative(), "0 = ideal"},
+           e.counts_per_rev);
+  v.number({"noise_std", "rad", "Gaussian noise on the angle before quantisation", schema::nonnegative()},
+           e.noise_std);
+}
+
+inline ParamError EncoderParams::validate() const noexcept {
+  LASH_RETURN_IF_INVALID(schema::check_fields(*this));
+  if (counts_per_rev > 0.0 && counts_per_rev < 4.0)
+    return schema::error(*this, counts_per_rev, "must be >= 4 (or 0 = ideal)", counts_per_rev);
+  return {};
+}
 
 struct SensorParams {
   EncoderParams motor{};   ///< encoder on theta_e (reducer input / motor shaft)
@@ -56,17 +67,8 @@ struct SensorParams {
   bool active() const noexcept {
     return realtime || !motor.ideal() || !load.ideal() || delay_samples != 0 || std::isfinite(torque_limit);
   }
-  ParamError validate() const noexcept {
-    LASH_RETURN_IF_INVALID(motor.validate("motor.counts_per_rev", "motor.noise_std"));
-    LASH_RETURN_IF_INVALID(load.validate("load.counts_per_rev", "load.noise_std"));
-    if (seed < 0) return {"seed", "must be >= 0", static_cast<double>(seed)};
-    if (delay_samples < 0 || delay_samples > 10000)
-      return {"delay_samples", "must be in [0, 10000]", static_cast<double>(delay_samples)};
-    if (!(torque_limit > 0.0)) return {"torque_limit", "must be > 0 (inf = no limit)", torque_limit};
-    LASH_RETURN_IF_INVALID(detail::require_positive("motor_filter_bandwidth", motor_filter_bandwidth));
-    LASH_RETURN_IF_INVALID(detail::require_positive("load_filter_bandwidth", load_filter_bandwidth));
-    return {};
-  }
+  /// Field ranges (describe() below).
+  ParamError validate() const noexcept;
 
   /// The compensator parameters the simulator uses with law `law` at sample period Ts.
   RealtimeParams<double> compensator(const ControllerParams<double>& law, double Ts) const noexcept {
@@ -83,6 +85,25 @@ struct SensorParams {
 
 };
 
+
+/// Schema of SensorParams (lash/core/schema.hpp): [sensors].
+template <class V>
+void describe(V& v, SensorParams& s) {
+  v.table({"motor", "encoder on theta_e"}, s.motor);
+  v.table({"load", "encoder on theta_s"}, s.load);
+  v.integer({"delay_samples", "", "whole controller samples between reading and use", schema::closed_interval(0, 10000)},
+            s.delay_samples);
+  v.integer({"seed", "", "noise generator seed", schema::at_least(0)}, s.seed);
+  v.number({"torque_limit", "N m", "actuator |U| limit", schema::positive_or_infinite(), "inf = no limit"},
+           s.torque_limit);
+  v.boolean({"realtime", "", "run the RealtimeCompensator even with ideal sensors"}, s.realtime);
+  v.number({"motor_filter_bandwidth", "rad/s", "compensator tracking-loop bandwidth on theta_e", schema::positive()},
+           s.motor_filter_bandwidth);
+  v.number({"load_filter_bandwidth", "rad/s", "compensator tracking-loop bandwidth on theta_s", schema::positive()},
+           s.load_filter_bandwidth);
+}
+
+inline ParamError SensorParams::validate() const noexcept { return schema::check_fields(*this); }
 
 /// The two encoders of the simulated bench (not real-time code: it lives on the simulator side).
 class SensorModel {

@@ -34,7 +34,9 @@ struct SimulationResult {
 /// Names of the stacked closed-loop states, as reported in SimulationResult::diverged_state.
 const char* state_name(int index) noexcept;
 
-/// Run a validated scenario (calls scenario.validate(), which throws lash::ConfigError).
+/// Run a scenario. Precondition: scenario.validate().ok() (lash::io::load_scenario() and
+/// lash::io::validate() guarantee it and report bad input). A scenario that breaks it is a caller's
+/// bug: std::invalid_argument with the message "key.path: reason (got value)".
 SimulationResult simulate(const Scenario& scenario);
 
 }  // namespace lash::sim
