@@ -5,10 +5,10 @@
 namespace lash::io {
 
 std::string format_message(const std::string& key, const std::string& reason, const std::string& detail) {
-  const int n = lash::format_message(nullptr, 0, key.c_str(), reason.c_str(), detail.c_str());
+  const int n = lash::format_message(nullptr, 0, nullptr, key.c_str(), reason.c_str(), detail.c_str());
   if (n <= 0) return std::string();
   std::vector<char> buf(static_cast<std::size_t>(n) + 1);
-  lash::format_message(buf.data(), buf.size(), key.c_str(), reason.c_str(), detail.c_str());
+  lash::format_message(buf.data(), buf.size(), nullptr, key.c_str(), reason.c_str(), detail.c_str());
   return std::string(buf.data(), static_cast<std::size_t>(n));
 }
 

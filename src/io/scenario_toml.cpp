@@ -161,7 +161,7 @@ std::string value_text(const toml::node& n) {
 std::string range_text(const schema::Field& f) {
   if (!f.range.checked()) return std::string();
   char buf[160];
-  f.range.describe(buf, sizeof buf, f.note);
+  f.range.explain(buf, sizeof buf, f.note);
   std::string r(buf);
   const std::string must = "must be ";
   return r.rfind(must, 0) == 0 ? r.substr(must.size()) : r;

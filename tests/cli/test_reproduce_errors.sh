@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# CLI tests of `lash reproduce`: bad input and a missing plotting stack give exit 2, a message naming
-# the argument/key and value, and no output at all; a shortened run writes every data file and the
-# claims table; a diverged run is reported, not a crash.
+# CLI tests of `lash reproduce`: bad input and a missing plotting stack give exit 2 (an unwritable
+# --out exit 3), a message naming the argument/key and value, and no output at all; a shortened run
+# writes every data file and the claims table; a diverged run is reported, not a crash.
 # Run by ctest as: bash tests/cli/test_reproduce_errors.sh <path-to-lash-binary> <repo-source-dir>
 set -u
 
@@ -52,10 +52,10 @@ run "unknown key" 2 -- reproduce --out "$TMP/u" --set plant.backlash.jo=1 --no-f
 contains "unknown key" "plant.backlash.jo" "did you mean plant.backlash.j0"
 absent "unknown key" "$TMP/u"
 
-run "--out under /proc" 2 -- reproduce --out /proc/lash --no-figures --set simulation.duration=0.1
+run "--out under /proc" 3 -- reproduce --out /proc/lash --no-figures --set simulation.duration=0.1
 contains "--out under /proc" "--out" "/proc/lash"
 : > "$TMP/regular"
-run "--out under a regular file" 2 -- reproduce --out "$TMP/regular/x" --no-figures --set simulation.duration=0.1
+run "--out under a regular file" 3 -- reproduce --out "$TMP/regular/x" --no-figures --set simulation.duration=0.1
 contains "--out under a regular file" "$TMP/regular/x"
 
 # A data folder whose scenarios/ lacks the experiment file.

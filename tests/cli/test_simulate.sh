@@ -116,13 +116,13 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 chmod 644 "$TMP/range.toml"
 
-# unwritable --out
-run "--out under /proc" 2 -- simulate "$EXP" --out /proc/lash --set simulation.duration=0.1
+# unwritable --out: an output failure, exit 3
+run "--out under /proc" 3 -- simulate "$EXP" --out /proc/lash --set simulation.duration=0.1
 contains "--out under /proc" "--out" "/proc/lash"
 : > "$TMP/regular"
-run "--out under a regular file" 2 -- simulate "$EXP" --out "$TMP/regular/out" --set simulation.duration=0.1
+run "--out under a regular file" 3 -- simulate "$EXP" --out "$TMP/regular/out" --set simulation.duration=0.1
 contains "--out under a regular file" "--out" "$TMP/regular/out"
-run "--out is a regular file" 2 -- simulate "$EXP" --out "$TMP/regular" --set simulation.duration=0.1
+run "--out is a regular file" 3 -- simulate "$EXP" --out "$TMP/regular" --set simulation.duration=0.1
 contains "--out is a regular file" "$TMP/regular" "not a directory"
 run "missing --out" 2 -- simulate "$EXP"
 contains "missing --out" "--out"

@@ -100,7 +100,7 @@ class CompensatingController {
   using Params = ControllerParams<T>;
 
   CompensatingController() : CompensatingController(Params{}) {}
-  /// Precondition: p.validate().ok() (callers validate first; see lash/io/config_error.hpp).
+  /// Precondition: p.validate().ok() (callers validate first; lash/io/error.hpp reports bad input).
   explicit CompensatingController(const Params& p) noexcept : p_(p) {
     j_ = p.friction_pole();
     mu_c_ = p.mu_c();

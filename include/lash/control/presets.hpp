@@ -17,7 +17,7 @@
 // need retuning for that plant.
 //
 // Header only, C++17, no exceptions, no allocation: failure is a return value (the io layer turns it
-// into a lash::ConfigError).
+// into a lash::io::ConfigError).
 #include <array>
 #include <string_view>
 

@@ -18,26 +18,30 @@
 
 namespace lash {
 
-/// "key: reason (detail)" into buf (snprintf semantics: returns the length it needed). An empty or
-/// null key gives "reason (detail)"; an empty or null detail drops the parentheses.
-inline int format_message(char* buf, std::size_t n, const char* key, const char* reason, const char* detail) noexcept {
-  const bool has_key = key != nullptr && key[0] != '\0';
-  const bool has_detail = detail != nullptr && detail[0] != '\0';
+/// "[prefix.]key: reason (detail)" into buf (snprintf semantics: returns the length it needed). A
+/// null or empty prefix or key is left out with its separator; so is an empty detail with its
+/// parentheses.
+inline int format_message(char* buf, std::size_t n, const char* prefix, const char* key, const char* reason,
+                          const char* detail) noexcept {
+  const auto given = [](const char* s) { return s != nullptr && s[0] != '\0'; };
+  const char* p = given(prefix) && given(key) ? prefix : "";
+  const char* dot = given(prefix) && given(key) ? "." : "";
+  const char* k = given(key) ? key : "";
+  const char* colon = given(key) ? ": " : "";
   const char* r = reason != nullptr ? reason : "";
-  if (has_key && has_detail) return std::snprintf(buf, n, "%s: %s (%s)", key, r, detail);
-  if (has_key) return std::snprintf(buf, n, "%s: %s", key, r);
-  if (has_detail) return std::snprintf(buf, n, "%s (%s)", r, detail);
-  return std::snprintf(buf, n, "%s", r);
+  if (given(detail)) return std::snprintf(buf, n, "%s%s%s%s%s (%s)", p, dot, k, colon, r, detail);
+  return std::snprintf(buf, n, "%s%s%s%s%s", p, dot, k, colon, r);
 }
 
 /// A number as messages and config files spell it: %.12g ("0.1", "-0.001", "inf", "nan").
 inline int format_number(char* buf, std::size_t n, double v) noexcept { return std::snprintf(buf, n, "%.12g", v); }
 
 struct ParamError {
-  static constexpr std::size_t kPathSize = 80;
-  static constexpr std::size_t kReasonSize = 160;
-  /// A buffer this large always holds format()'s message (with a prefix of up to 63 characters).
-  static constexpr std::size_t kMessageSize = 384;
+  static constexpr std::size_t kPathSize = 64;
+  static constexpr std::size_t kReasonSize = 128;
+  static constexpr std::size_t kDetailSize = 48;
+  /// A buffer this large always holds format()'s message (256 suffices without a prefix).
+  static constexpr std::size_t kMessageSize = 320;
 
   char field[kPathSize] = {};     ///< dotted key path of the offending field; empty when valid
   char reason[kReasonSize] = {};  ///< e.g. "must be finite and > 0"
@@ -67,13 +71,9 @@ struct ParamError {
   /// "[prefix.]field: reason (got value)", or "ok". Returns snprintf's result.
   int format(char* buf, std::size_t n, const char* prefix = nullptr) const noexcept {
     if (ok()) return std::snprintf(buf, n, "ok");
-    char key[kPathSize + 64];
-    std::size_t at = 0;
-    if (prefix != nullptr && prefix[0] != '\0') at = append(key, sizeof key, append(key, sizeof key, 0, prefix), ".");
-    append(key, sizeof key, at, field);
-    char detail[64];
+    char detail[kDetailSize];
     format_detail(detail, sizeof detail);
-    return format_message(buf, n, key, reason, detail);
+    return format_message(buf, n, prefix, field, reason, detail);
   }
   /// The parenthesised part of the message: "got -0.1", "got rosenbrock4".
   int format_detail(char* buf, std::size_t n) const noexcept {

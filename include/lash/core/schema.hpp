@@ -57,7 +57,7 @@ struct Range {
 
   /// The rule as a sentence, "must be finite and > 0", "must be in (0, 1)", "must be +1 or -1";
   /// `note` (the meaning of a special value, e.g. "0 = off") is appended in parentheses.
-  int describe(char* buf, std::size_t n, const char* note = nullptr) const noexcept {
+  int explain(char* buf, std::size_t n, const char* note = nullptr) const noexcept {
     char rule[96];
     if (sign) {
       std::snprintf(rule, sizeof rule, "%s", "must be +1 or -1");
@@ -122,7 +122,7 @@ constexpr bool is_known(const EnumName<E> (&names)[N], E v) noexcept {
 
 /// "must be one of a, b, c" for an enum.
 template <class E, std::size_t N>
-int describe_names(char* buf, std::size_t n, const EnumName<E> (&names)[N]) noexcept {
+int explain_names(char* buf, std::size_t n, const EnumName<E> (&names)[N]) noexcept {
   int len = std::snprintf(buf, n, "must be one of");
   for (std::size_t i = 0; i < N; ++i) {
     const std::size_t at = len < 0 ? 0 : static_cast<std::size_t>(len);
@@ -161,7 +161,7 @@ class FieldValidator {
   void enumeration(const Field& f, E& x, const EnumName<E> (&names)[N]) noexcept {
     if (!error.ok() || is_known(names, x)) return;
     error = ParamError(f.key, "", enum_value(x));
-    describe_names(error.reason, ParamError::kReasonSize, names);
+    explain_names(error.reason, ParamError::kReasonSize, names);
   }
   template <class O>
   void optional_number(const Field& f, O& x) noexcept {
@@ -182,15 +182,16 @@ class FieldValidator {
   void check(const Field& f, double v) noexcept {
     if (!error.ok() || f.range.contains(v)) return;
     error = ParamError(f.key, "", v);
-    f.range.describe(error.reason, ParamError::kReasonSize, f.note);
+    f.range.explain(error.reason, ParamError::kReasonSize, f.note);
   }
 };
 
-/// Finds the descriptor of the field (or the key of the table) stored at one address, searching
-/// nested tables too.
+/// Finds the descriptor of the field (or the key of the table) of type M stored at one address,
+/// searching nested tables too. The type disambiguates a table from its first field (same address).
+template <class M>
 class FieldFinder {
  public:
-  explicit FieldFinder(const void* target) noexcept : target_(target) {}
+  explicit FieldFinder(const M* target) noexcept : target_(target) {}
   Field found{nullptr, "", "", Range{}, nullptr};
 
   template <class T>
@@ -207,7 +208,7 @@ class FieldFinder {
   template <class S>
   void table(const Table& t, S& s) noexcept {
     if (found.key != nullptr) return;
-    if (static_cast<const void*>(&s) == target_) {
+    if (same(&s)) {
       found = Field{t.key, "", t.description, Range{}, nullptr};
       return;
     }
@@ -217,10 +218,16 @@ class FieldFinder {
   void derive(F&&) noexcept {}
 
  private:
-  void match(const Field& f, const void* p) noexcept {
-    if (found.key == nullptr && p == target_) found = f;
+  template <class X>
+  bool same(const X* p) const noexcept {
+    if constexpr (std::is_same<X, M>::value) return p == target_;
+    return false;
   }
-  const void* target_;
+  template <class X>
+  void match(const Field& f, const X* p) noexcept {
+    if (found.key == nullptr && same(p)) found = f;
+  }
+  const M* target_;
 };
 
 }  // namespace detail
@@ -238,7 +245,7 @@ ParamError check_fields(const S& s) noexcept {
 /// key == nullptr if it is not described. For a nested table: its key and description.
 template <class S, class M>
 Field field_of(const S& owner, const M& member) noexcept {
-  detail::FieldFinder v(static_cast<const void*>(&member));
+  detail::FieldFinder<M> v(&member);
   describe(v, const_cast<S&>(owner));
   return v.found;
 }
