@@ -109,4 +109,32 @@ TEST(ValidParameters, SampleRatesTheStepServes) {
   }
 }
 
+// With [sensors] active, the compensator's errors are reported under the scenario key that sets
+// the offending value.
+TEST(SensorScenario, CompensatorErrorsNameTheScenarioKey) {
+  lash::sim::Scenario sc;
+  sc.sensors.realtime = true;
+  sc.simulation.sample_rate = 1000.0;
+  ASSERT_TRUE(sc.validate().ok());
+  sc.simulation.integrator = lash::sim::Integrator::rosenbrock4;
+  lash::ParamError e = sc.validate();
+  EXPECT_STREQ(e.field, "simulation.integrator");
+  char buf[lash::ParamError::kMessageSize];
+  e.format(buf, sizeof buf);
+  EXPECT_NE(std::string(buf).find("(got rosenbrock4)"), std::string::npos) << buf;
+  sc.simulation.integrator = lash::sim::Integrator::rk4;
+  sc.sensors.load_filter_bandwidth = 5000.0;
+  EXPECT_STREQ(sc.validate().field, "sensors.load_filter_bandwidth");
+  sc.sensors.load_filter_bandwidth = 20.0;
+  sc.sensors.motor_filter_bandwidth = 20.0;
+  sc.simulation.sample_rate = 100.0;  // Ts = 10 ms: omega_a Ts = 2, the acceleration filter is unstable
+  e = sc.validate();
+  EXPECT_STREQ(e.field, "simulation.sample_rate");
+  EXPECT_EQ(std::string(e.reason).rfind("gives the realtime compensator a sample_period that is too long for the "
+                                        "acceleration filter", 0),
+            0u)
+      << e.reason;
+  EXPECT_DOUBLE_EQ(e.value, 0.01);
+}
+
 }  // namespace

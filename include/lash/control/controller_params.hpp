@@ -128,18 +128,18 @@ struct ControllerParams {
 // ------------------------------------------------------------------ schema (lash/core/schema.hpp)
 template <class V, class T>
 void describe(V& v, NominalModel<T>& m) {
-  v.number({"Jm", "kg m^2", "motor inertia", schema::positive()}, m.Jm);
-  v.number({"fm", "N m s/rad", "motor viscous friction", schema::nonnegative()}, m.fm);
-  v.number({"Js", "kg m^2", "load inertia", schema::positive()}, m.Js);
-  v.number({"K", "N m/rad", "link stiffness", schema::positive()}, m.K);
-  v.number({"N0", "", "reduction ratio", schema::positive()}, m.N0);
-  v.number({"a0", "N m", "Coulomb torque, for mu_c", schema::nonnegative()}, m.a0);
-  v.number({"a2", "N m s/rad", "viscous coefficient in F_hat", schema::nonnegative()}, m.a2);
-  v.number({"G", "N m", "torque per unit mu, pi P0 a^2 / 2", schema::positive()}, m.G);
-  v.number({"v_s", "rad/s", "Stribeck velocity, j = lambda / v_s", schema::positive()}, m.v_s);
-  v.number({"j0", "rad", "true dead-zone magnitude, used only by c_mode = true", schema::positive()}, m.j0);
-  v.enumeration({"load_torque_scaling", "", "S the controller assumes: paper (1) or physical (N0)"},
-                m.load_torque_scaling, kLoadTorqueScalingNames);
+  // The plant's quantities as the controller believes them (same names, units and ranges).
+  v.number(fields::Jm, m.Jm);
+  v.number(fields::fm, m.fm);
+  v.number(fields::Js, m.Js);
+  v.number(fields::K, m.K);
+  v.number(fields::N0, m.N0);
+  v.number(fields::a0, m.a0);
+  v.number(fields::a2, m.a2);
+  v.number(fields::G, m.G);
+  v.number(fields::v_s, m.v_s);
+  v.number(fields::j0, m.j0);  // used only by c_mode = true (the oracle)
+  v.enumeration(fields::load_torque_scaling, m.load_torque_scaling, kLoadTorqueScalingNames);
 }
 
 template <class V, class T>
@@ -154,11 +154,11 @@ void describe(V& v, Gains<T>& g) {
 template <class V, class T>
 void describe(V& v, FrictionObserverParams<T>& o) {
   v.number({"k0", "1/(rad s)", "observer gain (G k0 = 1)", schema::nonnegative()}, o.k0);
-  v.number({"lambda", "rad/s^2", "filter constant, j = lambda / v_s", schema::positive()}, o.lambda);
+  v.number(fields::lambda, o.lambda);
   v.enumeration({"mu_nominal", "", "mu_c: printed (pi a0 / (2 a^2 P0)) or consistent (a0 / G)"}, o.mu_nominal,
                 kMuNominalNames);
   v.number({"mu_hat0", "", "initial estimate mu_hat(0)", schema::finite()}, o.mu_hat0);
-  v.number({"eps", "rad/s", "sign smoothing of the observer, 0 = exact sign", schema::nonnegative()}, o.eps);
+  v.number(fields::eps, o.eps);
 }
 
 template <class V, class T>

@@ -52,18 +52,28 @@ struct FrictionParams {
   T mu_c() const noexcept { return a0 / G; }
 };
 
+/// Friction quantities that the controller's nominal model and friction observer hold too: declared once.
+namespace fields {
+inline constexpr schema::Field a0{"a0", "N m", "Coulomb torque", schema::nonnegative()};
+inline constexpr schema::Field a2{"a2", "N m s/rad", "viscous coefficient", schema::nonnegative()};
+inline constexpr schema::Field v_s{"v_s", "rad/s", "Stribeck velocity; j = lambda / v_s", schema::positive()};
+inline constexpr schema::Field G{"G", "N m", "torque per unit mu, pi P0 a^2 / 2", schema::positive()};
+inline constexpr schema::Field lambda{"lambda", "rad/s^2", "friction filter constant, j = lambda / v_s", schema::positive()};
+inline constexpr schema::Field eps{"eps", "rad/s", "sign smoothing, 0 = exact sign", schema::nonnegative()};
+}  // namespace fields
+
 /// Schema of FrictionParams (lash/core/schema.hpp): names, units, ranges of [plant.friction].
 template <class V, class T>
 void describe(V& v, FrictionParams<T>& p) {
   v.enumeration({"model", "", "friction law (docs/model.md §2.3)"}, p.model, kFrictionModelNames);
-  v.number({"a0", "N m", "Coulomb torque", schema::nonnegative()}, p.a0);
+  v.number(fields::a0, p.a0);
   v.number({"a1", "N m", "stiction torque (tustin_excess: excess over a0)", schema::nonnegative()}, p.a1);
-  v.number({"a2", "N m s/rad", "viscous coefficient", schema::nonnegative()}, p.a2);
-  v.number({"v_s", "rad/s", "Stribeck velocity", schema::positive()}, p.v_s);
-  v.number({"eps", "rad/s", "sign smoothing, 0 = exact sign", schema::nonnegative()}, p.eps);
+  v.number(fields::a2, p.a2);
+  v.number(fields::v_s, p.v_s);
+  v.number(fields::eps, p.eps);
   v.number({"stick_band", "rad/s", "Karnopp stick band, 0 = off", schema::nonnegative()}, p.stick_band);
-  v.number({"G", "N m", "paper_dynamic: torque per unit mu, pi P0 a^2 / 2", schema::positive()}, p.G);
-  v.number({"lambda", "rad/s^2", "paper_dynamic: filter constant, j = lambda / v_s", schema::positive()}, p.lambda);
+  v.number(fields::G, p.G);
+  v.number(fields::lambda, p.lambda);
 }
 
 /// Static (memoryless) part of the friction torque for velocity v, before any stick handling [N m].

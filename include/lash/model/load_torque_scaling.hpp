@@ -10,6 +10,10 @@ namespace lash {
 enum class LoadTorqueScaling { paper = 0, physical = 1 };
 constexpr schema::EnumName<LoadTorqueScaling> kLoadTorqueScalingNames[] = {{"paper", LoadTorqueScaling::paper},
                                                                            {"physical", LoadTorqueScaling::physical}};
+namespace fields {
+inline constexpr schema::Field load_torque_scaling{
+    "load_torque_scaling", "", "S in Js theta_s'' + F = S C: paper (S = 1, eq. 20a) or physical (S = N0)"};
+}  // namespace fields
 
 /// The factor S on C in the load equation: 1 (paper) or N0 (physical).
 template <typename T>

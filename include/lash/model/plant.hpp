@@ -37,16 +37,24 @@ struct PlantParams {
   T load_scale() const noexcept { return load_torque_scale(load_torque_scaling, N0); }
 };
 
+/// Plant quantities that the controller's nominal model (NominalModel) holds too: declared once.
+namespace fields {
+inline constexpr schema::Field Jm{"Jm", "kg m^2", "motor inertia", schema::positive()};
+inline constexpr schema::Field fm{"fm", "N m s/rad", "motor viscous friction", schema::nonnegative()};
+inline constexpr schema::Field Js{"Js", "kg m^2", "load inertia", schema::positive()};
+inline constexpr schema::Field K{"K", "N m/rad", "link stiffness", schema::positive()};
+inline constexpr schema::Field N0{"N0", "", "reduction ratio", schema::positive()};
+}  // namespace fields
+
 /// Schema of PlantParams (lash/core/schema.hpp): [plant].
 template <class V, class T>
 void describe(V& v, PlantParams<T>& p) {
-  v.number({"Jm", "kg m^2", "motor inertia", schema::positive()}, p.Jm);
-  v.number({"fm", "N m s/rad", "motor viscous friction", schema::nonnegative()}, p.fm);
-  v.number({"Js", "kg m^2", "load inertia", schema::positive()}, p.Js);
-  v.number({"K", "N m/rad", "link stiffness", schema::positive()}, p.K);
-  v.number({"N0", "", "reduction ratio", schema::positive()}, p.N0);
-  v.enumeration({"load_torque_scaling", "", "S in Js theta_s'' + F = S C: paper (S = 1) or physical (S = N0)"},
-                p.load_torque_scaling, kLoadTorqueScalingNames);
+  v.number(fields::Jm, p.Jm);
+  v.number(fields::fm, p.fm);
+  v.number(fields::Js, p.Js);
+  v.number(fields::K, p.K);
+  v.number(fields::N0, p.N0);
+  v.enumeration(fields::load_torque_scaling, p.load_torque_scaling, kLoadTorqueScalingNames);
   v.table({"friction", "load friction (docs/model.md §2.3)"}, p.friction);
   v.table({"backlash", "dead zone of the transmission (docs/model.md §2.2)"}, p.backlash);
 }

@@ -38,12 +38,16 @@ struct BacklashParams {
   T halfwidth() const noexcept { return deadzone_halfwidth == DeadzoneHalfwidth::four_j0 ? T(4) * j0 : j0; }
 };
 
+namespace fields {
+inline constexpr schema::Field j0{"j0", "rad", "dead-zone magnitude (half-width)", schema::positive()};
+}  // namespace fields
+
 /// Schema of BacklashParams (lash/core/schema.hpp): [plant.backlash].
 template <class V, class T>
 void describe(V& v, BacklashParams<T>& p) {
   v.enumeration({"model", "", "transmission law: sigmoid (eq. 15), deadzone (exact), none (linear spring)"}, p.model,
                 kBacklashModelNames);
-  v.number({"j0", "rad", "dead-zone magnitude (half-width)", schema::positive()}, p.j0);
+  v.number(fields::j0, p.j0);
   v.enumeration({"deadzone_halfwidth", "", "deadzone model only: half-width h = j0 or 4 j0"}, p.deadzone_halfwidth,
                 kDeadzoneHalfwidthNames);
 }
