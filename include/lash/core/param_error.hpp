@@ -12,11 +12,88 @@
 // format_message() is the single place that lays out "key: reason (detail)"; ParamError::format()
 // and the io layer's exceptions (lash/io/error.hpp) both use it.
 //
-// Real-time: noexcept, no allocation (snprintf into caller buffers). C++17.
+// Real-time: noexcept, no allocation. Constructing and prepending use no printf (so validate() links
+// without it on a target); format() and format_number() use snprintf into the caller's buffer. C++17.
 #include <cstddef>
 #include <cstdio>
 
 namespace lash {
+
+/// Building text in fixed buffers without printf: the validation path (configure() on a target)
+/// must not pull in printf, which on newlib allocates for floating-point conversions.
+namespace text {
+
+/// Write src at dst[at], truncating to the buffer (always terminated); returns the new length.
+inline std::size_t append(char* dst, std::size_t n, std::size_t at, const char* src) noexcept {
+  if (n == 0) return at;
+  if (src == nullptr) src = "";
+  for (; at + 1 < n && *src != '\0'; ++at, ++src) dst[at] = *src;
+  dst[at < n ? at : n - 1] = '\0';
+  return at;
+}
+
+/// An unsigned integer in decimal.
+inline std::size_t append_unsigned(char* dst, std::size_t n, std::size_t at, unsigned long v) noexcept {
+  char digits[24];
+  std::size_t k = 0;
+  do {
+    digits[k++] = static_cast<char>('0' + static_cast<int>(v % 10u));
+    v /= 10u;
+  } while (v != 0u && k < sizeof digits);
+  char out[25];
+  for (std::size_t i = 0; i < k; ++i) out[i] = digits[k - 1 - i];
+  out[k] = '\0';
+  return append(dst, n, at, out);
+}
+
+/// A number for messages about ranges: integers exactly, others with up to 6 decimals (scientific
+/// notation below 1e-4 and from 1e9): "0", "10000", "0.5", "1e-06", "1e+12", "-inf", "nan".
+/// 32-bit integer arithmetic only (small on targets without 64-bit division).
+inline std::size_t append_number(char* dst, std::size_t n, std::size_t at, double v) noexcept {
+  if (v != v) return append(dst, n, at, "nan");
+  if (v < 0.0) {
+    at = append(dst, n, at, "-");
+    v = -v;
+  }
+  if (v > 1.7976931348623157e308) return append(dst, n, at, "inf");
+  int exp10 = 0;
+  if (v != 0.0 && (v < 1e-4 || v >= 1e9)) {
+    while (v >= 10.0) {
+      v /= 10.0;
+      ++exp10;
+    }
+    while (v < 1.0) {
+      v *= 10.0;
+      --exp10;
+    }
+  }
+  unsigned long whole = static_cast<unsigned long>(v);
+  unsigned long frac = static_cast<unsigned long>((v - static_cast<double>(whole)) * 1e6 + 0.5);
+  if (frac >= 1000000u) {
+    ++whole;
+    frac -= 1000000u;
+  }
+  at = append_unsigned(dst, n, at, whole);
+  if (frac != 0u) {
+    char f[8] = {'.', '0', '0', '0', '0', '0', '0', '\0'};
+    for (int i = 6; i >= 1; --i) {
+      f[i] = static_cast<char>('0' + static_cast<int>(frac % 10u));
+      frac /= 10u;
+    }
+    int last = 6;
+    while (f[last] == '0') f[last--] = '\0';
+    at = append(dst, n, at, f);
+  }
+  if (exp10 != 0) {
+    at = append(dst, n, at, exp10 < 0 ? "e-" : "e+");
+    const int e = exp10 < 0 ? -exp10 : exp10;
+    if (e < 10) at = append(dst, n, at, "0");
+    at = append_unsigned(dst, n, at, static_cast<unsigned long>(e));
+  }
+  return at;
+}
+
+}  // namespace text
 
 /// "[prefix.]key: reason (detail)" into buf (snprintf semantics: returns the length it needed). A
 /// null or empty prefix or key is left out with its separator; so is an empty detail with its
@@ -62,9 +139,9 @@ struct ParamError {
     if (ok() || key == nullptr || key[0] == '\0') return *this;
     char old[kPathSize];
     copy(old, kPathSize, field);
-    std::size_t at = append(field, kPathSize, 0, key);
-    at = append(field, kPathSize, at, ".");
-    append(field, kPathSize, at, old);
+    std::size_t at = text::append(field, kPathSize, 0, key);
+    at = text::append(field, kPathSize, at, ".");
+    text::append(field, kPathSize, at, old);
     return *this;
   }
 
@@ -84,14 +161,7 @@ struct ParamError {
   }
 
  private:
-  static void copy(char* dst, std::size_t n, const char* src) noexcept { append(dst, n, 0, src); }
-  /// Write src at dst[at], truncating to the buffer; returns the new length.
-  static std::size_t append(char* dst, std::size_t n, std::size_t at, const char* src) noexcept {
-    if (src == nullptr) src = "";
-    for (; at + 1 < n && *src != '\0'; ++at, ++src) dst[at] = *src;
-    if (at < n) dst[at] = '\0';
-    return at;
-  }
+  static void copy(char* dst, std::size_t n, const char* src) noexcept { text::append(dst, n, 0, src); }
 };
 
 /// Evaluate a ParamError-returning expression and return it from the caller if it failed.

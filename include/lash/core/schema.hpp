@@ -23,9 +23,9 @@
 // Enum name tables are declared beside each enum as `constexpr schema::EnumName<E> kXNames[] = {...}`;
 // the names are the spellings of the scenario files, and "is a known value" is derived from the table.
 //
-// C++17, standard library only; no allocation, no exceptions, no RTTI (compiles with -fno-exceptions -fno-rtti).
+// C++17, standard library only; no allocation, no exceptions, no RTTI, no printf (compiles with
+// -fno-exceptions -fno-rtti; validate() links on a target without printf or malloc).
 #include <cstddef>
-#include <cstdio>
 #include <type_traits>
 
 #include "lash/core/param_error.hpp"
@@ -57,22 +57,30 @@ struct Range {
 
   /// The rule as a sentence, "must be finite and > 0", "must be in (0, 1)", "must be +1 or -1";
   /// `note` (the meaning of a special value, e.g. "0 = off") is appended in parentheses.
-  int explain(char* buf, std::size_t n, const char* note = nullptr) const noexcept {
-    char rule[96];
+  std::size_t explain(char* buf, std::size_t n, const char* note = nullptr) const noexcept {
+    std::size_t at = text::append(buf, n, 0, "");
     if (sign) {
-      std::snprintf(rule, sizeof rule, "%s", "must be +1 or -1");
+      at = text::append(buf, n, at, "must be +1 or -1");
     } else if (lo_bound != Bound::none && hi_bound != Bound::none) {
-      std::snprintf(rule, sizeof rule, "must be in %c%g, %g%c", lo_bound == Bound::open ? '(' : '[', lo, hi,
-                    hi_bound == Bound::open ? ')' : ']');
+      at = text::append(buf, n, at, lo_bound == Bound::open ? "must be in (" : "must be in [");
+      at = text::append_number(buf, n, at, lo);
+      at = text::append(buf, n, at, ", ");
+      at = text::append_number(buf, n, at, hi);
+      at = text::append(buf, n, at, hi_bound == Bound::open ? ")" : "]");
     } else if (lo_bound != Bound::none || hi_bound != Bound::none) {
       const bool low = lo_bound != Bound::none;
-      const char* op = low ? (lo_bound == Bound::open ? ">" : ">=") : (hi_bound == Bound::open ? "<" : "<=");
-      std::snprintf(rule, sizeof rule, "must be %s%s %g", finite ? "finite and " : "", op, low ? lo : hi);
+      at = text::append(buf, n, at, finite ? "must be finite and " : "must be ");
+      at = text::append(buf, n, at, low ? (lo_bound == Bound::open ? "> " : ">= ") : (hi_bound == Bound::open ? "< " : "<= "));
+      at = text::append_number(buf, n, at, low ? lo : hi);
     } else {
-      std::snprintf(rule, sizeof rule, "%s", finite ? "must be finite" : "any value");
+      at = text::append(buf, n, at, finite ? "must be finite" : "any value");
     }
-    if (note != nullptr && note[0] != '\0') return std::snprintf(buf, n, "%s (%s)", rule, note);
-    return std::snprintf(buf, n, "%s", rule);
+    if (note != nullptr && note[0] != '\0') {
+      at = text::append(buf, n, at, " (");
+      at = text::append(buf, n, at, note);
+      at = text::append(buf, n, at, ")");
+    }
+    return at;
   }
 };
 
@@ -122,14 +130,13 @@ constexpr bool is_known(const EnumName<E> (&names)[N], E v) noexcept {
 
 /// "must be one of a, b, c" for an enum.
 template <class E, std::size_t N>
-int explain_names(char* buf, std::size_t n, const EnumName<E> (&names)[N]) noexcept {
-  int len = std::snprintf(buf, n, "must be one of");
+std::size_t explain_names(char* buf, std::size_t n, const EnumName<E> (&names)[N]) noexcept {
+  std::size_t at = text::append(buf, n, 0, "must be one of ");
   for (std::size_t i = 0; i < N; ++i) {
-    const std::size_t at = len < 0 ? 0 : static_cast<std::size_t>(len);
-    if (at >= n) break;
-    len += std::snprintf(buf + at, n - at, "%s %s", i ? "," : "", names[i].name);
+    if (i) at = text::append(buf, n, at, ", ");
+    at = text::append(buf, n, at, names[i].name);
   }
-  return len;
+  return at;
 }
 
 template <class E>

@@ -124,7 +124,7 @@ struct Scenario {
 /// Schema of Scenario: the tables of a scenario file.
 template <class V>
 void describe(V& v, Scenario& s) {
-  v.text({"name", "", "names the output folder OUT/<name>/"}, s.name);
+  v.text({"name", "", "names the output folder (OUT/name/): letters, digits, ., _, - only"}, s.name);
   v.text({"description", "", "free text, copied to run.json"}, s.description);
   v.table({"plant", "the actuator (docs/model.md §2)"}, s.plant);
   // Readers: [controller.model] keys that are not given take the plant's values as read.
