@@ -4,8 +4,8 @@
 // them in a fixed order (the order of `lash --help`). Adding a subcommand: a new cmd_<name>.cpp, its
 // declaration here, one call in main.cpp.
 //
-// A runner returns the exit status; it may throw lash::ConfigError (exit 2, message on stderr) or
-// lash::cli::UsageError (exit 2).
+// A runner returns the exit status; it may throw any lash::io::Error (lash/io/error.hpp: its exit
+// status, message on stderr), e.g. lash::cli::UsageError (2).
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
@@ -13,14 +13,17 @@
 #include <string>
 #include <utility>
 
+#include "lash/io/error.hpp"
+
 namespace lash::cli {
 
 using Runner = std::function<int()>;
 /// A registered subcommand and what runs it (called only when that subcommand was chosen).
 using Command = std::pair<CLI::App*, Runner>;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+/// A bad command line (exit status 2): a ConfigError whose message is the whole text.
+struct UsageError : io::ConfigError {
+  explicit UsageError(const std::string& message) : io::ConfigError("", message, "") {}
 };
 
 /// The Command for `sub` whose options were parsed into `*opts`: runs run(*opts).

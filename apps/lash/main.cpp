@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "lash/io/config_error.hpp"
+#include "lash/io/error.hpp"
 #include "lash/version.hpp"
 
 int main(int argc, char** argv) {
@@ -32,15 +32,12 @@ int main(int argc, char** argv) {
   try {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
-  } catch (const lash::ConfigError& e) {
+  } catch (const lash::io::Error& e) {  // ConfigError / UsageError: 2, OutputError: 3 (README.md)
     std::cerr << "lash: error: " << e.what() << "\n";
-    return 2;
-  } catch (const lash::cli::UsageError& e) {
-    std::cerr << "lash: error: " << e.what() << "\n";
-    return 2;
+    return static_cast<int>(e.exit_status());
   } catch (const std::exception& e) {
     std::cerr << "lash: internal error: " << e.what() << "\n";
-    return 1;
+    return static_cast<int>(lash::io::ExitStatus::internal);
   }
   return 2;
 }

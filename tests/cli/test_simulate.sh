@@ -87,13 +87,13 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 chmod 644 "$TMP/range.toml"
 
-# unwritable --out
-expect_lash "--out under /proc" 2 simulate "$EXP" --out /proc/lash --set simulation.duration=0.1
+# unwritable --out: an output failure, exit 3
+expect_lash "--out under /proc" 3 simulate "$EXP" --out /proc/lash --set simulation.duration=0.1
 expect_stderr "--out under /proc" "--out" "/proc/lash"
 : > "$TMP/regular"
-expect_lash "--out under a regular file" 2 simulate "$EXP" --out "$TMP/regular/out" --set simulation.duration=0.1
+expect_lash "--out under a regular file" 3 simulate "$EXP" --out "$TMP/regular/out" --set simulation.duration=0.1
 expect_stderr "--out under a regular file" "--out" "$TMP/regular/out"
-expect_lash "--out is a regular file" 2 simulate "$EXP" --out "$TMP/regular" --set simulation.duration=0.1
+expect_lash "--out is a regular file" 3 simulate "$EXP" --out "$TMP/regular" --set simulation.duration=0.1
 expect_stderr "--out is a regular file" "$TMP/regular" "not a directory"
 expect_lash "missing --out" 2 simulate "$EXP"
 expect_stderr "missing --out" "--out"
