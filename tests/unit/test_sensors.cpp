@@ -172,16 +172,16 @@ TEST(Sensors, NonIdealSensorsGivePositionsOnly) {
 TEST(Sensors, EverySampledScenarioMeetsTheCompensatorsLimits) {
   lash::sim::Scenario sc;  // ideal sensors
   sc.simulation.sample_rate = 100.0;
-  EXPECT_NO_THROW(sc.validate());
+  EXPECT_TRUE(sc.validate().ok());
   sc.controller.accel_source = lash::AccelSource::filter;  // omega_a Ts = 200 * 0.01 = 2 > 1
   try {
-    sc.validate();
+    lash::io::validate(sc);
     FAIL() << "expected ConfigError";
   } catch (const lash::io::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("too long for the acceleration filter"), std::string::npos) << e.what();
   }
   sc.simulation.sample_rate = 0.0;  // continuous: no sample period, no limit
-  EXPECT_NO_THROW(sc.validate());
+  EXPECT_TRUE(sc.validate().ok());
 }
 
 TEST(Sensors, ScenarioRequiresASampledControllerAndAStableFilter) {
