@@ -26,18 +26,15 @@ std::size_t rhs_count(const AutoSwitchIntegrator<kClosedLoopStates>& s) { return
 template <class Stepper>
 SimulationResult run(const Scenario& sc, const RunHooks& hooks, Stepper& stepper) {
   const SimulationParams& sp = sc.simulation;
-  const Plant<double> plant(sc.plant);
-  const CompensatingController<double> ctrl(sc.controller);
-  const ClosedLoopSystem sys(plant, ctrl, sc.reference);
+  const ClosedLoopSystem sys = closed_loop(sc);
 
   ClosedLoopState x = sys.initial_state(sc.initial_plant_state(), 0.0);
 
-  const auto n_steps = static_cast<std::size_t>(std::llround(sp.duration / sp.dt));
+  const std::size_t n_steps = step_count(sp);
   const auto dec = static_cast<std::size_t>(sp.decimation);
   const double t_final = static_cast<double>(n_steps) * sp.dt;
 
-  SimulationResult res;
-  res.trajectory.reserve(n_steps / dec + 2);
+  SimulationResult res = empty_result(sp);
 
   ClosedLoopState dx{};
   auto record = [&](double t, const ClosedLoopState& xs) {

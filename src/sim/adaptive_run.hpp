@@ -1,12 +1,32 @@
 #pragma once
-// Internal (not installed): the adaptive runs of simulate() (rosenbrock4, auto), implemented in
-// adaptive_run.cpp.
+// Internal (not installed): what every run of simulate() starts from, and the adaptive runs
+// (rosenbrock4, auto), implemented in adaptive_run.cpp.
 // The simulator passes its row builder and divergence checks so that rows and statuses are exactly
 // those of the fixed-step integrators.
+#include <cmath>
+#include <cstddef>
+
 #include "lash/sim/closed_loop.hpp"
 #include "lash/sim/simulator.hpp"
 
 namespace lash::sim::detail {
+
+/// Integration steps of a run: duration / dt, rounded.
+inline std::size_t step_count(const SimulationParams& sp) noexcept {
+  return static_cast<std::size_t>(std::llround(sp.duration / sp.dt));
+}
+
+/// An empty result with room for every row a run of `sp` records.
+inline SimulationResult empty_result(const SimulationParams& sp) {
+  SimulationResult res;
+  res.trajectory.reserve(step_count(sp) / static_cast<std::size_t>(sp.decimation) + 2);
+  return res;
+}
+
+/// The stacked closed loop (plant + continuous-time law + reference) of a scenario.
+inline ClosedLoopSystem closed_loop(const Scenario& sc) {
+  return ClosedLoopSystem(Plant<double>(sc.plant), CompensatingController<double>(sc.controller), sc.reference);
+}
 
 struct RunHooks {
   Trajectory::Row (*make_row)(double t, const ClosedLoopState& x, const ClosedLoopEval& e);

@@ -115,14 +115,12 @@ template <template <class> class StepperT>
 SimulationResult run_continuous(const Scenario& sc, int stages) {
   StepperT<ClosedLoopState> stepper;
   const SimulationParams& sp = sc.simulation;
-  const Plant<double> plant(sc.plant);
-  const CompensatingController<double> ctrl(sc.controller);
-  const ClosedLoopSystem sys(plant, ctrl, sc.reference);
+  const ClosedLoopSystem sys = detail::closed_loop(sc);
+  const CompensatingController<double>& ctrl = sys.controller();
   ClosedLoopState x = sys.initial_state(sc.initial_plant_state(), 0.0);
 
-  const auto n_steps = static_cast<std::size_t>(std::llround(sp.duration / sp.dt));
-  SimulationResult res;
-  res.trajectory.reserve(n_steps / static_cast<std::size_t>(sp.decimation) + 2);
+  const std::size_t n_steps = detail::step_count(sp);
+  SimulationResult res = detail::empty_result(sp);
 
   ClosedLoopState dx{};
   double t = 0.0;
@@ -179,9 +177,8 @@ SimulationResult run_sampled(const Scenario& sc, int stages) {
   SensorModel sensors(sc.sensors);
 
   Plant<double>::State xp = sc.initial_plant_state();
-  const auto n_steps = static_cast<std::size_t>(std::llround(sp.duration / sp.dt));
-  SimulationResult res;
-  res.trajectory.reserve(n_steps / static_cast<std::size_t>(sp.decimation) + 2);
+  const std::size_t n_steps = detail::step_count(sp);
+  SimulationResult res = detail::empty_result(sp);
 
   // The stacked state [plant | controller] of the recorded rows and of the divergence checks; the
   // controller part is the compensator's state after its last sample.
