@@ -141,7 +141,7 @@ std::size_t explain_names(char* buf, std::size_t n, const EnumName<E> (&names)[N
 
 template <class E>
 constexpr double enum_value(E v) noexcept {
-  return static_cast<double>(static_cast<long long>(v));
+  return static_cast<double>(static_cast<int>(v));
 }
 
 namespace detail {
