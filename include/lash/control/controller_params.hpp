@@ -129,11 +129,7 @@ struct ControllerParams {
 template <class V, class T>
 void describe(V& v, NominalModel<T>& m) {
   // The plant's quantities as the controller believes them (same names, units and ranges).
-  v.number(fields::Jm, m.Jm);
-  v.number(fields::fm, m.fm);
-  v.number(fields::Js, m.Js);
-  v.number(fields::K, m.K);
-  v.number(fields::N0, m.N0);
+  describe_mechanics(v, m);
   v.number(fields::a0, m.a0);
   v.number(fields::a2, m.a2);
   v.number(fields::G, m.G);

@@ -46,14 +46,21 @@ inline constexpr schema::Field K{"K", "N m/rad", "link stiffness", schema::posit
 inline constexpr schema::Field N0{"N0", "", "reduction ratio", schema::positive()};
 }  // namespace fields
 
+/// The mechanical quantities of a struct with members Jm, fm, Js, K, N0 (the plant, and the
+/// controller's nominal model of it).
+template <class V, class S>
+void describe_mechanics(V& v, S& s) {
+  v.number(fields::Jm, s.Jm);
+  v.number(fields::fm, s.fm);
+  v.number(fields::Js, s.Js);
+  v.number(fields::K, s.K);
+  v.number(fields::N0, s.N0);
+}
+
 /// Schema of PlantParams (lash/core/schema.hpp): [plant].
 template <class V, class T>
 void describe(V& v, PlantParams<T>& p) {
-  v.number(fields::Jm, p.Jm);
-  v.number(fields::fm, p.fm);
-  v.number(fields::Js, p.Js);
-  v.number(fields::K, p.K);
-  v.number(fields::N0, p.N0);
+  describe_mechanics(v, p);
   v.enumeration(fields::load_torque_scaling, p.load_torque_scaling, kLoadTorqueScalingNames);
   v.table({"friction", "load friction (docs/model.md §2.3)"}, p.friction);
   v.table({"backlash", "dead zone of the transmission (docs/model.md §2.2)"}, p.backlash);
