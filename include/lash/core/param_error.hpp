@@ -113,7 +113,7 @@ inline int format_message(char* buf, std::size_t n, const char* prefix, const ch
 /// A number as messages and config files spell it: %.12g ("0.1", "-0.001", "inf", "nan").
 inline int format_number(char* buf, std::size_t n, double v) noexcept { return std::snprintf(buf, n, "%.12g", v); }
 
-struct ParamError {
+struct [[nodiscard]] ParamError {
   static constexpr std::size_t kPathSize = 64;
   static constexpr std::size_t kReasonSize = 128;
   static constexpr std::size_t kDetailSize = 48;
