@@ -50,10 +50,18 @@
 #include <cstring>
 #include <type_traits>
 
+// Always inlined (GCC/Clang): the controller step and the plant call it two to three times per
+// evaluation, and out of line each call spills the caller's live registers. #undef'd at the end.
+#if defined(__GNUC__) || defined(__clang__)
+#define LASH_TANH_INLINE __attribute__((always_inline)) inline
+#else
+#define LASH_TANH_INLINE inline
+#endif
+
 namespace lash {
 
 template <typename T>
-inline T fast_tanh(T x) noexcept {
+LASH_TANH_INLINE T fast_tanh(T x) noexcept {
   if constexpr (std::is_same<T, double>::value) {
     const double a = std::fabs(x);
     double r;
@@ -126,3 +134,5 @@ inline T fast_tanh(T x) noexcept {
 }
 
 }  // namespace lash
+
+#undef LASH_TANH_INLINE
