@@ -17,7 +17,7 @@
 // (arm-none-eabi-nm --size-sort); everything step() calls except libm is inlined into it.
 #include <cstdint>
 
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/control/presets.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/model/plant.hpp"

@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "lash/core/math.hpp"
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/control/presets.hpp"
 #include "lash/model/plant.hpp"
 #include "lash/realtime/compensator.hpp"

@@ -22,7 +22,7 @@
 #include <cstring>
 #include <ctime>
 
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/control/presets.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/model/plant.hpp"

@@ -6,25 +6,27 @@
 #include <limits>
 #include <stdexcept>
 
+#include "lash/core/schema.hpp"
+
 namespace lash::analysis {
 
-const char* to_string(Verdict v) noexcept {
-  switch (v) {
-    case Verdict::stable: return "stable";
-    case Verdict::marginal: return "marginal";
-    case Verdict::unstable: return "unstable";
-  }
-  return "unknown";
-}
+namespace {
+constexpr schema::EnumName<Verdict> kVerdictNames[] = {
+    {"stable", Verdict::stable}, {"marginal", Verdict::marginal}, {"unstable", Verdict::unstable}};
+constexpr schema::EnumName<RouthEventKind> kRouthEventNames[] = {
+    {"zero_first_element_shift", RouthEventKind::zero_first_element_shift},
+    {"zero_first_element_epsilon", RouthEventKind::zero_first_element_epsilon},
+    {"zero_row", RouthEventKind::zero_row}};
 
-const char* to_string(RouthEventKind k) noexcept {
-  switch (k) {
-    case RouthEventKind::zero_first_element_shift: return "zero_first_element_shift";
-    case RouthEventKind::zero_first_element_epsilon: return "zero_first_element_epsilon";
-    case RouthEventKind::zero_row: return "zero_row";
-  }
-  return "unknown";
+template <class E, std::size_t N>
+const char* spelled(const schema::EnumName<E> (&names)[N], E v) noexcept {
+  const char* n = schema::name_of(names, v);
+  return n != nullptr ? n : "unknown";
 }
+}  // namespace
+
+const char* to_string(Verdict v) noexcept { return spelled(kVerdictNames, v); }
+const char* to_string(RouthEventKind k) noexcept { return spelled(kRouthEventNames, k); }
 
 void validate_for_routh(const Polynomial& P) {
   if (!P.all_finite()) throw std::invalid_argument("polynomial has a non-finite coefficient");

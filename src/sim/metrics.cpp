@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 
 namespace lash::sim {
 

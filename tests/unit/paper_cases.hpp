@@ -1,7 +1,7 @@
 #pragma once
-// The paper's two cases built in C++ (docs/model.md §7.1, §7.2; values lash/control/paper_constants.hpp),
+// The paper's two cases built in C++ (docs/model.md §7.1, §7.2; values lash/core/paper_constants.hpp),
 // for tests that must not depend on the TOML loader.
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/control/presets.hpp"
 #include "lash/sim/scenario.hpp"
 

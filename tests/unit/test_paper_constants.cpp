@@ -1,4 +1,4 @@
-// The paper's constants are written once (lash/control/paper_constants.hpp). Everything that states
+// The paper's constants are written once (lash/core/paper_constants.hpp). Everything that states
 // them again must agree: the parameter structs' defaults (= the simulation, docs/model.md §7.1), the
 // experiment helper and gain set, the C++ test cases, and every shipped scenario file, whose effective
 // values (after the preset and the file's keys) are checked here, so that a copy cannot drift.
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "lash/analysis/paper_gain_sets.hpp"
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/control/presets.hpp"
 #include "lash/core/math.hpp"
 #include "lash/io/scenario.hpp"

@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "lash/control/compensating_controller.hpp"
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/control/presets.hpp"
 #include "lash/core/math.hpp"
 #include "lash/io/scenario.hpp"
@@ -20,7 +20,7 @@ namespace {
 lash::sim::Scenario experiment(double duration) {
   lash::sim::Scenario sc;
   sc.name = "consumer-experiment";
-  lash::apply_paper_experiment(sc.plant, sc.controller);  // lash/control/paper_constants.hpp
+  lash::apply_paper_experiment(sc.plant, sc.controller);  // lash/core/paper_constants.hpp
   sc.reference.kind = lash::ReferenceKind::step;
   sc.reference.amplitude = 0.0;
   sc.initial.theta_s = lash::paper::experiment::theta_s0;

@@ -1,6 +1,6 @@
 #pragma once
 // The paper's two gain sets as ControllerParams, for the stability analysis and its tests. The values
-// are lash::paper::simulation and lash::paper::experiment (lash/control/paper_constants.hpp):
+// are lash::paper::simulation and lash::paper::experiment (lash/core/paper_constants.hpp):
 //   simulation (docs/model.md §7.1): the ControllerParams defaults (KP1 15, KD1 0.5, KP2 15, KD2 0.3, K 1,
 //                           j0 0.1, k1 1, k2 0.01, k3 1; j = lambda/v_s = 10, G k0 = 1, docs/model.md §7.4)
 //   experiment (docs/model.md §7.2): KP1 1, KD1 0.01, KP2 10, KD2 5, K 2 N m/rad, j0 0.48 rad, k1 1, k2 0.02,

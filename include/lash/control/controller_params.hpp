@@ -3,6 +3,7 @@
 // field (the paper_corrected preset with the paper's simulation gains) and validate() naming the field.
 // C++17, no allocation, usable on embedded targets.
 #include "lash/core/math.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 #include "lash/model/plant.hpp"
@@ -35,12 +36,12 @@ constexpr schema::EnumName<AccelSource> kAccelSourceNames[] = {{"oracle", AccelS
 /// The model the controller believes in ("supposed known" quantities). Defaults equal the plant's.
 template <typename T>
 struct NominalModel {
-  T Jm = T(0.000972), fm = T(0.00043), Js = T(7.5), K = T(1), N0 = T(59);
-  T a0 = T(8);    ///< Coulomb torque used for mu_c [N m]
-  T a2 = T(16);   ///< viscous coefficient in F_hat [N m s/rad]
-  T G = T(16);    ///< torque per unit mu, pi P0 a^2 / 2 [N m]
-  T v_s = T(0.1); ///< Stribeck velocity, sets j = lambda / v_s [rad/s]
-  T j0 = T(0.1);  ///< true dead-zone magnitude, used only by c_mode = true (oracle) [rad]
+  T Jm = T(paper::Jm), fm = T(paper::fm), Js = T(paper::Js), K = T(paper::simulation::K), N0 = T(paper::N0);
+  T a0 = T(paper::a0);  ///< Coulomb torque used for mu_c [N m]
+  T a2 = T(paper::a2);  ///< viscous coefficient in F_hat [N m s/rad]
+  T G = T(paper::G);  ///< torque per unit mu, pi P0 a^2 / 2 [N m]
+  T v_s = T(paper::v_s); ///< Stribeck velocity, sets j = lambda / v_s [rad/s]
+  T j0 = T(paper::simulation::j0);  ///< true dead-zone magnitude, used only by c_mode = true (oracle) [rad]
   LoadTorqueScaling load_torque_scaling = LoadTorqueScaling::paper;
 
   ParamError validate() const noexcept { return schema::check_fields(*this); }
@@ -57,18 +58,19 @@ struct NominalModel {
 /// PD gains of the inner (C1, motor) and outer (C2, load) blocks and k1 (docs/model.md §5.3, §7.1).
 template <typename T>
 struct Gains {
-  T KP1 = T(15), KD1 = T(0.5), KP2 = T(15), KD2 = T(0.3), k1 = T(1);
+  T KP1 = T(paper::simulation::KP1), KD1 = T(paper::simulation::KD1), KP2 = T(paper::simulation::KP2),
+    KD2 = T(paper::simulation::KD2), k1 = T(paper::simulation::k1);
   ParamError validate() const noexcept { return schema::check_fields(*this); }
 };
 
 /// Friction observer, eq. (11): mu_hat' = -j mu_hat + j mu_c sgn_eps(theta_s') - k0 e_s.
 template <typename T>
 struct FrictionObserverParams {
-  T k0 = T(0.0625);    ///< observer gain [1/(rad s)] (docs/model.md §7.4: G k0 = 1)
-  T lambda = T(1);     ///< filter constant [rad/s^2]; j = lambda / v_s
+  T k0 = T(paper::k0);  ///< observer gain [1/(rad s)] (docs/model.md §7.4: G k0 = 1)
+  T lambda = T(paper::lambda);  ///< filter constant [rad/s^2]; j = lambda / v_s
   MuNominal mu_nominal = MuNominal::consistent;
   T mu_hat0 = T(0);    ///< initial estimate
-  T eps = T(1e-3);     ///< sign smoothing of the observer [rad/s]; 0 = exact sign
+  T eps = T(paper::eps);  ///< sign smoothing of the observer [rad/s]; 0 = exact sign
   ParamError validate() const noexcept { return schema::check_fields(*this); }
 };
 
@@ -76,9 +78,9 @@ struct FrictionObserverParams {
 template <typename T>
 struct BacklashObserverParams {
   J0ObserverVariant variant = J0ObserverVariant::A;
-  T k2 = T(0.01);
-  T k3 = T(1);
-  T j0_hat0 = T(0.05);       ///< initial estimate [rad] (docs/model.md §7.4: 0.5 j0)
+  T k2 = T(paper::simulation::k2);
+  T k3 = T(paper::simulation::k3);
+  T j0_hat0 = T(paper::simulation::j0_hat0);  ///< initial estimate [rad] (docs/model.md §7.4: 0.5 j0)
   CMode c_mode = CMode::fixed_initial;
   T j0_min = T(1e-3);        ///< c_mode = online: c_hat = 1/(2 max(j0_hat, j0_min)) [rad]
   bool projection = false;   ///< keep j0_hat in [0, j0_max] (docs/model.md §4.4)
@@ -95,9 +97,9 @@ struct BacklashObserverParams {
 /// Derivative filters (docs/model.md §5.6): state-variable filter on z_d and the dirty derivative of theta_s'.
 template <typename T>
 struct FilterParams {
-  T omega_f = T(200);  ///< z_d filter natural frequency [rad/s]
-  T zeta = T(1);       ///< z_d filter damping [-]
-  T omega_a = T(200);  ///< acceleration dirty-derivative bandwidth [rad/s]
+  T omega_f = T(paper::omega_f);  ///< z_d filter natural frequency [rad/s]
+  T zeta = T(paper::zeta_f);  ///< z_d filter damping [-]
+  T omega_a = T(paper::omega_a);  ///< acceleration dirty-derivative bandwidth [rad/s]
   ParamError validate() const noexcept { return schema::check_fields(*this); }
 };
 

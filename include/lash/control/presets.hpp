@@ -22,7 +22,7 @@
 #include <string_view>
 
 #include "lash/control/controller_params.hpp"
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/model/plant.hpp"
 
 namespace lash {

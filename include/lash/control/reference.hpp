@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "lash/core/math.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 
@@ -26,8 +27,8 @@ constexpr schema::EnumName<ReferenceKind> kReferenceKindNames[] = {{"sine", Refe
 template <typename T>
 struct ReferenceParams {
   ReferenceKind kind = ReferenceKind::sine;
-  T amplitude = T(0.5);   ///< [rad]
-  T frequency = T(0.1);   ///< sine frequency [Hz] (0.1 Hz = 0.2 pi rad/s, docs/model.md §7.1)
+  T amplitude = T(paper::simulation::amplitude); ///< [rad]
+  T frequency = T(paper::simulation::frequency); ///< sine frequency [Hz] (0.1 Hz = 0.2 pi rad/s, docs/model.md §7.1)
   T phase = T(0);         ///< [rad]
   T offset = T(0);        ///< [rad]
   T t0 = T(0);            ///< step time [s]

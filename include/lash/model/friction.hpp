@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "lash/core/math.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 #include "lash/model/sign.hpp"
@@ -30,14 +31,14 @@ constexpr schema::EnumName<FrictionModel> kFrictionModelNames[] = {{"tustin_leve
 template <typename T>
 struct FrictionParams {
   FrictionModel model = FrictionModel::tustin_level;
-  T a0 = T(8);        ///< Coulomb torque [N m]
-  T a1 = T(10.5);     ///< stiction torque [N m]
-  T a2 = T(16);       ///< viscous coefficient [N m s/rad]
-  T v_s = T(0.1);     ///< Stribeck velocity [rad/s] (docs/model.md §7.4 assumption)
-  T eps = T(1e-3);    ///< sign smoothing [rad/s]; 0 = exact sign
+  T a0 = T(paper::a0);  ///< Coulomb torque [N m]
+  T a1 = T(paper::a1);  ///< stiction torque [N m]
+  T a2 = T(paper::a2);  ///< viscous coefficient [N m s/rad]
+  T v_s = T(paper::v_s);  ///< Stribeck velocity [rad/s] (docs/model.md §7.4 assumption)
+  T eps = T(paper::eps);  ///< sign smoothing [rad/s]; 0 = exact sign
   T stick_band = T(0);  ///< Karnopp band [rad/s]; 0 = off
-  T G = T(16);        ///< paper_dynamic: torque per unit mu, G = pi P0 a^2 / 2 [N m]
-  T lambda = T(1);    ///< paper_dynamic: filter constant, j = lambda / v_s [rad/s^2]
+  T G = T(paper::G);  ///< paper_dynamic: torque per unit mu, G = pi P0 a^2 / 2 [N m]
+  T lambda = T(paper::lambda);  ///< paper_dynamic: filter constant, j = lambda / v_s [rad/s^2]
 
   /// Field ranges (describe() below).
   ParamError validate() const noexcept { return schema::check_fields(*this); }

@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 
+#include "lash/core/paper_constants.hpp"
 #include "lash/core/schema.hpp"
 #include "lash/model/friction.hpp"
 #include "lash/model/load_torque_scaling.hpp"
@@ -22,11 +23,11 @@ namespace lash {
 
 template <typename T>
 struct PlantParams {
-  T Jm = T(0.000972);  ///< motor inertia [kg m^2]
-  T fm = T(0.00043);   ///< motor viscous friction [N m s/rad]
-  T Js = T(7.5);       ///< load inertia [kg m^2]
-  T K = T(1);          ///< link stiffness [N m/rad]
-  T N0 = T(59);        ///< reduction ratio [-]
+  T Jm = T(paper::Jm);  ///< motor inertia [kg m^2]
+  T fm = T(paper::fm);  ///< motor viscous friction [N m s/rad]
+  T Js = T(paper::Js);  ///< load inertia [kg m^2]
+  T K = T(paper::simulation::K);  ///< link stiffness [N m/rad]
+  T N0 = T(paper::N0);  ///< reduction ratio [-]
   LoadTorqueScaling load_torque_scaling = LoadTorqueScaling::paper;
   FrictionParams<T> friction{};
   BacklashParams<T> backlash{};

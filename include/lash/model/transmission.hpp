@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "lash/core/fast_tanh.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 
@@ -30,7 +31,7 @@ constexpr schema::EnumName<DeadzoneHalfwidth> kDeadzoneHalfwidthNames[] = {{"j0"
 template <typename T>
 struct BacklashParams {
   BacklashModel model = BacklashModel::sigmoid;
-  T j0 = T(0.1);  ///< dead-zone magnitude (half-width) [rad]
+  T j0 = T(paper::simulation::j0);  ///< dead-zone magnitude (half-width) [rad]
   DeadzoneHalfwidth deadzone_halfwidth = DeadzoneHalfwidth::j0;  ///< deadzone model only: h = j0 or 4 j0
 
   /// Field ranges (describe() below).

@@ -3,7 +3,7 @@
 // reproduction: the same logic serves `lash reproduce` (its table and metrics.json "claims") and the
 // scenario test.
 //
-// The numbers below are those of lash::paper::claims (lash/control/paper_constants.hpp).
+// The numbers below are those of lash::paper::claims (lash/core/paper_constants.hpp).
 //   regulation static error (paper-experiment, Fig. 12): paper ~0.32 rad before, ~0 after.
 //       pass: baseline in [0.2, 0.45] rad and compensated < 0.05 rad
 //   tracking max |e_s| (paper-simulation, Figs 6-7): smaller after compensation.
@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "lash/control/paper_constants.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 

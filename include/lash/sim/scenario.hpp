@@ -9,6 +9,7 @@
 
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
+#include "lash/core/paper_constants.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 #include "lash/model/plant.hpp"
@@ -37,8 +38,8 @@ constexpr bool is_adaptive(Integrator i) noexcept {
 }
 
 struct SimulationParams {
-  double duration = 50.0;     ///< [s]
-  double dt = 1e-4;           ///< integration step [s]
+  double duration = paper::simulation::duration;  ///< [s]
+  double dt = paper::dt;  ///< integration step [s]
   double sample_rate = 0.0;   ///< controller rate [Hz]; 0 = continuous-time controller
   int decimation = 10;        ///< record every `decimation` integration steps
   Integrator integrator = Integrator::rk4;
