@@ -18,6 +18,13 @@ constexpr schema::EnumName<RouthEventKind> kRouthEventNames[] = {
     {"zero_first_element_epsilon", RouthEventKind::zero_first_element_epsilon},
     {"zero_row", RouthEventKind::zero_row}};
 
+/// Unstable when a root lies in the right half-plane or a root on the imaginary axis is repeated;
+/// else marginal when `imag` roots lie on the axis; else stable.
+Verdict classify(bool unstable, int imag) noexcept {
+  if (unstable) return Verdict::unstable;
+  return imag > 0 ? Verdict::marginal : Verdict::stable;
+}
+
 template <class E, std::size_t N>
 const char* spelled(const schema::EnumName<E> (&names)[N], E v) noexcept {
   const char* n = schema::name_of(names, v);
@@ -192,12 +199,7 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
     }
   }
   r.lhp = P.degree() - r.rhp - r.imag;
-  if (r.rhp > 0 || r.repeated_imaginary)
-    r.verdict = Verdict::unstable;
-  else if (r.imag > 0)
-    r.verdict = Verdict::marginal;
-  else
-    r.verdict = Verdict::stable;
+  r.verdict = classify(r.rhp > 0 || r.repeated_imaginary, r.imag);
   return r;
 }
 
@@ -216,12 +218,7 @@ StabilityAssessment assess_stability(const Polynomial& P, const RouthOptions& op
     a.lhp = a.routh->lhp;
   }
   a.imag += a.zero_roots;
-  if (a.rhp > 0 || a.zero_roots >= 2 || (a.routh && a.routh->repeated_imaginary))
-    a.verdict = Verdict::unstable;
-  else if (a.imag > 0)
-    a.verdict = Verdict::marginal;
-  else
-    a.verdict = Verdict::stable;
+  a.verdict = classify(a.rhp > 0 || a.zero_roots >= 2 || (a.routh && a.routh->repeated_imaginary), a.imag);
   return a;
 }
 
