@@ -60,6 +60,54 @@
 
 namespace lash {
 
+namespace detail {
+
+/// The binary format of T as the exp branch of fast_tanh uses it.
+template <typename T>
+struct TanhFormat;
+template <>
+struct TanhFormat<double> {
+  using Bits = std::uint64_t;
+  static constexpr double shifter = 0x1.8p52;  // adding it rounds t / ln2 to an integer in the low mantissa bits
+  static constexpr double log2e = 1.4426950408889634;
+  static constexpr double ln2_hi = 0x1.62e42feep-1, ln2_lo = 0x1.a39ef35793c76p-33;  // ln2 = hi + lo
+  static constexpr Bits bias = 1023u;
+  static constexpr int mantissa_bits = 52;
+};
+template <>
+struct TanhFormat<float> {
+  using Bits = std::uint32_t;
+  static constexpr float shifter = 0x1.8p23f;
+  static constexpr float log2e = 1.44269504f;
+  static constexpr float ln2_hi = 0x1.62e4p-1f, ln2_lo = 0x1.7f7d1cp-20f;
+  static constexpr Bits bias = 127u;
+  static constexpr int mantissa_bits = 23;
+};
+
+/// t = k ln2 + r with k the nearest integer to t / ln2 (Cody-Waite, ln2 in two parts): returns r and
+/// leaves k in the low bits of `kb`.
+template <typename T>
+LASH_TANH_INLINE T tanh_reduce(T t, typename TanhFormat<T>::Bits& kb) noexcept {
+  using F = TanhFormat<T>;
+  const T kd = t * F::log2e + F::shifter;
+  std::memcpy(&kb, &kd, sizeof kb);
+  const T k = kd - F::shifter;
+  return (t - k * F::ln2_hi) - k * F::ln2_lo;
+}
+
+/// tanh a = 1 - 2 P(-r) / (2^k P(r) + P(-r)) from the even and odd parts of P(r) (P(-r) = even - odd)
+/// and k from tanh_reduce (0 <= k <= 58 for double, 29 for float; the shifter's low bits are 0).
+template <typename T>
+LASH_TANH_INLINE T tanh_from_exp(typename TanhFormat<T>::Bits kb, T even, T odd) noexcept {
+  using F = TanhFormat<T>;
+  const typename F::Bits sb = (kb + F::bias) << F::mantissa_bits;  // 2^k
+  T scale;
+  std::memcpy(&scale, &sb, sizeof scale);
+  return T(1) - T(2) * (even - odd) / (scale * (even + odd) + (even - odd));
+}
+
+}  // namespace detail
+
 template <typename T>
 LASH_TANH_INLINE T fast_tanh(T x) noexcept {
   if constexpr (std::is_same<T, double>::value) {
@@ -82,20 +130,12 @@ LASH_TANH_INLINE T fast_tanh(T x) noexcept {
     } else if (a >= 20.0) {
       r = 1.0;
     } else {  // also NaN
-      const double t = 2.0 * a;
-      const double shifter = 0x1.8p52;  // adding it rounds t / ln2 to an integer in the low mantissa bits
-      const double kd = t * 1.4426950408889634 + shifter;
       std::uint64_t kb;
-      std::memcpy(&kb, &kd, sizeof kb);
-      const double k = kd - shifter;
-      const double rr = (t - k * 0x1.62e42feep-1) - k * 0x1.a39ef35793c76p-33;  // ln2 = hi + lo
+      const double rr = detail::tanh_reduce(2.0 * a, kb);
       const double s2 = rr * rr;
       const double even = 665280.0 + s2 * (75600.0 + s2 * (840.0 + s2));
       const double odd = rr * (332640.0 + s2 * (10080.0 + s2 * 42.0));
-      const std::uint64_t sb = (kb + 1023u) << 52;  // 2^k (0 <= k <= 58; the shifter's low bits are 0)
-      double scale;
-      std::memcpy(&scale, &sb, sizeof scale);
-      r = 1.0 - 2.0 * (even - odd) / (scale * (even + odd) + (even - odd));
+      r = detail::tanh_from_exp(kb, even, odd);
     }
     return std::copysign(r, x);
   } else if constexpr (std::is_same<T, float>::value) {
@@ -112,20 +152,12 @@ LASH_TANH_INLINE T fast_tanh(T x) noexcept {
     } else if (a >= 10.0f) {
       r = 1.0f;
     } else {  // also NaN
-      const float t = 2.0f * a;
-      const float shifter = 0x1.8p23f;
-      const float kd = t * 1.44269504f + shifter;
       std::uint32_t kb;
-      std::memcpy(&kb, &kd, sizeof kb);
-      const float k = kd - shifter;
-      const float rr = (t - k * 0x1.62e4p-1f) - k * 0x1.7f7d1cp-20f;  // ln2 = hi + lo
+      const float rr = detail::tanh_reduce(2.0f * a, kb);
       const float s2 = rr * rr;
       const float even = 120.0f + 12.0f * s2;
       const float odd = rr * (60.0f + s2);
-      const std::uint32_t sb = (kb + 127u) << 23;  // 2^k (0 <= k <= 29)
-      float scale;
-      std::memcpy(&scale, &sb, sizeof scale);
-      r = 1.0f - 2.0f * (even - odd) / (scale * (even + odd) + (even - odd));
+      r = detail::tanh_from_exp(kb, even, odd);
     }
     return std::copysign(r, x);
   } else {
