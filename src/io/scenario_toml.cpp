@@ -1,4 +1,5 @@
-// Scenario files (TOML) <-> lash::sim::Scenario. Format: docs/scenarios.md.
+// Scenario files (TOML) -> lash::sim::Scenario: parsing, --set overrides, presets, the reader.
+// Format: docs/scenarios.md. The writers are in scenario_writers.cpp, the key listing in scenario_keys.cpp.
 //
 // ONE SCHEMA PER STRUCT. Each parameter struct declares its fields once, beside the struct, in a
 // `describe(V& v, Struct& s)` function (lash/core/schema.hpp):
@@ -7,7 +8,7 @@
 //     v.enumeration({"model", "", "transmission law"}, b.model, kBacklashModelNames);
 //     v.table({"backlash", "dead zone"}, p.backlash);          // nested struct -> [plant.backlash]
 //
-// The same description drives every visitor here: Reader (TOML -> struct, with type checks,
+// The same description drives every visitor: Reader (TOML -> struct, with type checks,
 // unknown-key detection and suggestions), TomlWriter (struct -> TOML, used for round trips),
 // JsonWriter (struct -> run.json) and KeyLister (key paths, units, defaults, ranges); validate() of
 // each struct checks the ranges with the same key paths. `--set key=value` overrides are merged into
@@ -33,27 +34,18 @@
 
 #include "lash/control/presets.hpp"
 #include "lash/io/error.hpp"
+#include "scenario_schema.hpp"
 
 namespace lash::io {
 namespace {
 
-// The schema of every parameter struct is declared beside the struct (describe(), lash/core/schema.hpp);
-// only the file-level [runs] table is described here.
-constexpr schema::EnumName<ControllerMode> kBaselineModeNames[] = {{"observers_off", ControllerMode::observers_off},
-                                                                   {"pure_pd", ControllerMode::pure_pd}};
+using detail::all_key_paths;
+using detail::describe;
+using detail::kBaselineModeNames;
+using detail::enum_text;
+using detail::join;
+using detail::quote_str;
 
-template <class V>
-void describe(V& v, RunPlan& r) {
-  v.boolean({"baseline", "", "run the baseline (\"before compensation\")"}, r.baseline);
-  v.boolean({"compensated", "", "run the compensated controller"}, r.compensated);
-  v.enumeration({"baseline_mode", "", "the baseline controller"}, r.baseline_mode, kBaselineModeNames);
-}
-
-template <class E, std::size_t N>
-std::string_view enum_text(const schema::EnumName<E> (&names)[N], E v) noexcept {
-  const char* n = schema::name_of(names, v);
-  return n != nullptr ? std::string_view(n) : std::string_view("?");
-}
 
 // Top-level keys that are not Scenario fields. `preset` is read before everything else (the preset
 // applies before the file's keys); `runs` is an array shorthand or a [runs] table (RunPlan);
@@ -61,9 +53,6 @@ std::string_view enum_text(const schema::EnumName<E> (&names)[N], E v) noexcept 
 constexpr std::array<std::string_view, 3> kFileLevelKeys = {"preset", "runs", "baseline"};
 
 // ------------------------------------------------------------------ helpers
-std::string join(const std::string& prefix, std::string_view key) {
-  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
-}
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -96,18 +85,6 @@ std::optional<std::string> closest(std::string_view word, const std::vector<std:
   return std::nullopt;
 }
 
-std::string quote_str(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 /// "string \"abc\"", "integer 3", "float 2.5", "boolean true", "array [1, 2]", "table".
 std::string describe_node(const toml::node& n) {
@@ -154,70 +131,6 @@ std::string value_text(const toml::node& n) {
 
 [[noreturn]] void type_error(const std::string& path, const char* expected, const toml::node& n) {
   throw ConfigError(path, std::string("expected ") + expected, "got " + describe_node(n));
-}
-
-// ------------------------------------------------------------------ visitors
-/// The range of a field as a phrase ("finite and > 0"), "" when any value is valid.
-std::string range_text(const schema::Field& f) {
-  if (!f.range.checked()) return std::string();
-  char buf[160];
-  f.range.explain(buf, sizeof buf, f.note);
-  std::string r(buf);
-  const std::string must = "must be ";
-  return r.rfind(must, 0) == 0 ? r.substr(must.size()) : r;
-}
-
-/// Lists every key with its schema (KeyInfo); the struct visited is default-constructed, so the
-/// values seen are the defaults.
-struct KeyLister {
-  std::string prefix;
-  std::vector<KeyInfo>* out;
-  void add(const schema::Field& f, std::string type, std::string def, std::string range) {
-    out->push_back({join(prefix, f.key), std::move(type), f.unit, std::move(def), std::move(range), f.description});
-  }
-  template <typename T>
-  void number(const schema::Field& f, T& x) { add(f, "number", format_number(static_cast<double>(x)), range_text(f)); }
-  template <typename I>
-  void integer(const schema::Field& f, I& x) { add(f, "integer", std::to_string(x), range_text(f)); }
-  void boolean(const schema::Field& f, bool& x) { add(f, "bool", x ? "true" : "false", ""); }
-  void optional_number(const schema::Field& f, std::optional<double>& x) {
-    add(f, "number", x ? format_number(*x) : std::string(), range_text(f));
-  }
-  void text(const schema::Field& f, std::string& x) { add(f, "string", quote_str(x), ""); }
-  template <typename E, std::size_t N>
-  void enumeration(const schema::Field& f, E& x, const schema::EnumName<E> (&names)[N]) {
-    std::string type;
-    for (std::size_t i = 0; i < N; ++i) type += std::string(i ? " | " : "") + names[i].name;
-    add(f, "string", quote_str(enum_text(names, x)), "one of " + type);
-  }
-  template <typename S>
-  void table(const schema::Table& t, S& s) {
-    KeyLister sub{join(prefix, t.key), out};
-    describe(sub, s);
-  }
-  template <typename F>
-  void derive(F&&) {}
-};
-
-std::vector<KeyInfo> scenario_key_table() {
-  std::vector<KeyInfo> keys;
-  KeyLister l{"", &keys};
-  sim::Scenario s;
-  describe(l, s);
-  return keys;
-}
-
-/// Every key path: the Scenario schema's, then the file-level keys.
-std::vector<std::string> all_key_paths() {
-  std::vector<std::string> keys;
-  for (const auto& k : scenario_key_table()) keys.push_back(k.key);
-  std::vector<KeyInfo> runs;
-  KeyLister l{"", &runs};
-  RunPlan r;
-  l.table({"runs", ""}, r);
-  for (const auto& k : runs) keys.push_back(k.key);
-  keys.emplace_back("preset");
-  return keys;
 }
 
 /// Reads one TOML table into a struct. `tbl` may be null (table absent: keep the current values).
@@ -351,62 +264,6 @@ struct Reader {
   }
 };
 
-/// Struct -> toml::table.
-struct TomlWriter {
-  toml::table* tbl;
-  template <typename T>
-  void number(const schema::Field& f, T& x) { tbl->insert_or_assign(f.key, static_cast<double>(x)); }
-  template <typename I>
-  void integer(const schema::Field& f, I& x) { tbl->insert_or_assign(f.key, static_cast<int64_t>(x)); }
-  void boolean(const schema::Field& f, bool& x) { tbl->insert_or_assign(f.key, x); }
-  void optional_number(const schema::Field& f, std::optional<double>& x) {
-    if (x) tbl->insert_or_assign(f.key, *x);
-  }
-  void text(const schema::Field& f, std::string& x) { tbl->insert_or_assign(f.key, x); }
-  template <typename E, std::size_t N>
-  void enumeration(const schema::Field& f, E& x, const schema::EnumName<E> (&names)[N]) {
-    tbl->insert_or_assign(f.key, std::string(enum_text(names, x)));
-  }
-  template <typename S>
-  void table(const schema::Table& t, S& s) {
-    toml::table sub;
-    TomlWriter w{&sub};
-    describe(w, s);
-    tbl->insert_or_assign(t.key, std::move(sub));
-  }
-  template <typename F>
-  void derive(F&&) {}
-};
-
-/// Struct -> JSON (same names and nesting).
-struct JsonWriter {
-  nlohmann::json* j;
-  template <typename T>
-  void number(const schema::Field& f, T& x) {
-    const double v = static_cast<double>(x);
-    (*j)[f.key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(format_number(v));
-  }
-  template <typename I>
-  void integer(const schema::Field& f, I& x) { (*j)[f.key] = x; }
-  void boolean(const schema::Field& f, bool& x) { (*j)[f.key] = x; }
-  void optional_number(const schema::Field& f, std::optional<double>& x) {
-    (*j)[f.key] = x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-  }
-  void text(const schema::Field& f, std::string& x) { (*j)[f.key] = x; }
-  template <typename E, std::size_t N>
-  void enumeration(const schema::Field& f, E& x, const schema::EnumName<E> (&names)[N]) {
-    (*j)[f.key] = std::string(enum_text(names, x));
-  }
-  template <typename S>
-  void table(const schema::Table& t, S& s) {
-    nlohmann::json sub = nlohmann::json::object();
-    JsonWriter w{&sub};
-    describe(w, s);
-    (*j)[t.key] = std::move(sub);
-  }
-  template <typename F>
-  void derive(F&&) {}
-};
 
 // ------------------------------------------------------------------ parsing
 toml::table parse_toml(std::string_view text, const std::string& source) {
@@ -522,11 +379,7 @@ RunPlan read_runs(const toml::node* n, const toml::node* baseline_mode) {
 }  // namespace
 
 // ------------------------------------------------------------------ public API
-std::string_view to_string(ControllerMode m) noexcept { return enum_text(kControllerModeNames, m); }
-std::string_view to_string(sim::Integrator i) noexcept { return enum_text(sim::kIntegratorNames, i); }
 
-std::vector<std::string> known_keys() { return all_key_paths(); }
-std::vector<KeyInfo> key_table() { return scenario_key_table(); }
 
 void validate(const sim::Scenario& scenario) { throw_if_invalid(scenario.validate()); }
 
@@ -628,24 +481,6 @@ std::vector<NamedRun> expand_runs(const ScenarioFile& file) {
     runs.push_back(std::move(r));
   }
   return runs;
-}
-
-std::string scenario_to_toml(const sim::Scenario& scenario) {
-  sim::Scenario s = scenario;
-  toml::table t;
-  TomlWriter w{&t};
-  describe(w, s);
-  std::ostringstream os;
-  os << t << "\n";
-  return os.str();
-}
-
-nlohmann::json scenario_to_json(const sim::Scenario& scenario) {
-  sim::Scenario s = scenario;
-  nlohmann::json j = nlohmann::json::object();
-  JsonWriter w{&j};
-  describe(w, s);
-  return j;
 }
 
 }  // namespace lash::io
