@@ -3,7 +3,7 @@
 #   cmake --install build [--prefix /opt/lash] [--component core|lash|io|cli]
 #     component core   include/lash/{core,model,control,realtime}/*.hpp, include/lash/version.hpp,
 #                      lib/cmake/lash/{lashConfig,lashConfigVersion,lashCoreTargets}.cmake
-#     component lash   include/lash/{integrators,sim,analysis}/*.hpp, lib/liblash.a,
+#     component lash   include/lash/{integrators,sim,analysis,identify}/*.hpp, lib/liblash.a,
 #                      lib/cmake/lash/lashLashTargets*.cmake
 #     component io     include/lash/io/*.hpp, lib/liblash_io.a, lib/cmake/lash/lashIoTargets*.cmake,
 #                      share/lash/*.py (figure scripts), share/lash/scenarios/*.toml

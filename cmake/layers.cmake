@@ -1,8 +1,8 @@
 # Which folder of include/lash/ belongs to which layer (target and install component, docs/packaging.md).
 # Used by cmake/install.cmake (headers per component) and tests/layering (the include rules).
 #   core  lash::core  C++17, standard library only; also the configured lash/version.hpp
-#   lash  lash::lash  simulation, analysis and the generic integrators (Eigen, Boost)
+#   lash  lash::lash  simulation, analysis, identification and the generic integrators (Eigen, Boost)
 #   io    lash::io    scenario files and outputs (toml++, nlohmann-json)
 set(LASH_LAYER_core_DIRS core model control realtime)
-set(LASH_LAYER_lash_DIRS integrators sim analysis)
+set(LASH_LAYER_lash_DIRS integrators sim analysis identify)
 set(LASH_LAYER_io_DIRS io)

@@ -1,0 +1,81 @@
+#pragma once
+// The result of an identification: every estimated parameter with its statistics, the quality of the
+// fit, and (when asked) the same figures on a second log. Produced by identify_rigid() and
+// identify_two_mass() (lash/identify/least_squares_models.hpp), refined by refine_output_error()
+// (lash/identify/output_error.hpp), written by lash/io/identification_output.hpp.
+//
+// Parameter names are fixed (they are the keys of identification.json, schema lash.identify/1):
+//   rigid:    J, a0, a2, offset; with asymmetric friction a0_pos, a0_neg, a2_pos, a2_neg in place of
+//             a0, a2; with the Stribeck term a1 (static level) and v_s.
+//   two-mass: Jm, fm, K, deadzone_halfwidth (motor side), j0 (its sigmoid equivalent, h / 4),
+//             encoder_offset, Js, a0, a1, a2, v_s.
+// Units follow the plant's conventions (docs/model.md §2): kg m^2, N m, N m s/rad, N m/rad, rad, rad/s
+// (rigid linear axis: kg, N, N s/m, m/s).
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace lash::identify {
+
+/// One identified parameter.
+struct Estimate {
+  std::string name;
+  std::string unit;
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double std = std::numeric_limits<double>::quiet_NaN();  ///< standard deviation [unit]
+  /// false: the data cannot determine this parameter (no excitation of it, or its standard deviation
+  /// is of the order of its value); `value` is then not an estimate and is never reported as one.
+  bool identifiable = true;
+  std::string note;  ///< why it is not identifiable, or how it was derived (e.g. "j0 = h / 4")
+
+  /// 100 std / |value| [%] (NaN when the value is 0 or unknown).
+  double rel_std_percent() const noexcept {
+    return (std::isfinite(value) && value != 0.0) ? 100.0 * std / std::fabs(value)
+                                                    : std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+/// Quality of the fit on the estimation log.
+struct Fit {
+  double relative_error_percent = std::numeric_limits<double>::quiet_NaN();  ///< 100 |tau - tau_hat| / |tau|
+  double condition_number = std::numeric_limits<double>::quiet_NaN();        ///< of the (column-scaled) regressor
+  double residual_std = std::numeric_limits<double>::quiet_NaN();            ///< [N m]
+  std::size_t samples = 0;   ///< rows of the regressor after decimation
+  std::string method;        ///< e.g. "inverse dynamic model, least squares", "output error"
+};
+
+/// The same figures on a second log (cross-validation).
+struct Validation {
+  std::string source;
+  double relative_error_percent = std::numeric_limits<double>::quiet_NaN();  ///< torque, as Fit
+  double position_rms_error = std::numeric_limits<double>::quiet_NaN();      ///< simulated vs measured [rad]
+  double position_max_error = std::numeric_limits<double>::quiet_NaN();      ///< [rad]
+  std::string position_method;  ///< how the simulated position was obtained (closed loop, open loop, ...)
+};
+
+struct Identification {
+  std::string model;        ///< "rigid" or "two-mass"
+  std::string units = "rotary";  ///< rigid: "rotary" or "linear"
+  double gear_ratio = 1.0;  ///< N0 (two-mass)
+  std::vector<Estimate> parameters;
+  Fit fit;
+  std::optional<Validation> validation;
+
+  /// The parameter called `name`, or nullptr.
+  const Estimate* find(std::string_view name) const noexcept {
+    for (const auto& e : parameters)
+      if (e.name == name) return &e;
+    return nullptr;
+  }
+  Estimate* find(std::string_view name) noexcept {
+    for (auto& e : parameters)
+      if (e.name == name) return &e;
+    return nullptr;
+  }
+};
+
+}  // namespace lash::identify
