@@ -57,6 +57,20 @@ struct Validation {
   std::string position_method;  ///< how the simulated position was obtained (closed loop, open loop, ...)
 };
 
+/// Data behind the figures of an identification (all optional; empty vectors = not available).
+struct Diagnostics {
+  // The regressor rows actually used (after filtering and decimation).
+  std::vector<double> t, torque_measured, torque_predicted;  ///< [s], [N m], [N m]
+  // Friction: the friction torque the data imply (torque minus the identified inertial and other terms)
+  // at each row's velocity, and the identified friction curve on a velocity grid.
+  std::vector<double> velocity, friction_samples;             ///< [rad/s], [N m]
+  std::vector<double> friction_curve_velocity, friction_curve_torque;
+  // Two-mass only: the transmitted torque the motor equation implies against the deflection
+  // dtheta - encoder_offset, and the identified dead-zone characteristic on a deflection grid.
+  std::vector<double> deflection, transmitted_samples;        ///< [rad], [N m]
+  std::vector<double> transmission_curve_deflection, transmission_curve_torque;
+};
+
 struct Identification {
   std::string model;        ///< "rigid" or "two-mass"
   std::string units = "rotary";  ///< rigid: "rotary" or "linear"
@@ -64,6 +78,7 @@ struct Identification {
   std::vector<Estimate> parameters;
   Fit fit;
   std::optional<Validation> validation;
+  Diagnostics diagnostics;
 
   /// The parameter called `name`, or nullptr.
   const Estimate* find(std::string_view name) const noexcept {
