@@ -74,6 +74,9 @@ Trajectory::Row make_row(double t, const ClosedLoopState& x, const ClosedLoopEva
   set(Column::z_f, e.out.z_f);
   set(Column::e_z, e.out.e_z);
   set(Column::mu, x[PlantIndex::mu]);
+  // Exact positions; the sampled run with positions-only sensors overwrites them with its readings.
+  set(Column::theta_e_meas, x[PlantIndex::theta_e]);
+  set(Column::theta_s_meas, x[PlantIndex::theta_s]);
   return r;
 }
 
@@ -85,9 +88,16 @@ int first_nonfinite(const Trajectory::Row& r) noexcept {
 }
 
 /// Append the row of (t, x, e) to the result, or mark the run diverged on its first non-finite column
-/// (then nothing is recorded and false is returned).
-bool record_row(SimulationResult& res, double t, const ClosedLoopState& x, const ClosedLoopEval& e) {
-  const Trajectory::Row r = make_row(t, x, e);
+/// (then nothing is recorded and false is returned). `reading`, when given, is the encoder reading the
+/// controller used at its latest sample (theta_e_meas, theta_s_meas); otherwise those columns hold the
+/// exact positions.
+bool record_row(SimulationResult& res, double t, const ClosedLoopState& x, const ClosedLoopEval& e,
+                const Measurement<double>* reading = nullptr) {
+  Trajectory::Row r = make_row(t, x, e);
+  if (reading) {
+    r[static_cast<std::size_t>(Column::theta_e_meas)] = reading->theta_e;
+    r[static_cast<std::size_t>(Column::theta_s_meas)] = reading->theta_s;
+  }
   const int bad = first_nonfinite(r);
   if (bad >= 0) {
     res.status = RunStatus::diverged;
@@ -191,6 +201,7 @@ SimulationResult run_sampled(const Scenario& sc, int stages) {
 
   Command<double> cmd;
   ClosedLoopEval held{};  // the signals of the last sample; held.out.U is the torque applied
+  Measurement<double> reading{};  // what the controller read at the last sample (positions only)
   double t = 0.0;
   for (std::size_t k = 0; k <= n_steps; ++k) {
     t = static_cast<double>(k) * sp.dt;
@@ -201,6 +212,7 @@ SimulationResult run_sampled(const Scenario& sc, int stages) {
                                         ? sensors.sample(xp[PlantIndex::theta_e], xp[PlantIndex::theta_s])
                                         : ideal_measurement(xp, plant.forces(xp));
       rt.step(m, held.ref, cmd);
+      reading = m;
       ++res.rhs_evaluations;
       if (cmd.status == CompensatorStatus::numerical_fault) {
         // The law's command or next state was non-finite (the compensator committed nothing).
@@ -214,7 +226,7 @@ SimulationResult run_sampled(const Scenario& sc, int stages) {
     }
     if (k % static_cast<std::size_t>(sp.decimation) == 0 || k == n_steps) {
       held.forces = plant.forces(xp);
-      if (!record_row(res, t, stacked(), held)) break;
+      if (!record_row(res, t, stacked(), held, positions_only ? &reading : nullptr)) break;
     }
     if (k == n_steps) break;
     const double U = held.out.U;

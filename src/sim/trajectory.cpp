@@ -7,7 +7,8 @@ const std::array<std::string_view, kColumns>& column_names() noexcept {
       "t",        "theta_sd", "dtheta_sd", "ddtheta_sd", "theta_s", "dtheta_s", "ddtheta_s",   "theta_e",
       "dtheta_e", "dtheta",   "e_s",       "de_s",       "theta_ed", "theta_eref", "dtheta_eref", "e_e_ref",
       "U",        "C",        "w",         "F",          "F_hat",   "w_hat",    "F_tilde",     "w_tilde",
-      "mu_hat",   "j0_hat",   "c_hat",     "z",          "z_d",     "z_f",      "e_z",         "mu"};
+      "mu_hat",   "j0_hat",   "c_hat",     "z",          "z_d",     "z_f",      "e_z",         "mu",
+      "theta_e_meas", "theta_s_meas"};
   return names;
 }
 
@@ -15,7 +16,8 @@ const std::array<std::string_view, kColumns>& column_units() noexcept {
   static const std::array<std::string_view, kColumns> units = {
       "s",     "rad", "rad/s", "rad/s^2", "rad", "rad/s", "rad/s^2", "rad",   "rad/s", "rad", "rad",
       "rad/s", "rad", "rad",   "rad/s",   "rad", "N m",   "N m",     "N m",   "N m",   "N m", "N m",
-      "N m",   "N m", "-",     "rad",     "1/rad", "N m", "N m",     "N m",   "N m",   "-"};
+      "N m",   "N m", "-",     "rad",     "1/rad", "N m", "N m",     "N m",   "N m",   "-",
+      "rad",   "rad"};
   return units;
 }
 

@@ -19,7 +19,7 @@ import numpy as np
 run = sys.argv[1]
 COLS = ("t theta_sd dtheta_sd ddtheta_sd theta_s dtheta_s ddtheta_s theta_e dtheta_e dtheta "
         "e_s de_s theta_ed theta_eref dtheta_eref e_e_ref U C w F F_hat w_hat F_tilde w_tilde "
-        "mu_hat j0_hat c_hat z z_d z_f e_z mu").split()
+        "mu_hat j0_hat c_hat z z_d z_f e_z mu theta_e_meas theta_s_meas").split()
 N0, K, J0, JS = 59.0, 1.0, 0.1, 7.5
 rng = np.random.default_rng(1)
 
@@ -49,7 +49,8 @@ def build(t, thsd, dthsd, ddthsd, ths, dths, ddths, comp, k, j0, noise):
              dtheta_eref=np.gradient(theref, t), e_e_ref=the - theref, U=U, C=C, w=w, F=F,
              F_hat=F_hat, w_hat=w_hat, F_tilde=F - F_hat, w_tilde=w - w_hat,
              mu_hat=0.5 * ramp, j0_hat=j0 * (0.5 + 0.5 * ramp), c_hat=np.full_like(t, 1 / j0),
-             z=C, z_d=z_d, z_f=z_d, e_z=C - z_d, mu=np.full_like(t, 0.5))
+             z=C, z_d=z_d, z_f=z_d, e_z=C - z_d, mu=np.full_like(t, 0.5),
+             theta_e_meas=the, theta_s_meas=ths)
     return d
 
 def write(path, d, cols=COLS, extra=False, truncate_at=None):

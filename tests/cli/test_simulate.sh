@@ -6,7 +6,7 @@
 EXP="$SRC/scenarios/paper-experiment.toml"
 SIM="$SRC/scenarios/paper-simulation.toml"
 
-HEADER="t,theta_sd,dtheta_sd,ddtheta_sd,theta_s,dtheta_s,ddtheta_s,theta_e,dtheta_e,dtheta,e_s,de_s,theta_ed,theta_eref,dtheta_eref,e_e_ref,U,C,w,F,F_hat,w_hat,F_tilde,w_tilde,mu_hat,j0_hat,c_hat,z,z_d,z_f,e_z,mu"
+HEADER="t,theta_sd,dtheta_sd,ddtheta_sd,theta_s,dtheta_s,ddtheta_s,theta_e,dtheta_e,dtheta,e_s,de_s,theta_ed,theta_eref,dtheta_eref,e_e_ref,U,C,w,F,F_hat,w_hat,F_tilde,w_tilde,mu_hat,j0_hat,c_hat,z,z_d,z_f,e_z,mu,theta_e_meas,theta_s_meas"
 
 # ------------------------------------------------------------------ a short run of a shipped scenario
 O="$TMP/ok"

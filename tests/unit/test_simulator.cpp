@@ -1,6 +1,6 @@
 // The fixed-step simulator: convergence order of each integrator on a linear two-mass closed loop with
 // an analytic solution (matrix exponential), divergence reporting, the sampled controller (the
-// RealtimeCompensator with ideal sensors, command held over the sample).
+// RealtimeCompensator with ideal sensors, command held over the sample), the measured-position columns.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -272,6 +272,65 @@ TEST(Simulator, DeterministicAndCountsWork) {
   EXPECT_EQ(a.steps, 10000u);
   EXPECT_EQ(a.rhs_evaluations, 40000u);
   EXPECT_EQ(a.trajectory.size(), 1001u);  // every 10th step plus t = 0
+}
+
+/// theta_e_meas / theta_s_meas: the exact positions unless a sampled controller reads positions only;
+/// then the SensorModel's reading of the latest sample (floor to whole counts, delayed, held between
+/// samples), recomputed here from the recorded exact positions.
+TEST(Simulator, MeasuredPositionColumnsAreTheControllersEncoderReadings) {
+  auto expect_exact = [](const lash::sim::SimulationResult& r, const char* what) {
+    ASSERT_TRUE(r.ok()) << what;
+    for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+      ASSERT_EQ(r.trajectory.at(i, Column::theta_e_meas), r.trajectory.at(i, Column::theta_e)) << what << " " << i;
+      ASSERT_EQ(r.trajectory.at(i, Column::theta_s_meas), r.trajectory.at(i, Column::theta_s)) << what << " " << i;
+    }
+  };
+  auto sc = lash::test::paper_simulation(0.5);
+  expect_exact(lash::sim::simulate(sc), "continuous");
+  sc.simulation.sample_rate = 1000.0;
+  expect_exact(lash::sim::simulate(sc), "sampled, ideal sensors");
+
+  // Quantised encoders, 10 integration steps per sample, one row per sample: the reading is
+  // q floor(theta / q) of the row's own positions (the row is taken at the sample, before the step).
+  sc.sensors.motor.counts_per_rev = 4096;
+  sc.sensors.load.counts_per_rev = 1000;
+  const double qe = sc.sensors.motor.quantum(), qs = sc.sensors.load.quantum();
+  const auto q = lash::sim::simulate(sc);
+  ASSERT_TRUE(q.ok());
+  ASSERT_EQ(q.trajectory.size(), 501u);
+  std::size_t differs = 0;
+  for (std::size_t i = 0; i < q.trajectory.size(); ++i) {
+    const double te = q.trajectory.at(i, Column::theta_e), ts = q.trajectory.at(i, Column::theta_s);
+    ASSERT_EQ(q.trajectory.at(i, Column::theta_e_meas), qe * std::floor(te / qe)) << i;
+    ASSERT_EQ(q.trajectory.at(i, Column::theta_s_meas), qs * std::floor(ts / qs)) << i;
+    differs += q.trajectory.at(i, Column::theta_e_meas) != te ? 1u : 0u;
+  }
+  EXPECT_GT(differs, 400u);  // the quantisation shows
+
+  // A delay of 2 samples (at 5 kHz, one row per sample; the loop diverges with this delay at 1 kHz):
+  // row i holds the reading of row i - 2 (the first reading before that).
+  auto delayed = sc;
+  delayed.simulation.sample_rate = 5000.0;
+  delayed.simulation.decimation = 2;
+  delayed.sensors.delay_samples = 2;
+  const auto d = lash::sim::simulate(delayed);
+  ASSERT_TRUE(d.ok());
+  ASSERT_EQ(d.trajectory.size(), 2501u);
+  for (std::size_t i = 0; i < d.trajectory.size(); ++i) {
+    const std::size_t src = i >= 2 ? i - 2 : 0;
+    ASSERT_EQ(d.trajectory.at(i, Column::theta_e_meas), qe * std::floor(d.trajectory.at(src, Column::theta_e) / qe)) << i;
+    ASSERT_EQ(d.trajectory.at(i, Column::theta_s_meas), qs * std::floor(d.trajectory.at(src, Column::theta_s) / qs)) << i;
+  }
+
+  // Two rows per sample: the row between samples holds the reading of the sample before it.
+  sc.simulation.decimation = 5;
+  const auto h = lash::sim::simulate(sc);
+  ASSERT_TRUE(h.ok());
+  ASSERT_EQ(h.trajectory.size(), 1001u);
+  for (std::size_t i = 1; i < h.trajectory.size(); i += 2) {
+    ASSERT_EQ(h.trajectory.at(i, Column::theta_e_meas), h.trajectory.at(i - 1, Column::theta_e_meas)) << i;
+    ASSERT_EQ(h.trajectory.at(i, Column::theta_e_meas), qe * std::floor(h.trajectory.at(i - 1, Column::theta_e) / qe)) << i;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 #pragma once
 // Recorded time series of one run: a fixed set of named columns (docs/model.md §7.3 signals; units in
 // docs/signals.md). Rows are appended by the simulator at its decimation.
+// theta_e_meas, theta_s_meas: the encoder readings the controller used at its latest sample (quantised,
+// noisy, delayed as the SensorModel read them) when a sampled controller reads positions only
+// (SensorParams::positions_only()); the exact positions theta_e, theta_s otherwise. They are what a
+// real log of the bench would hold.
 #include <array>
 #include <cstddef>
 #include <span>
@@ -12,7 +16,7 @@ namespace lash::sim {
 enum class Column : int {
   t, theta_sd, dtheta_sd, ddtheta_sd, theta_s, dtheta_s, ddtheta_s, theta_e, dtheta_e, dtheta, e_s, de_s,
   theta_ed, theta_eref, dtheta_eref, e_e_ref, U, C, w, F, F_hat, w_hat, F_tilde, w_tilde, mu_hat, j0_hat,
-  c_hat, z, z_d, z_f, e_z, mu, count
+  c_hat, z, z_d, z_f, e_z, mu, theta_e_meas, theta_s_meas, count
 };
 constexpr std::size_t kColumns = static_cast<std::size_t>(Column::count);
 
