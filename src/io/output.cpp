@@ -20,8 +20,9 @@ namespace {
 std::string errno_text(int err) { return err ? std::string(": ") + std::strerror(err) : std::string(); }
 }  // namespace
 
-void write_file_atomic(const fs::path& path, std::string_view content) {
-  const fs::path tmp = path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+namespace {
+/// Write `content` to `tmp` (created or truncated); on failure remove it and throw OutputError.
+void write_temporary(const fs::path& tmp, std::string_view content) {
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) {
     const int err = errno;
@@ -42,12 +43,56 @@ void write_file_atomic(const fs::path& path, std::string_view content) {
     fs::remove(tmp, ec);
     throw OutputError("output file", "cannot write", tmp.string() + errno_text(err));
   }
+}
+
+fs::path temporary_of(const fs::path& path) {
+  return path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+}
+
+/// Rename `tmp` over `path`; on failure remove `tmp` and throw OutputError.
+void rename_into_place(const fs::path& tmp, const fs::path& path) {
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
     std::error_code ec2;
     fs::remove(tmp, ec2);
     throw OutputError("output file", "cannot rename into place", path.string() + ": " + ec.message());
+  }
+}
+}  // namespace
+
+void write_file_atomic(const fs::path& path, std::string_view content) {
+  const fs::path tmp = temporary_of(path);
+  write_temporary(tmp, content);
+  rename_into_place(tmp, path);
+}
+
+void write_files_atomic(const std::vector<FileContent>& files) {
+  std::vector<fs::path> staged;
+  staged.reserve(files.size());
+  auto discard = [&staged](std::size_t from) {
+    for (std::size_t i = from; i < staged.size(); ++i) {
+      std::error_code ec;
+      fs::remove(staged[i], ec);
+    }
+  };
+  try {
+    for (const auto& f : files) {
+      const fs::path tmp = temporary_of(f.path);
+      write_temporary(tmp, f.content);
+      staged.push_back(tmp);
+    }
+  } catch (...) {
+    discard(0);
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    try {
+      rename_into_place(staged[i], files[i].path);
+    } catch (...) {
+      discard(i + 1);
+      throw;
+    }
   }
 }
 

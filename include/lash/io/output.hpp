@@ -24,6 +24,18 @@ namespace lash::io {
 /// Write `content` to `path` atomically (temporary file in the same folder + rename).
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+/// One file of write_files_atomic().
+struct FileContent {
+  std::filesystem::path path;
+  std::string content;
+};
+/// Write several files as one step: every content goes to its temporary file first; if any of them
+/// cannot be written, all temporaries are removed and OutputError is thrown with no destination
+/// touched. Only then are they renamed into place, in order (a rename that fails, which on one file
+/// system means the destination cannot be replaced, removes the remaining temporaries and throws;
+/// the files renamed before it are complete).
+void write_files_atomic(const std::vector<FileContent>& files);
+
 /// Create `dir` (and parents) if needed and check that a file can be created in it (a probe file is
 /// created and removed). `what` names the argument in messages ("--out"). Throws OutputError.
 void prepare_output_dir(const std::filesystem::path& dir, const std::string& what = "--out");
