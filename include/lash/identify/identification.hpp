@@ -44,8 +44,9 @@ struct Fit {
   double relative_error_percent = std::numeric_limits<double>::quiet_NaN();  ///< 100 |tau - tau_hat| / |tau|
   double condition_number = std::numeric_limits<double>::quiet_NaN();        ///< of the (column-scaled) regressor
   double residual_std = std::numeric_limits<double>::quiet_NaN();            ///< [N m]
-  std::size_t samples = 0;   ///< rows of the regressor after decimation
+  std::size_t samples = 0;   ///< rows of the regressor after decimation (output error: log samples)
   std::string method;        ///< e.g. "inverse dynamic model, least squares", "output error"
+  std::size_t iterations = 0;  ///< iterative methods (output error): accepted iterations; 0 for direct solutions
 };
 
 /// The same figures on a second log (cross-validation).
