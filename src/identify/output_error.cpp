@@ -186,6 +186,8 @@ class Problem {
   std::size_t parameters() const noexcept { return index_.size(); }
   const char* name(std::size_t j) const noexcept { return names_[j]; }
   std::size_t index_in_start(std::size_t j) const noexcept { return index_[j]; }
+  /// Parameters held at a start value of 0: indices into the start's parameters.
+  const std::vector<std::size_t>& held_at_zero() const noexcept { return held_; }
   std::size_t samples() const noexcept { return n_; }
   std::size_t horizon() const noexcept { return h_; }
   double horizon_seconds() const noexcept { return t_[h_ - 1]; }
@@ -374,6 +376,7 @@ class Problem {
         for (const char* p : kPositive)
           if (std::string_view(p) == name)
             fail(std::string("output error: the start's ") + name + " must be > 0 (got " + num(e->value) + ")");
+        held_.push_back(static_cast<std::size_t>(e - start_.parameters.data()));
         continue;  // a friction coefficient at 0: held (log coordinates need a positive value)
       }
       index_.push_back(static_cast<std::size_t>(e - start_.parameters.data()));
@@ -472,6 +475,7 @@ class Problem {
   std::string src_;                 ///< " <log source>" or empty, for messages
   std::vector<std::size_t> index_;  ///< refined parameters: indices into start_.parameters
   std::vector<const char*> names_;
+  std::vector<std::size_t> held_;
   std::size_t n_ = 0, h_ = 0, rows_per_signal_ = 3;
   std::vector<double> t_, U_, te_, ts_;  ///< log time from 0, torque, bias-corrected positions
   std::vector<double> Uf_, tef_, tsf_;   ///< the same on the horizon, low-passed
@@ -769,6 +773,8 @@ Identification refine_output_error(const Log& log, const sim::Scenario& loop, co
       e.note = "output error: standard deviation not below the value (the closed-loop log does not determine it)";
     }
   }
+  for (std::size_t i : pb.held_at_zero())
+    out.parameters[i].note = "held at its start value 0 by the output-error refinement (it refines ln p)";
   if (Estimate* j0 = out.find("j0")) {
     if (const Estimate* h = out.find("deadzone_halfwidth")) {
       j0->value = h->value / 4.0;

@@ -143,7 +143,8 @@ TEST(OutputError, AStartAtTheTruthStaysThere) {
   const Case& c = long_case();
   const Identification id = refine_output_error(c.log, c.loop, lash::test::perturbed_start(0.0));
   print(id, "from the truth");
-  // Measured: all within 0.31 % but v_s (-4.1 %): the log's quantisation is the only difference.
+  // Measured: Jm, fm, K, h, Js, a0, a2 within 0.3 %, a1 +0.76 %, v_s -3.7 %: the log's quantisation is
+  // the only difference between the log and the simulation at the truth.
   for (const char* name : {"Jm", "fm", "K", "deadzone_halfwidth", "Js", "a0", "a2", "a1"})
     EXPECT_LT(std::fabs(error_percent(id, name)), 1.0) << name;
   EXPECT_LT(std::fabs(error_percent(id, "v_s")), 10.0);
@@ -154,7 +155,7 @@ TEST(OutputError, NoisyEncoders) {
   const Case c = make_case(30.0, true);
   const Identification id = refine_output_error(c.log, c.loop, lash::test::perturbed_start(1.0));
   print(id, "noisy log, from the perturbed start");
-  // Measured: Jm +0.24 %, K -0.35 %, h -0.13 %, Js -0.07 %, a0 -0.01 %, a2 -0.39 %.
+  // Measured: Jm +0.17 %, K -0.52 %, h -0.25 %, Js -0.07 %, a0 -0.03 %, a2 -0.33 %.
   for (const char* name : {"Jm", "K", "deadzone_halfwidth", "Js", "a0"}) EXPECT_LT(std::fabs(error_percent(id, name)), 2.0) << name;
   EXPECT_LT(std::fabs(error_percent(id, "a2")), 10.0);
   EXPECT_LT(id.fit.relative_error_percent, 5.0);  // measured 3.9 % (2.25 % without the noise)
@@ -241,6 +242,13 @@ TEST(OutputError, ParametersTheStartCannotDetermineStayFixed) {
   EXPECT_EQ(id.find("fm")->value, fm);
   EXPECT_FALSE(id.find("a1")->identifiable);
   EXPECT_NE(id.find("K")->value, start.find("K")->value);
+
+  // A friction coefficient that starts at 0 is held there (log coordinates), with a note.
+  Identification zero = lash::test::perturbed_start(0.0);
+  zero.find("fm")->value = 0.0;
+  const Identification z = refine_output_error(c.log, c.loop, zero, o);
+  EXPECT_EQ(z.find("fm")->value, 0.0);
+  EXPECT_NE(z.find("fm")->note.find("held at its start value 0"), std::string::npos);
 }
 
 TEST(OutputError, LowPassedComparison) {

@@ -5,38 +5,47 @@
 // The log comes from a closed loop with a known controller. `loop` is the scenario whose controller,
 // reference, sensors and simulation settings produced it; its plant is replaced by plant_of(p)
 // (lash/identify/plant_of.hpp) for the current parameters p, while the controller's nominal model
-// (loop.controller.model) stays as given: it is what the real controller used. The simulation starts
-// from the log's first sample (positions, velocities from the log or from its first samples), at the
-// loop's time 0, and records a row on every log sample (decimation = log period / dt when that is a
-// whole number, otherwise the rows are interpolated).
+// (loop.controller.model) stays as given: it is what the real controller used. The log's first
+// sample is the loop's t = 0; the simulation starts from its readings (+ q/2, below), with the
+// logged velocities or, without them, the slope at t[0] of a least-squares parabola through the
+// first 5 samples. Rows fall on the log's samples (decimation = log period / dt when that is a whole
+// number of steps; otherwise the positions are interpolated and the torque is the command held at
+// the sample). The simulated encoders read exactly by default (ideal_encoders below).
 //
-// Cost (Levenberg-Marquardt, damped Gauss-Newton), over the N log samples i:
+// Cost (Levenberg-Marquardt, damped Gauss-Newton), over the samples i of the fitted horizon:
 //   V(p) = sum_i  [w_U (U_sim - U)/s_U]^2 + [w_p (theta_e,sim - theta_e*)/s_e]^2 + [w_p (theta_s,sim - theta_s*)/s_s]^2
-//   s_U, s_e, s_s = standard deviations of the logged U, theta_e, theta_s;  w_U = torque_weight,
-//   w_p = position_weight;  theta* = logged reading + q/2 for an encoder of quantum q in loop.sensors
-//   (a counting encoder reads floor(theta/q) q, on average q/2 below the angle).
-// Parameters: Jm, fm, K, deadzone_halfwidth, Js, a0, a2, and a1, v_s when both are identifiable,
-// each in log coordinates (so they stay positive); a parameter the start flags not identifiable, or
-// whose start value is 0, keeps its start value. j0 follows deadzone_halfwidth (j0 = h / 4).
-// encoder_offset is not used: lash's simulated encoders have no zero shift, so the simulated plant's
-// backlash is centred at the log's zero deflection theta_e - N0 theta_s = 0 (the estimate is copied
-// with a note).
+//   s_U = std of the logged U; s_e = std of the logged deflection theta_e - N0 theta_s, s_s = std of
+//   the logged tracking error theta_s - theta_sd (each at least one encoder quantum);
+//   w_U = torque_weight, w_p = position_weight; theta* = logged reading + q/2 for an encoder of
+//   quantum q in loop.sensors (a counting encoder reads floor(theta/q) q, on average q/2 below the
+//   angle); both sides optionally low-passed (filter_cutoff_hz).
+// Horizon stages: the first fractions `horizons` of the log in turn, each from the previous optimum.
+// Parameters: Jm, fm, K, deadzone_halfwidth, Js, a0, a2, and a1, v_s (last stage only) when both
+// are identifiable, each in log coordinates (so they stay positive); a parameter the start flags not
+// identifiable, or a friction coefficient whose start value is 0, keeps its start value. j0 follows
+// deadzone_halfwidth (j0 = h / 4). encoder_offset is not used: lash's simulated encoders have no zero
+// shift, so the simulated backlash is centred at the log's zero deflection theta_e - N0 theta_s = 0
+// (the estimate is copied with a note).
 // Jacobian: finite differences of the residuals (forward, or central), step `relative_step` in log
 // coordinates (a relative step of the value); its columns are simulated in parallel on `threads`
-// threads, the result does not depend on the thread count. Statistics at the optimum:
-//   cov(ln p) = sigma^2 (J^T J)^-1,  sigma^2 = V / (3N - n),  std(p) = p std(ln p)
-// (assuming white residuals; output-error residuals are correlated, so these are lower bounds).
+// threads, the result does not depend on the thread count. Statistics at the optimum (whole log):
+//   cov(ln p) = tau sigma^2 (J^T J)^-1,  sigma^2 = V / (m - n),  std(p) = p std(ln p)
+// m residuals, n parameters, tau the residuals' integrated autocorrelation time (1 for white
+// residuals, where this is the textbook sigma^2 (J^T J)^-1; output-error residuals are smooth). A
+// parameter whose std is not below its value is flagged not identifiable.
 //
 // Returns `start` with the refined values and their standard deviations, fit.method = "output error
 // (closed-loop simulation)", fit.relative_error_percent = 100 |U_sim - U| / |U| and fit.residual_std
-// (RMS of U_sim - U [N m]) at the optimum, fit.condition_number of the column-scaled Jacobian,
-// fit.samples = N, fit.iterations; diagnostics.{t, torque_measured, torque_predicted} are the log's
-// and the simulated torque, the friction and transmission curves are recomputed on the start's grids.
+// (RMS of U_sim - U [N m]) over the whole log at the optimum, fit.condition_number of the
+// column-scaled Jacobian, fit.samples = N, fit.iterations (accepted steps, all stages);
+// diagnostics.{t, torque_measured, torque_predicted} are the log's and the simulated torque, the
+// friction and transmission curves are recomputed on the start's grids.
 //
-// Throws std::invalid_argument naming the problem: the start (not two-mass, missing parameter), the
-// log (no load encoder, signal lengths, non-finite or non-increasing rows, too short, constant
-// torque), the loop scenario (invalid with the start's plant, the log's length and time grid), an
-// option, or a closed-loop simulation that diverges at the start parameters.
+// Throws std::invalid_argument naming the problem: the start (not two-mass, missing parameter, a
+// non-positive Jm, K, h, Js or v_s, nothing to refine), the log (no load encoder, signal lengths,
+// non-finite or non-increasing rows, fewer than 20 samples, constant torque), the loop scenario
+// (invalid with the start's plant over the log's length and grid), an option, or a closed-loop
+// simulation that diverges at the start parameters.
 #include <cstddef>
 #include <functional>
 #include <vector>
