@@ -1,4 +1,5 @@
-// Controller step latency (target: median <= 50 ns, p99 <= 200 ns, 0 allocations).
+// Controller step latency (target: median <= 50 ns, p99 <= 200 ns, 0 allocations), and the cost of the
+// friction RLS update that runs beside it (FrictionRls<T>::update, float and double, both regressors).
 // RealtimeCompensator<T>::step is timed twice: step(m, ref, out) into a reused Command (the primary
 // figure, the hot-path API) and the by-value step(m, ref).
 //
@@ -29,6 +30,9 @@
 #include "lash/realtime/compensator.hpp"
 #define LASH_BENCH_HAVE_REALTIME 1
 #endif
+#include <random>
+
+#include "lash/realtime/friction_rls.hpp"
 
 // ---- allocation counter (whole process; read around the timed loops) --------------------------
 // The one shared with the tests: it replaces operator new / malloc for this executable, so it is
@@ -243,10 +247,86 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
 }
 #endif
 
+// ---- FrictionRls<T>::update (online friction identification beside the step) ---------------------
+// Inputs: 2^16 samples y = 8 sign(v) + 16 v + 0.7 + N(0, 0.3^2) at |v| uniform in [0.05, 2] rad/s with
+// a random sign (seeded), replayed in a loop: every update is accepted (the hot path), the covariance
+// bound inactive (lambda = 0.999 with this excitation keeps diag(P) far below p_max).
+template <typename T>
+__attribute__((noinline)) lash::RlsStatus call_rls_update(lash::FrictionRls<T>& r, T y, T v) noexcept {
+  return r.update(y, v);
+}
+
+template <typename T, lash::RlsRegressor Regressor>
+void BM_FrictionRls_update(benchmark::State& st) {
+  struct In {
+    T y, v;
+  };
+  std::vector<In> in(std::size_t{1} << 16);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mag(0.05, 2.0);
+  std::bernoulli_distribution dir(0.5);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  for (In& x : in) {
+    const double v = dir(rng) ? mag(rng) : -mag(rng);
+    x = {static_cast<T>((v > 0 ? 8.0 : -8.0) + 16.0 * v + 0.7 + noise(rng)), static_cast<T>(v)};
+  }
+  lash::FrictionRlsParams<T> p;
+  p.regressor = Regressor;
+  lash::FrictionRls<T> rls;
+  if (!rls.configure(p).ok()) {
+    st.SkipWithError("configure failed");
+    return;
+  }
+  for (const In& x : in) (void)rls.update(x.y, x.v);  // converged before timing
+  lash::bench::LatencyRecorder rec(kCalls);
+  std::size_t i = 0, c = 0, not_updated = 0;
+  const long long allocs0 = lash::test_support::allocations();
+  for (auto _ : st) {
+    const In x = in[c];
+    const std::uint64_t t0 = lash::bench::ticks();
+    const lash::RlsStatus s = call_rls_update(rls, x.y, x.v);
+    benchmark::DoNotOptimize(s);
+    const std::uint64_t t1 = lash::bench::ticks();
+    rec.put(i++, t1 - t0);
+    not_updated += s == lash::RlsStatus::updated ? 0 : 1;
+    if (++c == in.size()) c = 0;
+  }
+  add_alloc_counter(st, allocs0, i);
+  st.counters["not_updated_fraction"] = static_cast<double>(not_updated) / static_cast<double>(i == 0 ? 1 : i);
+  rec.report(st, i);
+  lash::bench::BlockMedian blocks(kBlocks);
+  const long long allocs1 = lash::test_support::allocations();
+  blocks.measure([](int) {},
+                 [&] {
+                   const In x = in[c];
+                   benchmark::DoNotOptimize(call_rls_update(rls, x.y, x.v));
+                   if (++c == in.size()) c = 0;
+                 });
+  const bool block_allocs = lash::test_support::allocations() != allocs1;
+  blocks.report(st, blocks.capacity());
+  if (block_allocs) st.counters["allocs_per_call"] = -1.0;
+  benchmark::DoNotOptimize(rls.theta());
+  st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") +
+              (Regressor == lash::RlsRegressor::symmetric ? ", symmetric [a0, a2, offset]"
+                                                          : ", per_direction [a0_pos, a0_neg, a2_pos, a2_neg]"));
+}
+
 double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
 }  // namespace
 
+BENCHMARK(BM_FrictionRls_update<float, lash::RlsRegressor::symmetric>)
+    ->Name("controller/FrictionRls<float>::update")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_FrictionRls_update<double, lash::RlsRegressor::symmetric>)
+    ->Name("controller/FrictionRls<double>::update")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_FrictionRls_update<float, lash::RlsRegressor::per_direction>)
+    ->Name("controller/FrictionRls<float>::update/per_direction")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_FrictionRls_update<double, lash::RlsRegressor::per_direction>)
+    ->Name("controller/FrictionRls<double>::update/per_direction")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_CompensatingController_evaluate)
     ->Name("controller/CompensatingController<double>::evaluate")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);

@@ -1,15 +1,19 @@
-// Compile-only check of the firmware-facing headers (tests/firmware.cmake, test firmware.compile_*):
-// a C++17 translation unit, -fno-exceptions -fno-rtti, warnings as errors for float and double.
+// Compile-only check of the firmware-facing headers, the compensator and the friction RLS (tests/firmware.cmake,
+// test firmware.compile_*): a C++17 translation unit, -fno-exceptions -fno-rtti, warnings as errors for float and double.
 #include "lash/realtime/compensator.hpp"
+#include "lash/realtime/friction_rls.hpp"
 
 template class lash::RealtimeCompensator<float>;
 template class lash::RealtimeCompensator<double>;
 template class lash::CompensatingController<float>;
 template class lash::CompensatingController<double>;
+template class lash::FrictionRls<float>;
+template class lash::FrictionRls<double>;
 
 static_assert(noexcept(std::declval<lash::RealtimeCompensator<float>&>().step(
                   std::declval<const lash::Measurement<float>&>(), std::declval<const lash::ReferenceSample<float>&>())),
               "step() must be noexcept");
+static_assert(noexcept(std::declval<lash::FrictionRls<float>&>().update(0.0f, 0.0f)), "update() must be noexcept");
 
 float lash_compile_check_float(float theta_e, float theta_s) {
   lash::RealtimeCompensator<float> c;
@@ -30,4 +34,21 @@ double lash_compile_check_double(double theta_e, double theta_s) {
   m.theta_e = theta_e;
   m.theta_s = theta_s;
   return c.step(m, lash::ReferenceSample<double>{}).U;
+}
+
+float lash_compile_check_rls_float(float y, float v) {
+  lash::FrictionRls<float> r;
+  if (!r.configure(lash::FrictionRlsParams<float>{}).ok()) return -1.0f;
+  (void)r.update(y, v);
+  (void)r.update_from_torque(y, 0.5f, v);
+  return r.estimates().a0_pos + r.covariance()[0];
+}
+
+double lash_compile_check_rls_double(double y, double v) {
+  lash::FrictionRlsParams<double> p;
+  p.regressor = lash::RlsRegressor::per_direction;
+  lash::FrictionRls<double> r;
+  if (!r.configure(p).ok()) return -1.0;
+  (void)r.update(y, v);
+  return r.estimates().friction(v);
 }

@@ -1,25 +1,35 @@
 // Firmware harness: the RealtimeCompensator<float> closing the loop around a tiny built-in plant, as it
-// would run on a Cortex-M4F motor controller (docs/realtime.md, "Porting to firmware").
+// would run on a Cortex-M4F motor controller (docs/realtime.md, "Porting to firmware"), and the
+// FrictionRls<float> identifying a known friction law from a deterministic sample sequence.
 //
 // C++17, float only, no heap, no exceptions, no RTTI, no printf: builds with -ffreestanding. The same
 // source runs
 //   * on the host (tests/firmware.cmake: lash_fw_harness_host), output via fputs;
 //   * on Cortex-M4F (arm-none-eabi-g++, -DLASH_FW_SEMIHOSTING, startup_cortex_m.cpp, mps2_an386.ld),
 //     output and exit through ARM semihosting, run under qemu-system-arm -M mps2-an386.
-// Both print the same line; tests/firmware.cmake compares the checksums.
+// Both print the same two lines; tests/firmware.cmake compares the checksums.
 //
 // Bench: the paper's experiment (docs/model.md §7.2, lash::paper::experiment: K = 2 N m/rad, j0 = 0.48 rad,
 // gains KP1 = 1, KD1 = 0.01, KP2 = 10, KD2 = 5, k2 = 0.02), regulation from theta_s = -pi/2 to 0, controller at 2 kHz from encoder
 // positions only (tracking loops 1000 / 300 rad/s), |U| <= 100 N m; the plant is integrated by explicit
 // Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s.
 //
-// The step symbol `lash_fw_step` is kept out of line so that its code size can be read from the ELF
-// (arm-none-eabi-nm --size-sort); everything step() calls except libm is inlined into it.
+// RLS: 3000 samples of y = a0 sign(v) + a2 v + offset + noise (a0 = 8, a2 = 16, offset = 0.7; per
+// direction a0_neg = 5, a2_neg = 12, no offset) at velocities and noise drawn from a 32-bit LCG (no libm
+// in the sequence, so host and target see the same numbers), with constant-velocity stretches (the
+// covariance bound acts), dead-band samples and NaN readings, for both regressors. Printed: the
+// estimates, the status counts and the sum of the estimates over every sample (theta_sum, theta_hex);
+// the run fails unless both regressors end within 0.1 (N m, N m s/rad) of the truth.
+//
+// The step symbol `lash_fw_step` and the update symbol `lash_fw_rls_update` are kept out of line so
+// that their code size can be read from the ELF (arm-none-eabi-nm --size-sort); everything step()
+// calls except libm is inlined into it.
 #include <cstdint>
 
 #include "lash/core/paper_constants.hpp"
 #include "lash/control/presets.hpp"
 #include "lash/realtime/compensator.hpp"
+#include "lash/realtime/friction_rls.hpp"
 #include "lash/model/plant.hpp"
 
 #if defined(LASH_FW_SEMIHOSTING)
@@ -52,14 +62,20 @@ extern "C" __attribute__((noinline)) void lash_fw_step(lash::RealtimeCompensator
   cmd = c.step(m, r);
 }
 
+extern "C" __attribute__((noinline)) lash::RlsStatus lash_fw_rls_update(lash::FrictionRls<float>& r, float y,
+                                                                      float v) noexcept {
+  return r.update(y, v);
+}
+
 namespace {
 
 // Tiny formatting without printf (no float printf on a nano libc, no double promotion).
 struct Line {
-  char buf[256];
+  static constexpr int kSize = 320;
+  char buf[kSize];
   int n = 0;
   void put(const char* s) {
-    while (*s && n < 255) buf[n++] = *s++;
+    while (*s && n < kSize - 1) buf[n++] = *s++;
     buf[n] = 0;
   }
   void put_uint(std::uint32_t v, int min_digits = 1) {
@@ -69,7 +85,7 @@ struct Line {
       tmp[k++] = static_cast<char>('0' + static_cast<int>(v % 10u));
       v /= 10u;
     } while (v != 0u || k < min_digits);
-    while (k > 0 && n < 255) buf[n++] = tmp[--k];
+    while (k > 0 && n < kSize - 1) buf[n++] = tmp[--k];
     buf[n] = 0;
   }
   void put_int(std::int32_t v) {
@@ -115,6 +131,55 @@ std::uint32_t bits(float f) {
   std::uint32_t u;
   __builtin_memcpy(&u, &f, sizeof u);
   return u;
+}
+
+/// Uniform numbers in [0, 1) from a 32-bit linear congruential generator (Numerical Recipes constants).
+struct Lcg {
+  std::uint32_t state;
+  float next() {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) * (1.0f / 16777216.0f);
+  }
+};
+
+struct RlsRun {
+  lash::FrictionEstimate<float> est;
+  float theta_sum = 0.0f;
+  int counts[6] = {};
+  bool converged = false;
+};
+
+/// The RLS check (see the header comment): 3000 samples, one regressor.
+RlsRun run_rls(lash::RlsRegressor regressor) {
+  lash::FrictionRlsParams<float> p;
+  p.regressor = regressor;
+  p.forgetting = 0.99f;
+  p.p0 = 0.1f;
+  p.p_max = 0.1f;
+  p.v_min = 0.05f;
+  p.y_max = 1000.0f;
+  static lash::FrictionRls<float> rls;
+  RlsRun run;
+  if (!rls.configure(p).ok()) return run;
+  const bool per_direction = regressor == lash::RlsRegressor::per_direction;
+  const float a0_neg = per_direction ? 5.0f : 8.0f, a2_neg = per_direction ? 12.0f : 16.0f;
+  const float offset = per_direction ? 0.0f : 0.7f;
+  Lcg lcg{12345u};
+  for (int k = 0; k < 3000; ++k) {
+    float v = 4.0f * lcg.next() - 2.0f;
+    const float noise = 0.6f * lcg.next() - 0.3f;
+    if (k % 500 < 200) v = 0.5f;   // constant velocity: the covariance bound acts
+    if (k % 89 == 0) v = 0.01f;    // dead band
+    float y = (v > 0.0f ? 8.0f + 16.0f * v : -a0_neg + a2_neg * v) + offset + noise;
+    if (k % 97 == 0) y = __builtin_nanf("");  // a NaN reading: rejected
+    ++run.counts[static_cast<int>(lash_fw_rls_update(rls, y, v))];
+    for (std::size_t i = 0; i < rls.size(); ++i) run.theta_sum += rls.theta()[i];
+  }
+  run.est = rls.estimates();
+  const auto near = [](float a, float b) { return a - b < 0.1f && b - a < 0.1f; };
+  run.converged = near(run.est.a0_pos, 8.0f) && near(run.est.a0_neg, a0_neg) && near(run.est.a2_pos, 16.0f) &&
+                  near(run.est.a2_neg, a2_neg) && near(run.est.offset, offset);
+  return run;
 }
 
 }  // namespace
@@ -190,7 +255,42 @@ extern "C" int lash_fw_main() {
   l.put("\n");
   out(l.buf);
   const bool finite = checksum == checksum && x[lash::PlantIndex::theta_s] == x[lash::PlantIndex::theta_s];
-  return (finite && n_other == 0) ? 0 : 1;
+
+  const RlsRun sym = run_rls(lash::RlsRegressor::symmetric);
+  const RlsRun dir = run_rls(lash::RlsRegressor::per_direction);
+  const float theta_sum = sym.theta_sum + dir.theta_sum;
+  Line r;
+  r.put("lash-fw-rls samples=6000 updated=");
+  r.put_int(sym.counts[0] + dir.counts[0]);
+  r.put(" bounded=");
+  r.put_int(sym.counts[1] + dir.counts[1]);
+  r.put(" skipped=");
+  r.put_int(sym.counts[2] + dir.counts[2]);
+  r.put(" rejected=");
+  r.put_int(sym.counts[3] + dir.counts[3] + sym.counts[4] + dir.counts[4]);
+  r.put(" a0=");
+  r.put_fixed(sym.est.a0_pos);
+  r.put(" a2=");
+  r.put_fixed(sym.est.a2_pos);
+  r.put(" offset=");
+  r.put_fixed(sym.est.offset);
+  r.put(" a0_pos=");
+  r.put_fixed(dir.est.a0_pos);
+  r.put(" a0_neg=");
+  r.put_fixed(dir.est.a0_neg);
+  r.put(" a2_pos=");
+  r.put_fixed(dir.est.a2_pos);
+  r.put(" a2_neg=");
+  r.put_fixed(dir.est.a2_neg);
+  r.put(" theta_sum=");
+  r.put_fixed(theta_sum);
+  r.put(" theta_hex=");
+  r.put_hex(bits(theta_sum));
+  r.put(" converged=");
+  r.put_int(sym.converged && dir.converged ? 1 : 0);
+  r.put("\n");
+  out(r.buf);
+  return (finite && n_other == 0 && sym.converged && dir.converged) ? 0 : 1;
 }
 
 // The start-up code of the target calls lash_fw_main(); on the host main() does. Under -ffreestanding

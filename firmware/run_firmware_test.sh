@@ -2,10 +2,12 @@
 # Firmware tests (tests/firmware.cmake). Exit 77 = skipped (a tool is missing), never a failure.
 #   run_firmware_test.sh cross <src-dir> <out-dir>
 #       cross-compile firmware/harness.cpp for Cortex-M4F with arm-none-eabi-g++ and report the code
-#       size of the compensator's step (arm-none-eabi-nm --size-sort) and of the whole image.
+#       size of the compensator's step, of the friction RLS update (arm-none-eabi-nm --size-sort) and
+#       of the whole image.
 #   run_firmware_test.sh qemu <src-dir> <out-dir> <host-harness>
 #       run the cross-compiled harness under qemu-system-arm -M mps2-an386 (Cortex-M4F) with
-#       semihosting and compare its checksum with the host float run of the same source.
+#       semihosting and compare its checksums with the host float run of the same source: the
+#       compensator's (bit-identical, or within 1e-4 relative: libm) and the RLS's (bit-identical).
 set -uo pipefail
 mode=$1 src=$2 out=$3
 SKIP=77
@@ -57,30 +59,47 @@ cross)
   conf=$(size_of "RealtimeCompensator<float>::configure(")
   zoh=$(size_of "zoh_second_order<float>")
   echo "$nm_out" | grep -E "RealtimeCompensator|lash_fw_step|zoh_second|tanhf|expm1f|expf|validate" || true
-  # Everything step() can execute: the functions reachable from it by calls (bl / b.w to a symbol
-  # start), with their nm sizes: the helpers -Os keeps out of line (fast_tanh, next, ...), the
-  # cold fault paths and any libm function.
-  closure=$(arm-none-eabi-objdump -d -C "$out/harness.elf" | awk '
-    /^[0-9a-f]+ <.*>:$/ { fn = substr($0, index($0, "<") + 1); sub(/>:$/, "", fn); next }
-    fn != "" && /\t(bl|b\.w|b)\t/ && /<.*>$/ {
-      t = substr($0, index($0, "<") + 1); sub(/>$/, "", t)
-      if (t !~ /\+0x[0-9a-f]+$/) edge[fn] = edge[fn] "\n" t }
-    END {
-      n = 0
-      for (f in edge) if (index(f, "lash::RealtimeCompensator<float>::step(") == 1 || index(f, "lash::RealtimeCompensator<float>::step_generic(") == 1) { q[n++] = f; seen[f] = 1 }
-      for (i = 0; i < n; i++) { m = split(edge[q[i]], ts, "\n"); for (j = 1; j <= m; j++) if (ts[j] != "" && !(ts[j] in seen)) { seen[ts[j]] = 1; q[n++] = ts[j] } }
-      for (i = 0; i < n; i++) print q[i] }')
-  total=0
-  while IFS= read -r f; do
-    [[ -n "$f" ]] || continue
-    sz=$(awk -v f="$f" '{ line = $0; sub(/^[0-9a-f]+ [0-9a-f]+ [A-Za-z] /, "", line); if (line == f) { print $2; exit } }' <<<"$nm_out")
-    [[ -n "$sz" ]] && total=$((total + 16#$sz))
-  done <<<"$closure"
+  # Everything a root function can execute: the functions reachable from it by calls (bl / b.w to a
+  # symbol start), with their nm sizes. For step(): the helpers -Os keeps out of line (fast_tanh,
+  # next, ...), the cold fault paths and any libm function.
+  disasm=$(arm-none-eabi-objdump -d -C "$out/harness.elf")
+  reachable() {  # the functions reachable from the symbols whose names start with any of "$@"
+    awk -v roots="$(printf '%s\n' "$@")" '
+      /^[0-9a-f]+ <.*>:$/ { fn = substr($0, index($0, "<") + 1); sub(/>:$/, "", fn); all[fn] = 1; next }
+      fn != "" && /\t(bl|b\.w|b)\t/ && /<.*>$/ {
+        t = substr($0, index($0, "<") + 1); sub(/>$/, "", t)
+        if (t !~ /\+0x[0-9a-f]+$/) edge[fn] = edge[fn] "\n" t }
+      END {
+        n = 0; nr = split(roots, r, "\n")
+        for (f in all) for (k = 1; k <= nr; k++) if (r[k] != "" && index(f, r[k]) == 1 && !(f in seen)) { q[n++] = f; seen[f] = 1 }
+        for (i = 0; i < n; i++) { m = split(edge[q[i]], ts, "\n"); for (j = 1; j <= m; j++) if (ts[j] != "" && !(ts[j] in seen)) { seen[ts[j]] = 1; q[n++] = ts[j] } }
+        for (i = 0; i < n; i++) print q[i] }' <<<"$disasm"
+  }
+  size_sum() {  # the sum of the nm sizes of the functions named on stdin, one a line
+    local total=0 f sz
+    while IFS= read -r f; do
+      [[ -n "$f" ]] || continue
+      sz=$(awk -v f="$f" '{ line = $0; sub(/^[0-9a-f]+ [0-9a-f]+ [A-Za-z] /, "", line); if (line == f) { print $2; exit } }' <<<"$nm_out")
+      [[ -n "$sz" ]] && total=$((total + 16#$sz))
+    done
+    echo "$total"
+  }
+  closure=$(reachable "lash::RealtimeCompensator<float>::step(" "lash::RealtimeCompensator<float>::step_generic(")
+  total=$(size_sum <<<"$closure")
   echo "functions reachable from step():"; sed 's/^/  /' <<<"$closure"
   echo "CODE SIZE (Cortex-M4F, -Os): step() ${step} B + step_generic() ${generic} B (+ wrapper ${wrap} B)," \
        "libm (tanhf, expm1f, expf): ${libm} B in the image; step total (all reachable functions) ${total} B;" \
        "configure(): $([[ $conf -gt 0 ]] && echo "$conf B" || echo "inlined into its caller") + zoh_second_order ${zoh} B"
   echo "$step $generic $total" >"$out/step_size.txt"
+  # The friction RLS: lash_fw_rls_update() wraps FrictionRls<float>::update(); what -Os keeps out of
+  # line of it (update_block) is reachable from the wrapper.
+  rls_closure=$(reachable "lash_fw_rls_update")
+  rls_total=$(size_sum <<<"$rls_closure")
+  echo "$nm_out" | grep -E "FrictionRls|lash_fw_rls_update" || true
+  echo "functions reachable from lash_fw_rls_update():"; sed 's/^/  /' <<<"$rls_closure"
+  echo "CODE SIZE (Cortex-M4F, -Os): FrictionRls<float>::update() total (all reachable functions, wrapper" \
+       "included) ${rls_total} B"
+  echo "$rls_total" >"$out/rls_size.txt"
   ;;
 qemu)
   host=$4
@@ -96,6 +115,13 @@ qemu)
   hostline=$("$host") || { echo "FAIL: host harness failed"; exit 1; }
   echo "host:   $hostline"
   get() { sed -n "s/.*$1=\([^ ]*\).*/\1/p" <<<"$2"; }
+  # The RLS: no libm in its sequence or its update (sqrt is correctly rounded): bit-identical.
+  trls=$(get theta_hex "$target") hrls=$(get theta_hex "$hostline")
+  if [[ -z "$trls" || "$trls" != "$hrls" ]]; then
+    echo "FAIL: RLS estimates differ (target theta_sum $(get theta_sum "$target") $trls, host $(get theta_sum "$hostline") $hrls)"
+    exit 1
+  fi
+  echo "MATCH: RLS estimates bit-identical on Cortex-M4F (qemu) and host (theta_hex $trls)"
   tb=$(get bits "$target") hb=$(get bits "$hostline")
   if [[ -n "$tb" && "$tb" == "$hb" ]]; then
     echo "MATCH: float checksum bit-identical on Cortex-M4F (qemu) and host ($tb)"

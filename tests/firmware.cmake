@@ -3,11 +3,13 @@
 #       instantiated, -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion -Wconversion
 #       -Wsign-conversion -Werror (firmware/compile_check.cpp), hosted and -ffreestanding; and with clang++
 #       (firmware.cxx17_strict_clang) when it is installed.
-#   firmware.host_harness      the float harness (firmware/harness.cpp) built for the host, run.
-#   firmware.cortex_m4f_build  cross-compiled with arm-none-eabi-g++ for Cortex-M4F; prints the step's
-#                              code size. SKIPPED (exit 77) when the toolchain is missing.
+#   firmware.host_harness      the float harness (firmware/harness.cpp: the compensator's closed loop and
+#                              the friction RLS on a deterministic sequence) built for the host, run.
+#   firmware.cortex_m4f_build  cross-compiled with arm-none-eabi-g++ for Cortex-M4F; prints the code size
+#                              of the step and of the RLS update. SKIPPED (exit 77) when the toolchain is missing.
 #   firmware.cortex_m4f_qemu   run under qemu-system-arm -M mps2-an386 with semihosting; the float
-#                              checksum must match the host run. SKIPPED when qemu is missing.
+#                              checksum of the compensator must match the host run, and the RLS estimates
+#                              (theta_hex) must be bit-identical to it. SKIPPED when qemu is missing.
 set(LASH_FW_STRICT -std=c++17 -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion
     -Wconversion -Wsign-conversion -Wshadow -Werror -O2 -I${PROJECT_SOURCE_DIR}/include -I${LASH_GENERATED_INCLUDE_DIR})
 add_test(NAME firmware.cxx17_strict_host
@@ -35,7 +37,8 @@ target_link_libraries(lash_fw_harness_host PRIVATE lash::core)
 target_compile_options(lash_fw_harness_host PRIVATE -ffreestanding -fno-exceptions -fno-rtti -ffp-contract=off
                        -Wall -Wextra -Wdouble-promotion -Wconversion -Werror)
 add_test(NAME firmware.host_harness COMMAND lash_fw_harness_host)
-set_tests_properties(firmware.host_harness PROPERTIES PASS_REGULAR_EXPRESSION "lash-fw steps=4000 .* other=0")
+set_tests_properties(firmware.host_harness PROPERTIES PASS_REGULAR_EXPRESSION
+                     "lash-fw steps=4000 [^\n]* other=0\nlash-fw-rls samples=6000 [^\n]* converged=1")
 
 set(LASH_FW_OUT ${CMAKE_CURRENT_BINARY_DIR}/firmware)
 add_test(NAME firmware.cortex_m4f_build

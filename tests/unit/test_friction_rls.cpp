@@ -370,6 +370,67 @@ TYPED_TEST(FrictionRlsTyped, ConstantVelocityIsBoundedAndRecovers) {
   EXPECT_NEAR(double(e.offset), truth.offset, 0.15);
 }
 
+// Why the U-D form: the covariance form of the same recursion (symmetric update, the same bound) run
+// in float on the constant-velocity data of the test above loses positive definiteness (a negative
+// eigenvalue of P) once the condition number of P nears 1 / eps_float, and then diverges to
+// non-finite values; the U-D form keeps D > 0, so P = U D U' stays positive definite, on every sample.
+TEST(FrictionRls, FloatCovarianceFormLosesDefinitenessWhereTheUDFormKeepsIt) {
+  using T = float;
+  lash::FrictionRlsParams<T> p;
+  p.forgetting = 0.99f;
+  p.p_max = 1e4f;
+  auto r = configured(p);
+  T P[3][3] = {{p.p0, 0, 0}, {0, p.p0, 0}, {0, 0, p.p0}}, th[3] = {0, 0, 0};
+  const Truth truth;
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> n(0.0, 0.3);
+  int naive_indefinite = 0, naive_nonfinite = 0, ud_indefinite = 0;
+  double naive_min_eig = 0, max_cond = 0;
+  for (int k = 0; k < 100000; ++k) {
+    const T y = static_cast<T>(truth.y(0.5) + n(rng)), v = 0.5f;
+    ASSERT_TRUE(lash::accepted(r.update(y, v)));
+    // The covariance form, float.
+    const T phi[3] = {1.0f, v, 1.0f};
+    T g[3], s = p.forgetting, e = y;
+    for (int i = 0; i < 3; ++i) {
+      g[i] = P[i][0] * phi[0] + P[i][1] * phi[1] + P[i][2] * phi[2];
+      s += phi[i] * g[i];
+      e -= phi[i] * th[i];
+    }
+    for (int i = 0; i < 3; ++i) th[i] += g[i] / s * e;
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) P[j][i] = P[i][j] = (P[i][j] - g[i] * g[j] / s) / p.forgetting;
+    T c[3];
+    for (int i = 0; i < 3; ++i) c[i] = P[i][i] > p.p_max ? std::sqrt(p.p_max / P[i][i]) : 1.0f;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) P[i][j] *= c[i] * c[j];
+    if (k % 10 != 0) continue;
+    Eigen::Matrix3d Pn, U = Eigen::Matrix3d::Identity();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Pn(i, j) = double(P[i][j]);
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = i + 1; j < 3; ++j) U(Eigen::Index(i), Eigen::Index(j)) = double(r.u_factor()[i][j]);
+    const Eigen::Vector3d d(double(r.d_factor()[0]), double(r.d_factor()[1]), double(r.d_factor()[2]));
+    const Eigen::Matrix3d Pud = U * d.asDiagonal() * U.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eu(Pud);
+    ud_indefinite += !(d.minCoeff() > 0) || !(eu.eigenvalues()(0) > 0);
+    max_cond = std::max(max_cond, eu.eigenvalues()(2) / eu.eigenvalues()(0));
+    if (!Pn.allFinite()) {
+      ++naive_nonfinite;
+      continue;
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> en(Pn);
+    naive_min_eig = std::min(naive_min_eig, en.eigenvalues()(0));
+    naive_indefinite += en.eigenvalues()(0) <= 0;
+  }
+  std::printf("[ float ] constant velocity: covariance form indefinite on %d of 10000 checks (min eigenvalue %.3g), "
+              "non-finite on %d; U-D form indefinite on %d (max condition number of P %.3g)\n",
+              naive_indefinite, naive_min_eig, naive_nonfinite, ud_indefinite, max_cond);
+  EXPECT_GT(naive_indefinite, 0);
+  EXPECT_EQ(ud_indefinite, 0);
+  EXPECT_GT(max_cond, 1e6);  // the regime where the covariance form fails
+}
+
 // One direction only (symmetric model): sign(v) = 1 = the offset's regressor, a0 and offset are
 // collinear; bounded, finite, a0 + offset learnt.
 TYPED_TEST(FrictionRlsTyped, OneDirectionOnlyIsBounded) {
@@ -390,6 +451,37 @@ TYPED_TEST(FrictionRlsTyped, OneDirectionOnlyIsBounded) {
   EXPECT_NEAR(double(e.a2_pos), truth.a2, 1e-3);
   EXPECT_LE(double(r.covariance()[0]), double(p.p_max) * (1 + 1e-5));
   EXPECT_GT(double(r.covariance()[0]), 0.5 * double(p.p_max));  // wound up to the bound
+}
+
+// p_min: with lambda = 1, P collapses as R^-1 / k (R = E[phi phi']) and the estimator stops adapting:
+// after 20 000 samples a step of a0 is followed by 2000 / 22000 of the way in 2000 samples (the mean of
+// all samples). With p_min = 1e-2 the diagonal of P stays >= p_min: P ~ p_min R^-1 / (R^-1)_ii, an
+// adaptation rate of ~ p_min / (R^-1)_a0 = 1e-2 / 4.3 per sample here (|v| uniform in [0.05, 2]), and
+// the step is tracked.
+TYPED_TEST(FrictionRlsTyped, PMinKeepsTheEstimatorAdaptingWithoutForgetting) {
+  using T = TypeParam;
+  Truth before, after;
+  after.a0 = after.a0_neg = before.a0 + 2.0;
+  double moved[2] = {};
+  for (int with_floor = 0; with_floor < 2; ++with_floor) {
+    lash::FrictionRlsParams<T> p;
+    p.forgetting = T(1);
+    p.p_min = with_floor ? T(1e-2) : T(0);
+    auto r = configured(p);
+    for (const Sample& s : samples(before, 20000, 0.1, 81)) r.update(static_cast<T>(s.y), static_cast<T>(s.v));
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (with_floor) EXPECT_GE(double(r.covariance()[i]), double(p.p_min) * (1 - 1e-5)) << i;
+      else EXPECT_LT(double(r.covariance()[i]), 1e-3) << i;  // collapsed: ~ 1 / (k E[phi_i^2])
+    }
+    const double a0_before = double(r.estimates().a0_pos);
+    for (const Sample& s : samples(after, 2000, 0.1, 82)) r.update(static_cast<T>(s.y), static_cast<T>(s.v));
+    moved[with_floor] = (double(r.estimates().a0_pos) - a0_before) / 2.0;
+  }
+  std::printf("[ %s ] lambda = 1, step of a0 after 20000 samples: fraction tracked in 2000 samples %.3f without "
+              "p_min, %.3f with p_min = 1e-2\n",
+              is_float<T> ? "float" : "double", moved[0], moved[1]);
+  EXPECT_LT(moved[0], 0.15);  // ~ 2000 / 22000 of the way: the least-squares mean
+  EXPECT_GT(moved[1], 0.9);
 }
 
 // NaN / inf inputs: rejected, the state unchanged bit for bit.

@@ -27,6 +27,11 @@
 //     with J_eq = Jm + Js / (S N0): y = U - J_eq theta_e'', v = theta_e' identifies the friction seen
 //     at the motor, a0_m = a0 / S and a2_m = fm + a2 / (S N0). Invalid while the backlash is open
 //     (reversals): the dead band and a v_min above the reversal speeds keep those samples out.
+//   y and v must describe the same instant. Velocity and acceleration estimates lag the encoders (the
+//   tracking loop of EncoderVelocityEstimator by 2 zeta / w - Ts / 2, 6.2 ms at w = 300 rad/s), so a
+//   torque formed from positions or from the command must be delayed by as much: beside the
+//   compensator at 1 kHz, 6 samples (without the delay a0 comes out 8 % low: the acceleration error
+//   correlates with sign(v); test BesideTheCompensatorConvergesToThePlantFriction).
 //
 // Estimator: exponentially weighted least squares, theta_k = argmin sum_i lambda^(k-i) (y_i - phi_i' theta)^2
 // (plus the prior (theta - theta_0)' P0^-1 (theta - theta_0) lambda^k), by the recursion
@@ -36,10 +41,11 @@
 //   D_j <- D_j alpha_{j-1} / (alpha_j lambda), b_j = g_j, and for i < j: U_ij <- U_ij - b_i f_j / alpha_{j-1},
 //   b_i <- b_i + U_ij(old) g_j; finally k = b / alpha_n.
 // Every alpha_j >= lambda > 0 and D_j stays positive in any floating-point arithmetic (products and
-// quotients of positive numbers), so P stays symmetric positive definite by construction: the
-// covariance form loses that in float once the condition number of P nears 1/eps (~1e7), which a
-// poorly excited axis reaches (constant velocity, p_max / p_steady ~ 1e7). Cost: one division per
-// parameter and O(n^2) multiplications (n = 3, or 2 per direction).
+// quotients of positive numbers; an underflow is not committed, below), so P stays symmetric positive
+// definite by construction. The covariance form of the same recursion loses that in float once the
+// condition number of P nears 1 / eps (~1e7), which a poorly excited axis reaches. Cost: one division
+// per parameter and O(n^2) multiplications (n = 3, or 2 per direction); a square root per parameter
+// only on the samples where the covariance bound acts.
 //   Forgetting: lambda in (0, 1] (memory ~ 1/(1 - lambda) accepted samples; a step in a parameter is
 //     tracked with the error decaying as lambda^m after m samples). In per_direction mode a sample
 //     updates, and forgets, only the two parameters of its direction; the other direction's estimates
@@ -56,9 +62,12 @@
 //   Rejection: a non-finite y or v, or |y| > y_max, |v| > v_max: rejected, nothing changes. An update
 //     whose result is not finite (or a D_j below the smallest normal number, overflow of huge finite
 //     inputs) is not committed: numerical_fault. No NaN or infinity ever enters theta or P.
-// Float: theta and P in float are accurate to ~1e-6 relative of the parameters' scale with P0 up to
-// ~1e4 (measured: the batch least-squares solution within 2e-5 relative, test FrictionRls.ConvergesToBatch);
-// for bit-identical results across targets compile with -ffp-contract=off (firmware/harness.cpp).
+// Float (tests/unit/test_friction_rls.cpp): on 5000 noisy samples with lambda = 1 the float estimator
+// reaches the batch least-squares solution within 1.1e-6 relative (P0 = 1e4 I), the double one within
+// 3.4e-12 (P0 = 1e8 I; within 2e-15 of the batch solution that includes the prior). At constant
+// velocity (condition number of P up to 5e6) the float covariance form turns indefinite and then
+// non-finite; the U-D form stays positive definite on every sample. Compiled with -ffp-contract=off,
+// the float results are bit-identical on Cortex-M4F and x86-64 (firmware/harness.cpp).
 //
 // Real-time contract: update(), update_from_torque() and reset() are noexcept, allocation-free, do no
 // I/O, take bounded time (no data-dependent loop); configure() is noexcept and allocation-free.
@@ -231,21 +240,10 @@ class FrictionRls {
       return RlsStatus::skipped;
     }
     // The block of parameters this sample informs (increasing indices) and its regressor on them.
-    Block b;
-    if (p_.regressor == RlsRegressor::symmetric) {
-      b.m = 3;
-      b.idx = {0, 1, 2};
-      b.phi = {v > T(0) ? T(1) : T(-1), v, T(1)};
-    } else if (v > T(0)) {
-      b.m = 2;
-      b.idx = {Index::a0_pos, Index::a2_pos, 0};
-      b.phi = {T(1), v, T(0)};
-    } else {
-      b.m = 2;
-      b.idx = {Index::a0_neg, Index::a2_neg, 0};
-      b.phi = {T(-1), v, T(0)};
-    }
-    return update_block(b, y);
+    if (p_.regressor == RlsRegressor::symmetric)
+      return update_block<Index::a0, Index::a2, Index::offset>({v > T(0) ? T(1) : T(-1), v, T(1)}, y);
+    if (v > T(0)) return update_block<Index::a0_pos, Index::a2_pos>({T(1), v}, y);
+    return update_block<Index::a0_neg, Index::a2_neg>({T(-1), v}, y);
   }
 
   /// update(tau - inertia * a, v): the applied torque tau [N m] minus the inertial torque of the axis
@@ -284,6 +282,10 @@ class FrictionRls {
   /// noise variance of y (P is the inverse of the weighted information matrix, in units of theta^2
   /// per unit of y^2).
   const Vector& covariance() const noexcept { return pdiag_; }
+  /// The U-D factors of P = U diag(d) U' on the first size() indices: U unit upper triangular, its
+  /// strict upper triangle in u_factor()[i][j], i < j (zero between the two directions of per_direction).
+  const std::array<Vector, kMaxParams>& u_factor() const noexcept { return u_; }
+  const Vector& d_factor() const noexcept { return d_; }
   /// Accepted samples (updated or bounded) since reset().
   std::uint32_t updates() const noexcept { return updates_; }
   /// Samples in the dead band since reset().
@@ -294,24 +296,23 @@ class FrictionRls {
   T residual() const noexcept { return residual_; }
 
  private:
-  struct Block {
-    std::size_t m = 0;
-    std::array<std::size_t, 3> idx{};
-    std::array<T, 3> phi{};
-  };
-
-  /// The Bierman update on one block, into local copies; committed only if finite.
-  RlsStatus update_block(const Block& b, T y) noexcept {
-    const std::size_t m = b.m;
-    std::array<T, 3> f{}, g{}, k{}, dn{}, th{}, pd{};
-    std::array<std::array<T, 3>, 3> un{};  // strict upper triangle used
+  /// The Bierman update on the parameters I... (increasing indices) with regressor phi on them, into
+  /// local copies; committed only if finite. The indices are template arguments, so that every access
+  /// to the state is at a constant offset.
+  template <std::size_t... I>
+  RlsStatus update_block(const std::array<T, sizeof...(I)>& phi, T y) noexcept {
+    constexpr std::size_t M = sizeof...(I);
+    constexpr std::size_t m = M;
+    constexpr std::array<std::size_t, M> idx = {I...};
+    std::array<T, M> f{}, g{}, k{}, dn{}, th{}, pd{}, c{};
+    std::array<std::array<T, M>, M> un{};  // strict upper triangle used
     T e = y;
     for (std::size_t j = 0; j < m; ++j) {
-      T fj = b.phi[j];
-      for (std::size_t i = 0; i < j; ++i) fj += u_[b.idx[i]][b.idx[j]] * b.phi[i];
+      T fj = phi[j];
+      for (std::size_t i = 0; i < j; ++i) fj += u_[idx[i]][idx[j]] * phi[i];
       f[j] = fj;
-      g[j] = d_[b.idx[j]] * fj;
-      e -= b.phi[j] * theta_[b.idx[j]];
+      g[j] = d_[idx[j]] * fj;
+      e -= phi[j] * theta_[idx[j]];
     }
     const T lambda = p_.forgetting;
     T alpha = lambda;
@@ -320,22 +321,21 @@ class FrictionRls {
       const T alpha_prev = alpha;
       alpha = alpha_prev + f[j] * g[j];
       const T inv_alpha = T(1) / alpha;
-      dn[j] = d_[b.idx[j]] * (alpha_prev * inv_alpha) * inv_lambda_;
+      dn[j] = d_[idx[j]] * (alpha_prev * inv_alpha) * inv_lambda_;
       k[j] = g[j];
       const T pj = -f[j] * inv_alpha_prev;
       for (std::size_t i = 0; i < j; ++i) {
-        const T uij = u_[b.idx[i]][b.idx[j]];
+        const T uij = u_[idx[i]][idx[j]];
         un[i][j] = uij + k[i] * pj;
         k[i] += uij * g[j];
       }
       inv_alpha_prev = inv_alpha;
     }
     // k holds P phi * alpha_n: the gain is k / alpha_n.
-    for (std::size_t j = 0; j < m; ++j) th[j] = theta_[b.idx[j]] + k[j] * inv_alpha_prev * e;
+    for (std::size_t j = 0; j < m; ++j) th[j] = theta_[idx[j]] + k[j] * inv_alpha_prev * e;
 
     // Covariance bound: P_ii = D_i + sum_{k>i} U_ik^2 D_k (P = U D U' on the block), held in [p_min, p_max].
     bool bounded = false;
-    std::array<T, 3> c{};
     for (std::size_t i = 0; i < m; ++i) {
       T pii = dn[i];
       for (std::size_t j = i + 1; j < m; ++j) pii += un[i][j] * un[i][j] * dn[j];
@@ -356,23 +356,28 @@ class FrictionRls {
         for (std::size_t i = 0; i < j; ++i) un[i][j] *= c[i] / c[j];
     }
 
-    // Commit only a finite result with a positive normal D (then P is positive definite).
-    bool ok = std::isfinite(e);
+    // Commit only a finite result with a positive normal D (then P is positive definite). One sum
+    // tests every value: it is finite iff each term is (a NaN or an infinity stays non-finite through
+    // sums), except that finite terms above 1/16 of the largest number may overflow it, which counts
+    // as a fault too.
+    T sum = e;
+    bool d_ok = true;
     for (std::size_t j = 0; j < m; ++j) {
-      ok = ok && std::isfinite(th[j]) && std::isfinite(pd[j]) && dn[j] >= std::numeric_limits<T>::min() &&
-           dn[j] <= std::numeric_limits<T>::max();
-      for (std::size_t i = 0; i < j; ++i) ok = ok && std::isfinite(un[i][j]);
+      sum += th[j] + pd[j];
+      for (std::size_t i = 0; i < j; ++i) sum += un[i][j];
+      d_ok = d_ok && dn[j] >= std::numeric_limits<T>::min() && dn[j] <= std::numeric_limits<T>::max();
     }
+    const bool ok = d_ok && std::fabs(sum) <= std::numeric_limits<T>::max();
     if (!ok) {
       ++rejected_;
       return RlsStatus::numerical_fault;
     }
     for (std::size_t j = 0; j < m; ++j) {
-      const std::size_t J = b.idx[j];
-      theta_[J] = flush_subnormal(th[j]);
+      const std::size_t J = idx[j];
+      theta_[J] = th[j];
       d_[J] = dn[j];
       pdiag_[J] = pd[j];
-      for (std::size_t i = 0; i < j; ++i) u_[b.idx[i]][J] = flush_subnormal(un[i][j]);
+      for (std::size_t i = 0; i < j; ++i) u_[idx[i]][J] = un[i][j];
     }
     residual_ = e;
     ++updates_;
