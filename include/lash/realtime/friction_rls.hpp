@@ -82,6 +82,13 @@
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 
+// The update's block is inlined into update() (GCC/Clang; plain inline elsewhere). #undef'd at the end.
+#if defined(__GNUC__) || defined(__clang__)
+#define LASH_RLS_INLINE __attribute__((always_inline)) inline
+#else
+#define LASH_RLS_INLINE inline
+#endif
+
 namespace lash {
 
 /// Regressor of FrictionRls: one set of parameters, or Coulomb and viscous terms per direction.
@@ -300,7 +307,7 @@ class FrictionRls {
   /// local copies; committed only if finite. The indices are template arguments, so that every access
   /// to the state is at a constant offset.
   template <std::size_t... I>
-  RlsStatus update_block(const std::array<T, sizeof...(I)>& phi, T y) noexcept {
+  LASH_RLS_INLINE RlsStatus update_block(const std::array<T, sizeof...(I)>& phi, T y) noexcept {
     constexpr std::size_t M = sizeof...(I);
     constexpr std::size_t m = M;
     constexpr std::array<std::size_t, M> idx = {I...};
@@ -360,14 +367,16 @@ class FrictionRls {
     // tests every value: it is finite iff each term is (a NaN or an infinity stays non-finite through
     // sums), except that finite terms above 1/16 of the largest number may overflow it, which counts
     // as a fault too.
-    T sum = e;
+    // (Three partial sums: short dependency chains.)
+    T sum_th = e, sum_pd = T(0), sum_u = T(0);
     bool d_ok = true;
     for (std::size_t j = 0; j < m; ++j) {
-      sum += th[j] + pd[j];
-      for (std::size_t i = 0; i < j; ++i) sum += un[i][j];
+      sum_th += th[j];
+      sum_pd += pd[j];
+      for (std::size_t i = 0; i < j; ++i) sum_u += un[i][j];
       d_ok = d_ok && dn[j] >= std::numeric_limits<T>::min() && dn[j] <= std::numeric_limits<T>::max();
     }
-    const bool ok = d_ok && std::fabs(sum) <= std::numeric_limits<T>::max();
+    const bool ok = d_ok && std::fabs((sum_th + sum_pd) + sum_u) <= std::numeric_limits<T>::max();
     if (!ok) {
       ++rejected_;
       return RlsStatus::numerical_fault;
@@ -397,3 +406,5 @@ class FrictionRls {
 };
 
 }  // namespace lash
+
+#undef LASH_RLS_INLINE
