@@ -8,13 +8,15 @@
 //   * degenerate input: no motion (all skipped), constant velocity (rank-deficient regressor: the
 //     covariance bound keeps P finite and the estimator recovers once excited), NaN / inf / huge inputs
 //     (rejected or not committed, the state unchanged bit for bit);
+//   * p_min keeps the estimator adapting with lambda = 1; in float the covariance form of the same
+//     recursion loses positive definiteness where the U-D form keeps it;
 //   * per_direction recovers different Coulomb and viscous terms for each direction, and forgets only
 //     the direction that moves;
 //   * validate() names the field;
-//   * beside the compensator: a closed loop (RealtimeCompensator<double> on the paper's plant with the
-//     physical load-torque scaling, tracking a sine) feeds the RLS from the compensator's load velocity
-//     and acceleration estimates and the transmitted torque of the measured deflection; the estimates
-//     converge to the plant's a0 and a2.
+//   * beside the compensator: a closed loop (RealtimeCompensator<T> on the paper's plant with the
+//     physical load-torque scaling, tracking a sine from quantised encoders) feeds the RLS from the
+//     compensator's load velocity and acceleration estimates and the transmitted torque of the measured
+//     deflection, time-aligned; the estimates converge to the plant's a0 and a2.
 #include "lash/realtime/friction_rls.hpp"
 #if defined(EIGEN_WORLD_VERSION) || defined(EIGEN_CORE_H)
 #error "friction_rls.hpp includes Eigen"
@@ -23,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -629,7 +632,6 @@ TYPED_TEST(FrictionRlsTyped, PerDirectionForgetsOnlyTheMovingDirection) {
 // (6) validate() names the field; configure() then leaves the estimator unconfigured.
 TEST(FrictionRls, ValidateNamesTheField) {
   using P = lash::FrictionRlsParams<double>;
-  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   struct Case {
     const char* field;
     void (*mutate)(P&);
@@ -655,8 +657,6 @@ TEST(FrictionRls, ValidateNamesTheField) {
       {"offset_initial", [](P& p) { p.offset_initial = -std::numeric_limits<double>::infinity(); }, "finite"},
       {"regressor", [](P& p) { p.regressor = static_cast<lash::RlsRegressor>(7); }, "symmetric, per_direction"},
   };
-  (void)nan;
-  (void)inf;
   EXPECT_TRUE(P{}.validate().ok());
   for (const Case& c : cases) {
     P p;
