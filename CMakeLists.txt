@@ -79,6 +79,8 @@ if(LASH_BUILD_APPS)
   add_subdirectory(apps/lash)
 endif()
 
+include(${PROJECT_SOURCE_DIR}/cmake/python.cmake)  # the Python package (optional: LASH_BUILD_PYTHON)
+
 if(LASH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,34 @@
+#pragma once
+// lash.Scenario: a scenario file held as its text, the caller's preset and the overrides applied to
+// it, and the parsed, validated lash::io::ScenarioFile. Every change re-parses the whole document
+// through lash::io::parse_scenario_file, the reader of the CLI (an override is what `--set` does),
+// so the values, the defaults and the error messages are those of `lash simulate`.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common.hpp"
+#include "lash/io/scenario.hpp"
+
+namespace lash::python {
+
+class PyScenario {
+ public:
+  std::string text;                    ///< the TOML document (may be empty: defaults)
+  std::string source = "<string>";     ///< file path or label; names the scenario when it has no name
+  std::optional<std::string> preset;   ///< the caller's preset (wins over the document's `preset`)
+  std::vector<io::Override> overrides; ///< applied after the document's keys, in order
+  io::ScenarioFile file;               ///< the parsed result
+
+  /// Parse text + preset + overrides into `file` (throws io::ConfigError; `file` is then unchanged).
+  void reparse() { file = io::parse_scenario_file(text, source, preset, overrides); }
+
+  /// A scenario from a lash::sim::Scenario: its full TOML text (every key explicit), parsed back.
+  static PyScenario from_scenario(const sim::Scenario& sc, const std::string& source);
+};
+
+/// The PyScenario held by `v` (a lash.Scenario), or a scenario file loaded from a path (str or
+/// os.PathLike). ConfigError(key, ...) for anything else.
+PyScenario scenario_arg(py::handle v, const std::string& key = "scenario");
+
+}  // namespace lash::python
