@@ -185,7 +185,8 @@ bool is_number(py::handle v) {
   if (is_integer(v) || PyFloat_Check(v.ptr())) return true;
   if (py::isinstance<py::str>(v) || py::isinstance<py::array>(v) || is_bool(v)) return false;
   // numpy.float32 etc.: numbers.Real without being a Python float.
-  static py::object real = py::module_::import("numbers").attr("Real");
+  // Kept for the life of the process (a static py::object would be released after the interpreter).
+  static const py::handle real = py::object(py::module_::import("numbers").attr("Real")).release();
   return py::isinstance(v, real);
 }
 
@@ -233,7 +234,7 @@ std::string choice(const std::string& key, const std::string& value, std::initia
 
 std::string path_text(py::handle v, const std::string& key) {
   if (py::isinstance<py::str>(v)) return py::cast<std::string>(v);
-  static py::object fspath = py::module_::import("os").attr("fspath");
+  static const py::handle fspath = py::object(py::module_::import("os").attr("fspath")).release();
   try {
     py::object s = fspath(v);
     if (py::isinstance<py::str>(s)) return py::cast<std::string>(s);

@@ -66,8 +66,10 @@ py::dict runs_dict(const io::RunPlan& r) {
   return d;
 }
 
+/// Every key through the schema (DictWriter): numbers as floats, infinity included (run.json's
+/// JSON writes a non-finite number as its text, "inf").
 py::dict scenario_dict(const PyScenario& s) {
-  py::dict d = to_python(io::scenario_to_json(s.file.scenario));
+  py::dict d = to_dict(s.file.scenario);
   d["preset"] = s.file.preset;
   d["runs"] = runs_dict(s.file.runs);
   return d;

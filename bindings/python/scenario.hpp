@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "lash/control/presets.hpp"
 #include "lash/io/scenario.hpp"
 
 namespace lash::python {
@@ -21,7 +22,17 @@ class PyScenario {
   io::ScenarioFile file;               ///< the parsed result
 
   /// Parse text + preset + overrides into `file` (throws io::ConfigError; `file` is then unchanged).
-  void reparse() { file = io::parse_scenario_file(text, source, preset, overrides); }
+  /// An unknown preset argument is reported under the key "preset" (the reader names it "--preset").
+  void reparse() {
+    Preset p{};
+    if (preset && !parse_preset(*preset, p)) {
+      std::string expected = "expected one of";
+      for (std::size_t i = 0; i < kPresetNames.size(); ++i)
+        expected += std::string(i ? ", " : " ") + quote(std::string(kPresetNames[i]));
+      config_error("preset", expected, "got " + quote(*preset));
+    }
+    file = io::parse_scenario_file(text, source, preset, overrides);
+  }
 
   /// A scenario from a lash::sim::Scenario: its full TOML text (every key explicit), parsed back.
   static PyScenario from_scenario(const sim::Scenario& sc, const std::string& source);
