@@ -21,6 +21,20 @@
 
 namespace lash::identify {
 
+/// Filtering, differentiation and decimation of the log before the regression
+/// (docs/identification.md, "Preprocessing"). An identification records the values it used, with
+/// the automatic ones resolved, so that validate() treats a second log the same way.
+struct Preprocessing {
+  double cutoff_hz = 0.0;   ///< zero-phase Butterworth low-pass on the positions [Hz]; 0 = automatic
+  int filter_order = 4;     ///< Butterworth order (applied forward and backward: twice the order)
+  int decimation = 0;       ///< keep every n-th row after the parallel decimation filter; 0 = automatic
+  double velocity_threshold = 0.0;  ///< rows with |velocity| below it are left out of the friction fit [rad/s]; 0 = automatic
+  /// true: the torque logged at row k is the command held from t_k to t_k+1 (a sampled controller's
+  /// output, lash's own logs); the regression then uses (tau_k-1 + tau_k) / 2, the torque that the
+  /// central-difference acceleration at row k sees. false: an instantaneous sample (a measured current).
+  bool torque_zero_order_hold = true;
+};
+
 /// One identified parameter.
 struct Estimate {
   std::string name;
@@ -54,6 +68,10 @@ struct Validation {
   double relative_error_percent = std::numeric_limits<double>::quiet_NaN();  ///< torque, as Fit
   double position_rms_error = std::numeric_limits<double>::quiet_NaN();      ///< simulated vs measured [rad]
   double position_max_error = std::numeric_limits<double>::quiet_NaN();      ///< [rad]
+  // The position above is the load's theta_s for a two-mass model, the one encoder for a rigid one;
+  // two-mass only: the motor's theta_e as well.
+  double motor_position_rms_error = std::numeric_limits<double>::quiet_NaN();  ///< [rad]
+  double motor_position_max_error = std::numeric_limits<double>::quiet_NaN();  ///< [rad]
   std::string position_method;  ///< how the simulated position was obtained (closed loop, open loop, ...)
 };
 
@@ -77,6 +95,7 @@ struct Identification {
   double gear_ratio = 1.0;  ///< N0 (two-mass)
   std::vector<Estimate> parameters;
   Fit fit;
+  Preprocessing preprocessing{};  ///< the settings used, automatic values resolved
   std::optional<Validation> validation;
   Diagnostics diagnostics;
 

@@ -18,14 +18,6 @@
 
 namespace lash::identify {
 
-/// Filtering, differentiation and decimation of the log before the regression.
-struct Preprocessing {
-  double cutoff_hz = 0.0;   ///< zero-phase Butterworth low-pass on the positions [Hz]; 0 = automatic
-  int filter_order = 4;     ///< Butterworth order (applied forward and backward: twice the order)
-  int decimation = 0;       ///< keep every n-th row after the parallel decimation filter; 0 = automatic
-  double velocity_threshold = 0.0;  ///< rows with |velocity| below it are left out of the friction fit [rad/s]; 0 = automatic
-};
-
 enum class Units { rotary = 0, linear = 1 };
 
 struct RigidOptions {
