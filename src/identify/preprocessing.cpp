@@ -16,6 +16,8 @@ constexpr double kMaxAutomaticCutoff = 50.0;
 /// noise standard deviations, whichever is larger.
 constexpr double kThresholdSpeedFraction = 0.01;
 constexpr double kThresholdNoiseMultiple = 5.0;
+/// Weight of the filters' impulse responses left outside the dilation of the excluded rows.
+constexpr double kDilationTolerance = 1e-2;
 
 void check_signal(const std::vector<double>& x, std::size_t n, const char* name) {
   if (x.size() != n)
@@ -130,7 +132,11 @@ Prepared build(const Log& log, const Preprocessing& r, Encoders enc, bool resolv
   if (r.torque_zero_order_hold)
     for (std::size_t i = n - 1; i > 0; --i) p.torque[i] = 0.5 * (log.torque[i] + log.torque[i - 1]);
   p.decimator = Decimator(n, r.decimation, fs, r.filter_order, edge);
-  p.dilation = p.position_halfwidth + p.decimator.halfwidth();
+  // The dilation counts the filters' responses down to 1 % of their weight: a row the friction model
+  // cannot describe is off by at most twice the Coulomb level, so its trace on the neighbours beyond
+  // is below 2 % of that for a few such rows.
+  p.dilation = filtfilt_halfwidth(p.position_filter, kDilationTolerance) +
+               (r.decimation > 1 ? filtfilt_halfwidth(p.decimator.filter(), kDilationTolerance) : 0);
   check_motion(p.motor, "motor");
   if (enc == Encoders::motor_and_load) check_motion(p.load, "load");
   if (resolve_threshold && p.settings.velocity_threshold == 0.0) {

@@ -35,7 +35,7 @@ struct Prepared {
   std::size_t position_halfwidth = 0;
   Decimator decimator;
   /// Rows within this many samples of a row the friction model cannot describe (|v| below the
-  /// threshold) are affected by it through the two filters: position + decimation halfwidths.
+  /// threshold) are affected by it through the two filters: position + decimation halfwidths at 1 %.
   std::size_t dilation = 0;
 
   const std::vector<std::size_t>& rows() const noexcept { return decimator.rows(); }

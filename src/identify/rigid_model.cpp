@@ -25,6 +25,7 @@ double RigidModel::friction(double v) const noexcept {
 RigidModel RigidModel::from(const Identification& id) {
   if (id.model != "rigid")
     throw std::invalid_argument("identification: a rigid model is needed here (model is " + id.model + ")");
+  // J and the friction are required; the offset is 0 when the identification could not separate it.
   auto value = [&id](const char* name, bool required) {
     const Estimate* e = id.find(name);
     if (required && (!e || !std::isfinite(e->value)))
@@ -33,7 +34,8 @@ RigidModel RigidModel::from(const Identification& id) {
   };
   RigidModel m;
   m.J = value("J", true);
-  m.offset = value("offset", true);
+  m.offset = value("offset", false);
+  if (!std::isfinite(m.offset)) m.offset = 0.0;  // not separable: the Coulomb levels include it
   const bool asymmetric = id.find("a0_pos") != nullptr;
   if (asymmetric) {
     m.a0_pos = value("a0_pos", false);
@@ -233,9 +235,17 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
   id.preprocessing = p.settings;
   std::vector<Estimate> absent;  // parameters without excitation
   std::vector<Term> terms{Term::J};
+  // A direction needs this many rows of its own for its Coulomb and viscous terms.
+  const std::size_t need = std::max<std::size_t>(10, used.size() / 50);
+  const bool both_directions = n_pos >= need && n_neg >= need;
+  // The offset column 1 equals 1{v > 0} + 1{v < 0} on the used rows: it is separable from the Coulomb
+  // terms only with one Coulomb level for both directions and motion in both.
+  std::string offset_note;
+  if (options.asymmetric)
+    offset_note = "not separable from direction-dependent Coulomb levels: a0_pos and a0_neg include it";
+  else if (!both_directions)
+    offset_note = "motion in one direction only: the offset is not separable from a0, which includes it";
   if (options.asymmetric) {
-    // A direction needs this many rows of its own for its Coulomb and viscous terms.
-    const std::size_t need = std::max<std::size_t>(10, used.size() / 50);
     for (int dir = 0; dir < 2; ++dir) {
       const bool pos = dir == 0;
       const std::size_t have = pos ? n_pos : n_neg;
@@ -254,7 +264,10 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
     terms.push_back(Term::a2);
     terms.push_back(Term::a0);
   }
-  terms.push_back(Term::offset);
+  if (offset_note.empty())
+    terms.push_back(Term::offset);
+  else
+    absent.push_back(detail::not_identifiable("offset", u.force, offset_note));
 
   const Regression reg(p, used, terms);
   LinearFit fit = solve_least_squares(reg.W, reg.y);
@@ -310,6 +323,10 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
     const char* unit = t == Term::J ? u.mass : (t == Term::a2 || t == Term::a2_pos || t == Term::a2_neg) ? u.viscous : u.force;
     Estimate e = detail::make_estimate(term_name(t), unit, fit.theta[i], stats.std[i]);
     detail::flag_by_std(e, t == Term::offset ? std::fabs(level) : 0.0);
+    if (t == Term::a0 && !both_directions && e.identifiable) {
+      e.identifiable = false;
+      e.note = "motion in one direction only: this is a0 plus the offset (not separable)";
+    }
     id.parameters.push_back(e);
   }
   for (const Estimate& e : absent) id.parameters.push_back(e);
