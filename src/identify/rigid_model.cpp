@@ -273,7 +273,7 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
   LinearFit fit = solve_least_squares(reg.W, reg.y);
   LinearStatistics stats = fit.stats;
   Eigen::MatrixXd A = reg.W;
-  bool with_stribeck = false;
+  bool with_stribeck = false, stribeck_static = false;
   double v_s = std::numeric_limits<double>::quiet_NaN();
   std::string stribeck_note;
   std::size_t level_idx[2] = {0, 0};
@@ -299,18 +299,20 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
     const detail::StribeckSupport sup = detail::stribeck_support(p, c, used_mask, sf.v_s);
     const bool precise = a1_std <= 0.01 * detail::kMaxRelativeStdPercent * std::fabs(a1) &&
                          vs_std <= 0.01 * detail::kMaxRelativeStdPercent * sf.v_s;
-    if (sup.ok && precise) {
+    if (precise) {
+      // Kept in the model; identifiable only with the constant-velocity plateaus a static friction
+      // curve needs (otherwise a nuisance term, so that a0 and a2 do not absorb the Stribeck excess).
       with_stribeck = true;
+      stribeck_static = sup.ok;
+      if (!sup.ok) stribeck_note = "from transients only, not a static friction curve: " + sup.note;
       fit = sf.linear;
       stats = sf.stats;
       A = sf.A;
       v_s = sf.v_s;
     } else {
-      stribeck_note = "Stribeck term left out: " +
-                      (sup.ok ? "a1 = " + detail::number(a1) + " +- " + detail::number(a1_std) + ", v_s = " +
-                                    detail::number(sf.v_s) + " +- " + detail::number(vs_std) +
-                                    " (standard deviation more than 30 %)"
-                              : sup.note);
+      stribeck_note = "Stribeck term left out: a1 = " + detail::number(a1) + " +- " + detail::number(a1_std) +
+                      ", v_s = " + detail::number(sf.v_s) + " +- " + detail::number(vs_std) +
+                      " (standard deviation more than 30 %)" + (sup.ok ? "" : "; " + sup.note);
     }
   }
 
@@ -339,8 +341,14 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
       Estimate a1 = detail::make_estimate("a1", u.force, level + fit.theta[ks],
                                           std::sqrt(std::max(0.0, g.dot(stats.covariance * g))));
       a1.note = levels == 2 ? "static level: mean of a0_pos and a0_neg plus the Stribeck excess" : "static level";
+      Estimate vs = detail::make_estimate("v_s", u.velocity, v_s, stats.std[A.cols()]);
+      if (!stribeck_static)
+        for (Estimate* e : {&a1, &vs}) {
+          e->identifiable = false;
+          e->note = stribeck_note;
+        }
       id.parameters.push_back(a1);
-      id.parameters.push_back(detail::make_estimate("v_s", u.velocity, v_s, stats.std[A.cols()]));
+      id.parameters.push_back(vs);
     } else {
       id.parameters.push_back(detail::not_identifiable("a1", u.force, stribeck_note));
       id.parameters.push_back(detail::not_identifiable("v_s", u.velocity, stribeck_note));

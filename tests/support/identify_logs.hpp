@@ -12,6 +12,8 @@
 
 #include "lash/identify/log.hpp"
 #include "lash/model/plant.hpp"
+#include "lash/sim/scenario.hpp"
+#include "lash/sim/simulator.hpp"
 
 namespace lash::test {
 
@@ -107,6 +109,7 @@ struct Noise {
   double motor_noise = 0.0;     ///< [rad]
   double load_counts = 0.0;
   double load_noise = 0.0;
+  double motor_zero = 0.0;      ///< the motor encoder's zero against the load's [rad]: read theta_e + motor_zero
   std::uint64_t seed = 1;
 };
 
@@ -167,7 +170,7 @@ identify::Log rigid_log(const RigidTruth& p, const Ref& ref, double duration, co
 /// with the feedforward of both inertias and of the load friction's viscous part; velocities from
 /// low-pass filtered backward differences of the encoder readings.
 struct TwoMassLoop {
-  double motor_bandwidth_hz = 30.0;  ///< inner PD
+  double motor_bandwidth_hz = 8.0;   ///< inner PD
   double outer_gain = 0.5;           ///< KPo [rad/rad]
   double velocity_filter_hz = 150.0;
   double fs = 1000.0;
@@ -195,15 +198,15 @@ identify::Log two_mass_log(const PlantParams<double>& pp, const Ref& ref, double
   x[PlantIndex::theta_e] = N0 * r0.q;
   x[PlantIndex::dtheta_s] = r0.v;
   x[PlantIndex::dtheta_e] = N0 * r0.v;
-  double qe_prev = x[0], ve = x[1];
+  double qe_prev = x[0] + noise.motor_zero, ve = x[1];
   for (std::size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * Ts;
-    const double qe = read_encoder(x[PlantIndex::theta_e], noise.motor_counts, noise.motor_noise, rng);
+    const double qe = read_encoder(x[PlantIndex::theta_e] + noise.motor_zero, noise.motor_counts, noise.motor_noise, rng);
     const double qs = read_encoder(x[PlantIndex::theta_s], noise.load_counts, noise.load_noise, rng);
     if (k > 0) ve += alpha * ((qe - qe_prev) / Ts - ve);
     qe_prev = qe;
     const RefSample r = ref(t);
-    const double target = N0 * r.q + loop.outer_gain * N0 * (r.q - qs);
+    const double target = N0 * r.q + loop.outer_gain * N0 * (r.q - qs) + noise.motor_zero;
     const double ff = Jeq * N0 * r.a + (pp.friction.a2 * r.v) / N0;
     const double U = ff + Kp * (target - qe) + Kd * (N0 * r.v - ve);
     log.t.push_back(t);
@@ -236,7 +239,7 @@ inline PlantParams<double> test_actuator(BacklashModel model = BacklashModel::de
   p.load_torque_scaling = LoadTorqueScaling::physical;
   p.backlash.model = model;
   p.backlash.deadzone_halfwidth = DeadzoneHalfwidth::j0;
-  p.backlash.j0 = model == BacklashModel::deadzone ? 0.03 : 0.0075;  // dead zone 0.03 rad either way
+  p.backlash.j0 = model == BacklashModel::deadzone ? 0.03 : 0.003;  // dead zone h = 0.03 / 4 j0 = 0.012 rad
   p.friction.model = FrictionModel::tustin_level;
   p.friction.a0 = 1.2;
   p.friction.a1 = 1.7;
@@ -244,6 +247,57 @@ inline PlantParams<double> test_actuator(BacklashModel model = BacklashModel::de
   p.friction.v_s = 0.15;
   p.friction.eps = 1e-4;
   return p;
+}
+
+/// A sampled (1 kHz) scenario of `plant` under the baseline law (observers off: the PD cascade with
+/// the nominal model's feedforward, docs/model.md §5.7), encoders quantised and noisy as `noise` says
+/// (the compensator then estimates the velocities itself), reference a sine.
+inline sim::Scenario baseline_scenario(const PlantParams<double>& plant, const Noise& noise, double amplitude,
+                                       double frequency, double duration) {
+  sim::Scenario sc;
+  sc.name = "identify-test";
+  sc.plant = plant;
+  sc.controller.mode = ControllerMode::observers_off;
+  sc.controller.model = NominalModel<double>::from_plant(plant);
+  const double Jeq = plant.Jm + plant.Js / (plant.N0 * plant.N0);
+  const double wn = kTwoPi * 8.0;
+  sc.controller.gains.KP1 = Jeq * wn * wn;
+  sc.controller.gains.KD1 = 2.0 * 0.7 * wn * Jeq;
+  sc.controller.gains.KP2 = 0.5 * plant.N0;
+  sc.controller.gains.KD2 = 0.0;
+  sc.controller.gains.k1 = 0.0;
+  sc.reference.kind = ReferenceKind::sine;
+  sc.reference.amplitude = amplitude;
+  sc.reference.frequency = frequency;
+  sc.simulation.duration = duration;
+  sc.simulation.dt = 1e-4;
+  sc.simulation.sample_rate = 1000.0;
+  sc.simulation.decimation = 10;
+  sc.sensors.motor.counts_per_rev = noise.motor_counts;
+  sc.sensors.motor.noise_std = noise.motor_noise;
+  sc.sensors.load.counts_per_rev = noise.load_counts;
+  sc.sensors.load.noise_std = noise.load_noise;
+  sc.sensors.seed = static_cast<int>(noise.seed);
+  return sc;
+}
+
+/// The log a bench would record of a simulation: the rows' true positions read by encoders like the
+/// controller's (quantised, noisy; an independent draw), the applied torque with measurement noise.
+inline identify::Log log_of(const sim::SimulationResult& r, const Noise& noise) {
+  std::mt19937_64 rng(noise.seed + 12345u);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  identify::Log log;
+  log.source = "lash simulate";
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    log.t.push_back(r.trajectory.at(i, sim::Column::t));
+    log.motor_position.push_back(read_encoder(r.trajectory.at(i, sim::Column::theta_e) + noise.motor_zero,
+                                              noise.motor_counts, noise.motor_noise, rng));
+    log.load_position.push_back(
+        read_encoder(r.trajectory.at(i, sim::Column::theta_s), noise.load_counts, noise.load_noise, rng));
+    log.torque.push_back(r.trajectory.at(i, sim::Column::U) + noise.torque_std * nd(rng));
+    log.reference.push_back(r.trajectory.at(i, sim::Column::theta_sd));
+  }
+  return log;
 }
 
 }  // namespace lash::test

@@ -108,12 +108,13 @@ TEST(IdentifyRigid, StribeckWithoutPlateausIsFlaggedNotIdentifiable) {
     const Estimate* e = id.find(name);
     ASSERT_NE(e, nullptr);
     EXPECT_FALSE(e->identifiable) << name;
-    EXPECT_FALSE(std::isfinite(e->value)) << name;  // never reported as a value
-    EXPECT_NE(e->note.find("constant"), std::string::npos) << e->note;
-    std::printf("  %s: %s\n", name, e->note.c_str());
+    EXPECT_NE(e->note.find("constant-velocity plateaus"), std::string::npos) << e->note;
+    std::printf("  %s = %g: %s\n", name, e->value, e->note.c_str());
   }
-  EXPECT_TRUE(id.find("J")->identifiable);
-  EXPECT_EQ(id.fit.method, "inverse dynamic model, least squares");
+  // The term stays in the regression as a nuisance: the Coulomb level is not biased by it.
+  expect_within(id, "J", p.J, 0.02);
+  expect_within(id, "a0", p.a0_pos, 0.02);
+  expect_within(id, "a2", p.a2_pos, 0.02);
 }
 
 TEST(IdentifyRigid, NoMotionInOneDirectionFlagsItsFrictionTerms) {
