@@ -1,18 +1,15 @@
 #pragma once
-// Output-error refinement and validation of an identification by simulation with lash's own simulator
-// (docs/identification.md).
+// Output-error refinement of an identification by simulation with lash's own simulator
+// (docs/identification.md). validate() is declared in lash/identify/validation.hpp.
 //
 // refine_output_error(): the log comes from a closed loop with a known controller (`loop`: the scenario
 // whose controller, reference, sensors and simulation settings produced the log; its plant is replaced
 // by the identified one). Starting from `start`, a Levenberg-Marquardt search adjusts the plant
 // parameters so that the simulated torque and positions match the log; the statistics come from the
 // Jacobian at the optimum.
-//
-// validate(): the torque error of the identified model on a second log (inverse dynamic model, as the
-// fit) and the simulated-vs-measured position error (closed loop when `loop` is given, otherwise the
-// model driven by the logged torque, re-started from the measured state at a fixed horizon).
 #include "lash/identify/identification.hpp"
 #include "lash/identify/log.hpp"
+#include "lash/identify/validation.hpp"
 #include "lash/sim/scenario.hpp"
 
 namespace lash::identify {
@@ -25,7 +22,5 @@ struct OutputErrorOptions {
 
 Identification refine_output_error(const Log& log, const sim::Scenario& loop, const Identification& start,
                                    const OutputErrorOptions& options = {});
-
-Validation validate(const Identification& id, const Log& other, const sim::Scenario* loop = nullptr);
 
 }  // namespace lash::identify
