@@ -94,22 +94,37 @@ std::vector<double> filter(const LowPass& f, std::span<const double> x) {
   return y;
 }
 
-std::vector<double> filtfilt(const LowPass& f, std::span<const double> x) {
+namespace {
+
+/// filtfilt of x with `pad` samples of odd reflection at each end, into y (x.size() + 2 pad samples;
+/// the result is y[pad .. pad + n)). y is a caller's buffer, reused across calls.
+void filtfilt_padded(const LowPass& f, std::span<const double> x, std::size_t pad, std::vector<double>& y) {
   const std::size_t n = x.size();
-  if (n < 2) throw std::invalid_argument("filtfilt: needs at least 2 samples (got " + std::to_string(n) + ")");
-  // Padding: the longer of SciPy's 3 (2 sections + 1) and twice the settling length, at most n - 1.
-  const std::size_t pad =
-      std::min(n - 1, std::max<std::size_t>(3 * (2 * f.sections.size() + 1), 2 * filtfilt_halfwidth(f)));
-  std::vector<double> y(n + 2 * pad);
+  y.resize(n + 2 * pad);
   for (std::size_t i = 0; i < pad; ++i) {
-    y[i] = 2.0 * x[0] - x[pad - i];                       // odd reflection about x_0
-    y[n + pad + i] = 2.0 * x[n - 1] - x[n - 2 - i];       // odd reflection about x_n-1
+    y[i] = 2.0 * x[0] - x[pad - i];                  // odd reflection about x_0
+    y[n + pad + i] = 2.0 * x[n - 1] - x[n - 2 - i];  // odd reflection about x_n-1
   }
   std::copy(x.begin(), x.end(), y.begin() + static_cast<std::ptrdiff_t>(pad));
   run_cascade(f, y, true);
   std::reverse(y.begin(), y.end());
   run_cascade(f, y, true);
   std::reverse(y.begin(), y.end());
+}
+
+/// Padding: the longer of SciPy's 3 (2 sections + 1) and twice the settling length, at most n - 1.
+std::size_t padding(const LowPass& f, std::size_t halfwidth, std::size_t n) {
+  return std::min(n - 1, std::max<std::size_t>(3 * (2 * f.sections.size() + 1), 2 * halfwidth));
+}
+
+}  // namespace
+
+std::vector<double> filtfilt(const LowPass& f, std::span<const double> x) {
+  const std::size_t n = x.size();
+  if (n < 2) throw std::invalid_argument("filtfilt: needs at least 2 samples (got " + std::to_string(n) + ")");
+  const std::size_t pad = padding(f, filtfilt_halfwidth(f), n);
+  std::vector<double> y;
+  filtfilt_padded(f, x, pad, y);
   return std::vector<double>(y.begin() + static_cast<std::ptrdiff_t>(pad),
                              y.begin() + static_cast<std::ptrdiff_t>(pad + n));
 }
@@ -205,8 +220,12 @@ std::vector<double> Decimator::apply(std::span<const double> x) const {
     for (std::size_t j = 0; j < rows_.size(); ++j) out[j] = x[rows_[j]];
     return out;
   }
-  const std::vector<double> y = filtfilt(filter_, x);
-  for (std::size_t j = 0; j < rows_.size(); ++j) out[j] = y[rows_[j]];
+  // The padded filtfilt in a buffer kept per thread (the identification calls this for every trial
+  // of its nonlinear parameters), sampled at the rows directly.
+  thread_local std::vector<double> y;
+  const std::size_t pad = padding(filter_, halfwidth_, size_);
+  filtfilt_padded(filter_, x, pad, y);
+  for (std::size_t j = 0; j < rows_.size(); ++j) out[j] = y[pad + rows_[j]];
   return out;
 }
 

@@ -140,14 +140,15 @@ class TwoMassRegression {
   MatrixXd jacobian(const VectorXd& phi, const VectorXd& theta, bool stribeck) const {
     const std::size_t n = p_.size();
     const double h = phi[kH], delta = phi[kDelta];
-    std::vector<double> dh(n), dd(n);
+    std::vector<double>& w = scratch_;
+    w.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double x = defl_[i] - delta;
-      const bool outside = std::fabs(x) > h;
-      dh[i] = outside ? -detail::sgn(x) : 0.0;  // d DZ / dh
-      dd[i] = outside ? -1.0 : 0.0;             // d DZ / d delta
+      w[i] = std::fabs(x) > h ? -detail::sgn(x) : 0.0;  // d DZ / dh
     }
-    const std::vector<double> dhd = p_.decimate(dh), ddd = p_.decimate(dd);
+    const std::vector<double> dhd = p_.decimate(w);
+    for (std::size_t i = 0; i < n; ++i) w[i] = std::fabs(defl_[i] - delta) > h ? -1.0 : 0.0;  // d DZ / d delta
+    const std::vector<double> ddd = p_.decimate(w);
     const Index q = stribeck ? 3 : 2;
     MatrixXd G = MatrixXd::Zero(rows(), q);
     const double K = theta[kK];
@@ -162,26 +163,77 @@ class TwoMassRegression {
       G(row, kDelta) = -wl_ * N0_ * K * ddd[j];
     }
     if (stribeck) {
-      std::vector<double> dv(n);
-      for (std::size_t i = 0; i < n; ++i) dv[i] = detail::stribeck_shape_dvs(p_.load.velocity[i], phi[kVs]);
-      const std::vector<double> dvd = p_.decimate(dv);
+      for (std::size_t i = 0; i < n; ++i) w[i] = detail::stribeck_shape_dvs(p_.load.velocity[i], phi[kVs]);
+      const std::vector<double> dvd = p_.decimate(w);
       for (std::size_t r = 0; r < load_rows_.size(); ++r)
         G(static_cast<Index>(m_ + r), kVs) = wl_ * theta[kExcess] * dvd[load_rows_[r]];
     }
     return G;
   }
 
-  /// The coarse search's cost at (h, delta) without the Stribeck term (no decimation filter).
-  double coarse_cost(double h, double delta) const {
-    std::vector<double> dzr(defl_r_.size());
-    for (std::size_t j = 0; j < dzr.size(); ++j) dzr[j] = dz(defl_r_[j] - delta, h);
-    std::vector<double> sgn_r(vel_s_r_.size());
-    for (std::size_t j = 0; j < sgn_r.size(); ++j) sgn_r[j] = detail::sgn(vel_s_r_[j]);
-    MatrixXd A;
-    VectorXd y;
-    fill(A, y, acc_e_r_, vel_e_r_, dzr, U_r_, acc_s_r_, sgn_r, vel_s_r_, nullptr);
-    return solve_least_squares(A, y).residual.squaredNorm();
-  }
+  /// The coarse search on the approximate system (no decimation filter, no Stribeck term): the cost
+  /// at every (h, delta) of the grid. Only the K column depends on (h, delta), so the normal equations
+  /// of the column-scaled fixed columns are formed once and bordered by that column at each point.
+  class Coarse {
+   public:
+    explicit Coarse(const TwoMassRegression& r) : r_(r) {
+      const std::size_t m = r.m_, l = r.load_rows_.size();
+      const Index n = static_cast<Index>(m + l);
+      F_ = MatrixXd::Zero(n, 5);  // Jm, fm | Js, a0, a2
+      y_ = VectorXd::Zero(n);
+      for (std::size_t j = 0; j < m; ++j) {
+        const Index i = static_cast<Index>(j);
+        F_(i, 0) = r.wm_ * r.acc_e_r_[j];
+        F_(i, 1) = r.wm_ * r.vel_e_r_[j];
+        y_[i] = r.wm_ * r.U_r_[j];
+      }
+      for (std::size_t k = 0; k < l; ++k) {
+        const std::size_t j = r.load_rows_[k];
+        const Index i = static_cast<Index>(m + k);
+        F_(i, 2) = r.wl_ * r.acc_s_r_[j];
+        F_(i, 3) = r.wl_ * detail::sgn(r.vel_s_r_[j]);
+        F_(i, 4) = r.wl_ * r.vel_s_r_[j];
+      }
+      scale_ = F_.colwise().norm().cwiseMax(1e-300).cwiseInverse().transpose();
+      F_ = F_ * scale_.asDiagonal();
+      FF_ = F_.transpose() * F_;
+      Fy_ = F_.transpose() * y_;
+      yy_ = y_.squaredNorm();
+      k_.resize(n);
+    }
+    double cost(double h, double delta) {
+      const std::size_t m = r_.m_;
+      for (std::size_t j = 0; j < m; ++j) k_[static_cast<Index>(j)] = r_.wm_ * dz(r_.defl_r_[j] - delta, h);
+      for (std::size_t k = 0; k < r_.load_rows_.size(); ++k)
+        k_[static_cast<Index>(m + k)] = -r_.wl_ * r_.N0_ * dz(r_.defl_r_[r_.load_rows_[k]] - delta, h);
+      const double kn = k_.norm();
+      Eigen::Matrix<double, 6, 6> G;
+      Eigen::Matrix<double, 6, 1> b;
+      G.topLeftCorner<5, 5>() = FF_;
+      b.head<5>() = Fy_;
+      if (kn > 0.0) {
+        const VectorXd fk = F_.transpose() * k_ / kn;
+        G.block<5, 1>(0, 5) = fk;
+        G.block<1, 5>(5, 0) = fk.transpose();
+        G(5, 5) = 1.0;
+        b[5] = k_.dot(y_) / kn;
+      } else {  // no deflection outside the dead zone: the K column vanishes
+        G.block<5, 1>(0, 5).setZero();
+        G.block<1, 5>(5, 0).setZero();
+        G(5, 5) = 1.0;
+        b[5] = 0.0;
+      }
+      const Eigen::Matrix<double, 6, 1> theta = G.ldlt().solve(b);
+      return yy_ - b.dot(theta);
+    }
+
+   private:
+    const TwoMassRegression& r_;
+    MatrixXd F_, FF_;
+    VectorXd y_, Fy_, k_, scale_;
+    double yy_ = 0.0;
+  };
+  Coarse coarse() const { return Coarse(*this); }
 
   /// Unweighted residual std of the motor and the load equation for residual r of the weighted system.
   std::pair<double, double> equation_std(const VectorXd& r) const {
@@ -206,14 +258,16 @@ class TwoMassRegression {
   const std::vector<double>& vel_e() const noexcept { return vel_e_; }
   const std::vector<double>& acc_s() const noexcept { return acc_s_; }
   std::vector<double> decimated_dz(double h, double delta) const {
-    std::vector<double> z(defl_.size());
+    std::vector<double>& z = scratch_;
+    z.resize(defl_.size());
     for (std::size_t i = 0; i < z.size(); ++i) z[i] = dz(defl_[i] - delta, h);
     return p_.decimate(z);
   }
 
  private:
   std::vector<double> decimated_stribeck(double v_s) const {
-    std::vector<double> s(defl_.size());
+    std::vector<double>& s = scratch_;
+    s.resize(defl_.size());
     for (std::size_t i = 0; i < s.size(); ++i) s[i] = detail::stribeck_shape(p_.load.velocity[i], v_s);
     return p_.decimate(s);
   }
@@ -250,6 +304,7 @@ class TwoMassRegression {
   std::vector<double> defl_;
   std::vector<double> acc_e_, vel_e_, acc_s_, vel_s_, sgn_s_, U_;
   std::vector<double> acc_e_r_, vel_e_r_, acc_s_r_, vel_s_r_, defl_r_, U_r_;
+  mutable std::vector<double> scratch_;  ///< a full-rate column before decimation, reused
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -293,11 +348,12 @@ Identification identify_two_mass(const Log& log, const TwoMassOptions& options) 
   reg.set_weights(1.0, 1.0 / N0);
   for (int pass = 0; pass < 2; ++pass) {
     double best = std::numeric_limits<double>::infinity();
+    auto coarse = reg.coarse();
     for (int a = 0; a < grid; ++a) {
       const double delta = lo + span * a / (grid - 1);
       for (int b = 0; b < grid; ++b) {
         const double h = 0.5 * span * b / (grid - 1);
-        const double c = reg.coarse_cost(h, delta);
+        const double c = coarse.cost(h, delta);
         if (c < best) {
           best = c;
           phi[kH] = h;
