@@ -181,7 +181,7 @@ struct StribeckFit {
 };
 
 /// v_s by a log-spaced grid, then golden-section search in the bracket of the best grid point.
-StribeckFit fit_stribeck(const Regression& reg, double v_lo, double v_hi) {
+StribeckFit fit_stribeck(const Regression& reg, double v_lo, double v_hi, int lags) {
   auto cost = [&reg](double log_vs) {
     return solve_least_squares(reg.with_stribeck(std::exp(log_vs)), reg.y).residual.squaredNorm();
   };
@@ -202,7 +202,7 @@ StribeckFit fit_stribeck(const Regression& reg, double v_lo, double v_hi) {
   Eigen::MatrixXd J(f.A.rows(), f.A.cols() + 1);
   J.leftCols(f.A.cols()) = f.A;
   J.col(f.A.cols()) = reg.stribeck_dvs(f.v_s, f.linear.theta[f.A.cols() - 1]);
-  f.stats = statistics(J, f.linear.residual);
+  f.stats = robust_statistics(J, f.linear.residual, reg.used, lags);
   return f;
 }
 
@@ -271,7 +271,8 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
 
   const Regression reg(p, used, terms);
   LinearFit fit = solve_least_squares(reg.W, reg.y);
-  LinearStatistics stats = fit.stats;
+  const int lags = newey_west_lags(used.size());
+  LinearStatistics stats = robust_statistics(reg.W, fit.residual, used, lags);
   Eigen::MatrixXd A = reg.W;
   bool with_stribeck = false, stribeck_static = false;
   double v_s = std::numeric_limits<double>::quiet_NaN();
@@ -283,7 +284,7 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
 
   if (options.stribeck) {
     const double v_hi = std::max(c.speed_p99, 2.0 * thr);
-    StribeckFit sf = fit_stribeck(reg, thr, v_hi);
+    StribeckFit sf = fit_stribeck(reg, thr, v_hi, lags);
     const Eigen::Index ks = sf.A.cols() - 1, kv = sf.A.cols();
     // a1 = mean Coulomb level + excess: its variance from the covariance of the parts.
     Eigen::VectorXd g = Eigen::VectorXd::Zero(sf.A.cols() + 1);

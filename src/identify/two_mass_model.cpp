@@ -397,11 +397,16 @@ Identification identify_two_mass(const Log& log, const TwoMassOptions& options) 
   }
 
   // Statistics of the full parameter vector at the optimum: the Jacobian [A, G].
-  auto full_stats = [&reg](const detail::SeparableSolution& s, bool stribeck) {
+  // Rows on the decimated time grid (motor rows, then the load rows), for the robust covariance.
+  std::vector<std::size_t> row_time(reg.motor_rows());
+  for (std::size_t j = 0; j < row_time.size(); ++j) row_time[j] = j;
+  row_time.insert(row_time.end(), reg.load_row_index().begin(), reg.load_row_index().end());
+  const int lags = newey_west_lags(reg.motor_rows());
+  auto full_stats = [&reg, &row_time, lags](const detail::SeparableSolution& s, bool stribeck) {
     const MatrixXd G = reg.jacobian(s.phi, s.theta, stribeck);
     MatrixXd J(s.A.rows(), s.A.cols() + G.cols());
     J << s.A, G;
-    return statistics(J, s.residual);
+    return robust_statistics(J, s.residual, row_time, lags);
   };
   LinearStatistics stats;
   if (options.stribeck) {

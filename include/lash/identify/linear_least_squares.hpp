@@ -22,8 +22,9 @@
 namespace lash::identify {
 
 struct LinearStatistics {
-  Eigen::MatrixXd covariance;  ///< sigma^2 (J^T J)^-1
-  Eigen::VectorXd std;         ///< standard deviations
+  Eigen::MatrixXd covariance;  ///< sigma^2 (J^T J)^-1, or the robust (HAC) covariance
+  Eigen::VectorXd std;         ///< standard deviations from `covariance`
+  Eigen::VectorXd classical_std;  ///< sqrt(diag(sigma^2 (J^T J)^-1)) in either case
   double sigma2 = 0.0;         ///< residual variance |r|^2 / (n - p)
   double condition_number = 0.0;  ///< of the column-scaled J
   Eigen::Index rank = 0;
@@ -43,6 +44,20 @@ LinearFit solve_least_squares(const Eigen::MatrixXd& W, const Eigen::VectorXd& y
 
 /// Statistics of residual r with Jacobian J (n x p), sigma^2 = |r|^2 / (n - p).
 LinearStatistics statistics(const Eigen::MatrixXd& J, const Eigen::VectorXd& r);
+
+/// Statistics that stay honest when the residual is correlated in time (the decimated residual of a
+/// filtered log is not white: the decimation filter leaves it coloured, and position noise through the
+/// derivatives makes it blue): the Newey-West heteroscedasticity and autocorrelation consistent
+/// covariance (J^T J)^-1 S (J^T J)^-1,
+///   S = n / (n - p) sum over row pairs with |t_i - t_j| <= L of w(|t_i - t_j|) g_i g_j^T,
+///   g_i = J_i^T r_i, Bartlett weights w(k) = 1 - k / (L + 1),
+/// where t_i = time[i] is the row's index on the decimated time grid (rows of several equations at the
+/// same time share it; rows left out leave gaps). For a white residual it reduces to sigma^2 (J^T J)^-1.
+LinearStatistics robust_statistics(const Eigen::MatrixXd& J, const Eigen::VectorXd& r, std::span<const std::size_t> time,
+                                   int lags);
+
+/// Newey-West's lag count floor(4 (n / 100)^(2/9)), at least 1.
+int newey_west_lags(std::size_t n) noexcept;
 
 /// 100 |y - y_hat| / |y| [%] (2-norms); NaN when |y| = 0.
 double relative_error_percent(std::span<const double> y, std::span<const double> y_hat);
