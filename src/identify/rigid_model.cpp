@@ -356,6 +356,16 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
     }
   }
 
+  // The order of the names in identification.hpp.
+  {
+    const std::vector<std::string> order{"J", "a0", "a0_pos", "a0_neg", "a2", "a2_pos", "a2_neg", "offset", "a1", "v_s"};
+    auto rank = [&order](const Estimate& e) {
+      return static_cast<std::size_t>(std::find(order.begin(), order.end(), e.name) - order.begin());
+    };
+    std::stable_sort(id.parameters.begin(), id.parameters.end(),
+                     [&rank](const Estimate& a, const Estimate& b) { return rank(a) < rank(b); });
+  }
+
   // Fit and diagnostics, from the model as reported.
   const detail::RigidModel m = detail::RigidModel::from(id);
   const detail::TorqueRows rows = detail::predict_rigid(m, p);

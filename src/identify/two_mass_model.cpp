@@ -501,7 +501,7 @@ Identification identify_two_mass(const Log& log, const TwoMassOptions& options) 
   id.fit.method = std::string("inverse dynamic model, separable least squares of the motor and load equations "
                               "(dead zone and encoder offset") +
                   (with_stribeck ? ", v_s" : "") + " by grid and Gauss-Newton)";
-  id.fit.condition_number = solve_least_squares(sol.A, VectorXd::Zero(sol.A.rows())).stats.condition_number;
+  id.fit.condition_number = statistics(sol.A, sol.residual).condition_number;
   id.fit.relative_error_percent = relative_error_percent(tr.measured, tr.predicted);
   id.fit.residual_std = sm;
   id.fit.samples = reg.motor_rows() + reg.load_rows();

@@ -25,6 +25,11 @@ void expect_error(const std::function<void()>& f, const std::string& fragment) {
   }
 }
 
+void erase(Identification& id, const char* name) {
+  const auto n = std::erase_if(id.parameters, [name](const Estimate& e) { return e.name == name; });
+  ASSERT_EQ(n, 1u) << name;
+}
+
 const lash::test::Multisine kRef{{{1.0, 0.3, 0.0}, {0.3, 1.1, 1.0}}};
 
 Log rigid(double duration = 6.0) { return lash::test::rigid_log(lash::test::RigidTruth{}, kRef, duration, {}); }
@@ -141,7 +146,7 @@ TEST(IdentifyErrors, ValidationProblemsAreNamed) {
   }
   {
     Identification bad = id;
-    bad.parameters.erase(bad.parameters.begin() + 2);  // K
+    erase(bad, "K");
     expect_error([&] { (void)validate(bad, l); }, "parameter K");
   }
   {
@@ -157,7 +162,7 @@ TEST(IdentifyErrors, ValidationProblemsAreNamed) {
   {
     const Identification rid = identify_rigid(rigid());
     Identification bad = rid;
-    bad.parameters.erase(bad.parameters.begin());  // J
+    erase(bad, "J");
     expect_error([&] { (void)validate(bad, rigid()); }, "parameter J");
   }
 }

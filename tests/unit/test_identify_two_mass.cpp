@@ -38,7 +38,7 @@ void report(const Identification& id) {
               id.preprocessing.cutoff_hz, id.preprocessing.decimation, id.preprocessing.velocity_threshold);
 }
 
-// The bounds: Jm, K, dead-zone half-width, Js, a0 within 10 %, a2 within 15 %.
+// The required bounds: Jm, K, dead-zone half-width, Js, a0 within 10 %, a2 within 15 %.
 void expect_mechanics(const Identification& id, const lash::PlantParams<double>& pp) {
   auto within = [&id](const char* name, double truth, double rel) {
     const Estimate* e = id.find(name);
