@@ -2,6 +2,8 @@
 #   bench_controller.cpp  controller step latency: median / p99 / max per call, allocations per call
 #   bench_scenarios.cpp   the paper experiment (20 s) and simulation (50 s) end to end, per integrator,
 #                         with RHS counts and the final-state accuracy against a much smaller step
+#   bench_identify.cpp    identification of a 30 s 1 kHz two-mass log (and a rigid one) by least squares,
+#                         validate() on a second log (docs/identification.md, "Cost")
 find_package(benchmark REQUIRED)
 file(GLOB LASH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(lash_bench ${LASH_BENCH_SOURCES})
