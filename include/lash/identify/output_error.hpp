@@ -1,6 +1,7 @@
 #pragma once
 // Output-error refinement of a two-mass identification by closed-loop simulation with lash's own
-// simulator (docs/identification.md, "Output-error refinement").
+// simulator (docs/identification.md, "Output-error refinement"). validate() is declared in
+// lash/identify/validation.hpp.
 //
 // The log comes from a closed loop with a known controller. `loop` is the scenario whose controller,
 // reference, sensors and simulation settings produced it; its plant is replaced by plant_of(p)
@@ -52,6 +53,7 @@
 
 #include "lash/identify/identification.hpp"
 #include "lash/identify/log.hpp"
+#include "lash/identify/validation.hpp"
 #include "lash/sim/scenario.hpp"
 
 namespace lash::identify {
