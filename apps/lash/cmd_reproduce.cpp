@@ -53,21 +53,7 @@ int run_reproduce(const ReproduceOptions& o) {
 
   std::optional<fs::path> script;
   const std::string py = lash::cli::python_exe();
-  if (!o.no_figures) {
-    script = lash::io::figure_script_path();
-    if (!script) {
-      std::string tried;
-      for (const auto& c : lash::io::figure_script_candidates()) tried += (tried.empty() ? "" : ", ") + c.string();
-      throw lash::cli::UsageError("figures: lash_figures.py not found (looked in " + tried +
-                                  "); set LASH_DATA_DIR or pass --no-figures");
-    }
-    const std::string probe = lash::cli::shell_quote(py) + " -c 'import numpy, matplotlib' >/dev/null 2>&1";
-    if (lash::cli::run_shell(probe) != 0)
-      throw lash::cli::UsageError("figures: " + py +
-                                  " cannot import numpy and matplotlib, so the figures cannot be drawn; install "
-                                  "them (Debian: apt-get install python3-matplotlib python3-numpy) or pass "
-                                  "--no-figures to get the data and the table only (nothing was run or written)");
-  }
+  if (!o.no_figures) script = lash::cli::require_figure_script("lash_figures.py");
   lash::io::prepare_outputs(o.out, files);
 
   // 2. Run (all four runs concurrently unless --serial), then write everything.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "commands.hpp"
 #include "lash/io/output.hpp"
 
 namespace lash::cli {
@@ -43,6 +44,26 @@ inline std::optional<std::filesystem::path> shipped_script(const std::string& na
     if (std::filesystem::exists(p, ec)) return p;
   }
   return std::nullopt;
+}
+
+/// Before anything runs: the figure script `name` (found by shipped_script) and an interpreter that
+/// imports numpy and matplotlib, or a UsageError (exit status 2) that says what is missing and that
+/// --no-figures avoids it.
+inline std::filesystem::path require_figure_script(const std::string& name) {
+  const auto script = shipped_script(name);
+  if (!script) {
+    std::string tried;
+    for (const auto& c : io::figure_script_candidates())
+      tried += (tried.empty() ? "" : ", ") + (c.parent_path() / name).string();
+    throw UsageError("figures: " + name + " not found (looked in " + tried + "); set LASH_DATA_DIR or pass --no-figures");
+  }
+  const std::string py = python_exe();
+  if (run_shell(shell_quote(py) + " -c 'import numpy, matplotlib' >/dev/null 2>&1") != 0)
+    throw UsageError("figures: " + py +
+                     " cannot import numpy and matplotlib, so the figures cannot be drawn; install them (Debian: "
+                     "apt-get install python3-matplotlib python3-numpy) or pass --no-figures to get the data and "
+                     "the table only (nothing was run or written)");
+  return *script;
 }
 
 }  // namespace lash::cli
