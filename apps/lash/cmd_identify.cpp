@@ -114,18 +114,23 @@ void print_report(std::ostream& os, const identify::Identification& id, const io
      << cli::fmt_g(log.median_period * 1e3, 4) << " ms), model " << id.model;
   if (id.model == "two-mass") os << ", N0 = " << cli::fmt_g(id.gear_ratio);
   os << "\n";
-  char line[200];
-  std::snprintf(line, sizeof line, "  %-20s %14s %12s %10s  %s\n", "parameter", "value", "std", "rel std", "unit");
-  os << line;
+  auto cell = [](const char* f, double v) {
+    char b[48];
+    std::snprintf(b, sizeof b, f, v);
+    return std::string(b);
+  };
+  auto pad = [](std::string t, std::size_t w) { return t.size() < w ? t + std::string(w - t.size(), ' ') : t + " "; };
+  os << "  " << pad("parameter", 20) << pad("value", 15) << pad("std", 12) << pad("rel std", 11) << "unit\n";
   for (const auto& e : id.parameters) {
+    os << "  " << pad(e.name, 20);
     if (!e.identifiable) {
-      std::snprintf(line, sizeof line, "  %-20s %14s  %s\n", e.name.c_str(), "not identified", e.note.c_str());
-    } else {
-      const double rel = e.rel_std_percent();
-      std::snprintf(line, sizeof line, "  %-20s %14.6g %12.3g %8.3g %%  %s%s%s\n", e.name.c_str(), e.value, e.std, rel,
-                    e.unit.c_str(), e.note.empty() ? "" : "   ", e.note.c_str());
+      os << "not identified: " << e.note << "\n";
+      continue;
     }
-    os << line;
+    os << pad(cell("%.6g", e.value), 15) << pad(cell("%.3g", e.std), 12) << pad(cell("%.3g %%", e.rel_std_percent()), 11)
+       << e.unit;
+    if (!e.note.empty()) os << "  (" << e.note << ")";
+    os << "\n";
   }
   os << "fit: " << id.fit.method << "; " << id.fit.samples << " rows; relative torque error "
      << cli::fmt_g(id.fit.relative_error_percent, 3) << " %; condition number " << cli::fmt_g(id.fit.condition_number, 3)
@@ -206,6 +211,7 @@ int run_identify(const IdentifyOptions& o) {
     const fs::path figs = fs::path(o.out) / "figures";
     const std::string cmd = cli::shell_quote(cli::python_exe()) + " " + cli::shell_quote(script->string()) +
                             " --dir " + cli::shell_quote(o.out) + " --out " + cli::shell_quote(figs.string());
+    std::cout.flush();
     const int st = cli::run_shell(cmd + (o.json ? " >/dev/null" : ""));
     if (st != 0) {
       std::cerr << "lash: error: the figure script failed (exit status " << st << "); the data files are complete\n";
