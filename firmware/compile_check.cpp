@@ -31,3 +31,18 @@ double lash_compile_check_double(double theta_e, double theta_s) {
   m.theta_s = theta_s;
   return c.step(m, lash::ReferenceSample<double>{}).U;
 }
+
+// The identification excitation (lash/control/excitation.hpp) as a firmware reference generator.
+float lash_compile_check_excitation_float(float t) {
+  lash::ReferenceParams<float> r;
+  r.kind = lash::ReferenceKind::excitation;
+  if (!r.validate().ok()) return -1.0f;
+  const lash::ReferenceSample<float> s = lash::sample_reference(r, t);
+  return s.theta_sd + s.dtheta_sd + s.ddtheta_sd + lash::excitation_duration(r.excitation);
+}
+
+double lash_compile_check_excitation_double(double t) {
+  lash::ExcitationParams<double> p;
+  if (!p.validate().ok()) return -1.0;
+  return lash::sample_excitation(p, t).theta_sd + lash::excitation_plateau(p, 1).hold;
+}

@@ -12,12 +12,14 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
   if (traj.empty()) throw std::invalid_argument("compute_metrics: empty trajectory");
   Metrics m;
   const bool tracking = sc.is_tracking();
-  m.kind = tracking ? "tracking" : "regulation";
+  const bool excitation = sc.reference.kind == ReferenceKind::excitation;
+  m.kind = tracking ? "tracking" : (excitation ? "excitation" : "regulation");
   const double t_end = traj.at(traj.size() - 1, Column::t);
   const double t_begin = traj.at(0, Column::t);
+  // An excitation has neither a period nor a final set point: its window is the whole run.
   const double span = tracking ? 2.0 * sc.reference.period() : paper::claims::steady_window;
   m.window_end = t_end;
-  m.window_start = std::max(t_begin, t_end - span);
+  m.window_start = excitation ? t_begin : std::max(t_begin, t_end - span);
 
   double sum_sq = 0.0, sum_abs = 0.0, tv = 0.0, tv_w = 0.0;
   double ymin = INFINITY, ymax = -INFINITY, area = 0.0, area_d = 0.0;
@@ -58,7 +60,7 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
     m.hysteresis_area = std::fabs(area);
     m.hysteresis_width = (ymax > ymin) ? std::fabs(area) / (ymax - ymin) : 0.0;
     m.hysteresis_width_desired = (ymax > ymin) ? std::fabs(area_d) / (ymax - ymin) : 0.0;
-  } else {
+  } else if (!excitation) {
     m.static_error = n ? sum_abs / static_cast<double>(n) : 0.0;
   }
   const auto& last = traj.row(traj.size() - 1);

@@ -8,6 +8,8 @@ namespace lash::sim {
 
 std::optional<double> envelope_growth(const Trajectory& traj, const Scenario& sc) {
   if (traj.size() < 2) return std::nullopt;
+  // An excitation changes its amplitude from phase to phase: its error envelope says nothing about stability.
+  if (sc.reference.kind == ReferenceKind::excitation) return std::nullopt;
   const double W = sc.is_tracking() ? sc.reference.period() : paper::claims::steady_window;
   const double t0 = traj.at(0, Column::t);
   const double t_end = traj.at(traj.size() - 1, Column::t);

@@ -309,7 +309,7 @@ TEST(Schema, KeyTableCarriesUnitsDefaultsAndRanges) {
   EXPECT_EQ(find("simulation.decimation").default_value, "10");
   EXPECT_EQ(find("controller.outer_loop_sign").range, "+1 or -1");
   EXPECT_EQ(find("reference.kind").default_value, "\"sine\"");
-  EXPECT_EQ(find("reference.kind").range, "one of sine | step");
+  EXPECT_EQ(find("reference.kind").range, "one of sine | step | excitation");
   EXPECT_EQ(find("sensors.torque_limit").range, "> 0 (inf = no limit)");
   EXPECT_EQ(find("initial.theta_e").default_value, "");
 }

@@ -9,7 +9,9 @@
 //         input/output hysteresis; see docs/paper.md, Fig. 10, for why both are reported)
 //   regulation (step reference), window = the final 2 s:
 //     static_error = mean |e_s| over the window [rad]  (max_abs_e_s, rms_e_s over the same window)
-//   both: u_tv_per_s = sum |U_{k+1} - U_k| / duration over the whole run [N m/s] (total variation per
+//   excitation (identification trajectory), window = the whole run: max_abs_e_s, rms_e_s; no
+//     static_error (there is no final set point) and no hysteresis (there is no period).
+//   all: u_tv_per_s = sum |U_{k+1} - U_k| / duration over the whole run [N m/s] (total variation per
 //         second, at the recording rate), and the same over the window; max |U|; final e_s.
 // Metrics that do not apply are empty optionals (JSON null), never NaN.
 #include <optional>
@@ -21,7 +23,7 @@
 namespace lash::sim {
 
 struct Metrics {
-  std::string kind;                        ///< "tracking" or "regulation"
+  std::string kind;                        ///< "tracking", "regulation" or "excitation"
   double window_start = 0.0, window_end = 0.0;  ///< [s]
   double max_abs_e_s = 0.0;                ///< [rad]
   double rms_e_s = 0.0;                    ///< [rad]

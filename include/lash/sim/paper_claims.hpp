@@ -36,7 +36,8 @@ inline constexpr double kGrowingOscillationThreshold = paper::claims::growing_os
 /// Growth of the |e_s| envelope: max |e_s| over the last window [t_end - W, t_end] divided by max |e_s|
 /// over the first steady window [W, 2W], with W = the reference period (tracking) or
 /// paper::claims::steady_window = 2 s (regulation).
-/// Empty when the run is shorter than 3 W or the first window's maximum is 0.
+/// Empty when the run is shorter than 3 W or the first window's maximum is 0, and for an excitation
+/// reference (its amplitude changes from phase to phase, so the envelope's growth is no stability test).
 std::optional<double> envelope_growth(const Trajectory& traj, const Scenario& scenario);
 
 /// What the claims need from one run.

@@ -108,7 +108,7 @@ struct Scenario {
   /// value -0.1), then the rules that tie the tables together (sensors need a sampled controller and
   /// a compensator that is stable at its sample period). ok() when the scenario can run.
   ParamError validate() const noexcept;
-  /// Tracking (sine reference) or regulation (step).
+  /// Tracking (sine reference); false for regulation (step) and for an excitation.
   bool is_tracking() const noexcept { return reference.kind == ReferenceKind::sine; }
   /// The plant state at t = 0 from `initial` (theta_e defaults to N0 theta_s: no link deflection).
   Plant<double>::State initial_plant_state() const noexcept {
