@@ -13,8 +13,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("lash ") + lash::version_string);
 
   // Fixed order: the order of `lash --help`.
-  const std::vector<lash::cli::Command> runners = {lash::cli::add_reproduce(app), lash::cli::add_routh(app),
-                                                   lash::cli::add_simulate(app), lash::cli::add_stability(app)};
+  const std::vector<lash::cli::Command> runners = {lash::cli::add_excite(app), lash::cli::add_reproduce(app),
+                                                   lash::cli::add_routh(app), lash::cli::add_simulate(app),
+                                                   lash::cli::add_stability(app)};
 
   try {
     app.parse(argc, argv);
