@@ -76,15 +76,15 @@ expect_true "only the compensated run" test ! -e "$TMP/bsim/paper-experiment-exc
 
 # ------------------------------------------------------------------ the torque limit lowers the acceleration
 T="$TMP/torque"
-expect_lash "--torque-limit 0.5" 0 excite --out "$T" --torque-limit 0.5
-expect_output "--torque-limit 0.5" "acceleration lowered from 2 to" "multisine lowered to RMS velocity" "limit 0.5 N m"
+expect_lash "--torque-limit 0.29" 0 excite --out "$T" --torque-limit 0.29
+expect_output "--torque-limit 0.29" "acceleration lowered from 0.5 to" "multisine lowered to RMS velocity" "limit 0.29 N m"
 if "$PY" - "$TMP/stdout" "$T/excitation.toml" <<'EOF'; then ok "peak estimate <= limit, lower acceleration written"; else bad "torque limit"; fi
 import re, sys
 out = open(sys.argv[1]).read()
-peak = float(re.search(r"peak ([0-9.e+-]+) N m, limit 0.5 N m", out).group(1))
-assert 0.49 < peak <= 0.5, peak
+peak = float(re.search(r"peak ([0-9.e+-]+) N m, limit 0.29 N m", out).group(1))
+assert 0.285 < peak <= 0.29, peak
 acc = float(re.search(r"^\s*acceleration = ([0-9.e+-]+)", open(sys.argv[2]).read(), re.M).group(1))
-assert acc < 2.0, acc
+assert acc < 0.5, acc
 EOF
 # the base's sensors.torque_limit is the default limit
 expect_lash "sensors.torque_limit of the base" 2 excite --out "$TMP/sens" --set simulation.sample_rate=1000 \
@@ -105,7 +105,7 @@ bad_input() {  # bad_input NAME "expected text..." -- args (the --out is $TMP/ba
   expect_absent "$name" "$out"
 }
 bad_input "torque below friction" "--torque-limit: friction and viscous drag alone need" "(got 0.1)" -- --torque-limit 0.1
-bad_input "torque too low for the plateaus" "--torque-limit: allows an acceleration of only" "plateau_v_max" "(got 0.3)" -- --torque-limit 0.3
+bad_input "torque too low for the plateaus" "--torque-limit: allows an acceleration of only" "plateau_v_max" "(got 0.27)" -- --torque-limit 0.27
 bad_input "torque <= 0" "--torque-limit: must be > 0" "(got -1)" -- --torque-limit -1
 bad_input "v-max too fast" "--v-max: leaves no constant-velocity hold" "(got 2)" -- --v-max 2
 bad_input "v-max not a number" '--v-max: expected a number (got "abc")' -- --v-max abc

@@ -257,9 +257,10 @@ TEST(Excitation, PlateauVelocitiesAreExactlyTheLogSpacedValuesOverTheirHolds) {
     }
     EXPECT_EQ(lash::excitation_phase(p, q.positive_start), ExcitationPhase::plateaus);
   }
-  // The default's fastest plateau is limited by the amplitude (hold 1.5 s < 2 s, travel = 2E).
+  // The default's fastest plateau is limited by the amplitude (hold (1 - 2 0.16/0.5)/0.4 = 0.9 s
+  // < 1.5 s, travel = 2E).
   const auto last = lash::excitation_plateau(p, n - 1);
-  EXPECT_NEAR(last.hold, 1.5, 1e-12);
+  EXPECT_NEAR(last.hold, 0.9, 1e-12);
   EXPECT_NEAR(last.travel, 2 * p.max_excursion, 1e-12);
 }
 
@@ -285,7 +286,7 @@ TEST(Excitation, ExcursionStaysWithinTheAmplitudeLimit) {
   // a tighter limit: every phase fits
   P q;
   q.max_excursion = 0.1;
-  q.plateau_v_max = 0.3;
+  q.plateau_v_max = 0.2;
   ASSERT_TRUE(q.validate().ok());
   EXPECT_LE(peaks(q, 0, lash::excitation_duration(q), 1e-4).x, 0.1 * (1 + 1e-12));
 }
@@ -410,7 +411,7 @@ TEST(Excitation, ValidateNamesTheFieldOfEachRule) {
   EXPECT_EQ(field_of(p), "reversal_amplitude");
   EXPECT_STREQ(p.validate().reason, "must be <= max_excursion");
   p = P{};
-  p.reversal_velocity = 0.2;  // needs A >= (2 + 4/pi^2) 0.04 / 2 = 0.048
+  p.reversal_velocity = 0.1;  // needs A >= (2 + 4/pi^2) 0.01 / 0.5 = 0.0481
   EXPECT_EQ(field_of(p), "reversal_amplitude");
   p.reversal_amplitude = 0.049;
   EXPECT_TRUE(p.validate().ok());
@@ -418,9 +419,9 @@ TEST(Excitation, ValidateNamesTheFieldOfEachRule) {
   p.plateau_v_min = 0.6;
   EXPECT_EQ(field_of(p), "plateau_v_min");
   p = P{};
-  p.plateau_v_max = 1.0;  // 1^2 = a E: no hold left
+  p.plateau_v_max = 0.5;  // 0.5^2 = a E: no hold left
   EXPECT_EQ(field_of(p), "plateau_v_max");
-  p.plateau_v_max = 0.99;
+  p.plateau_v_max = 0.49;
   EXPECT_TRUE(p.validate().ok());
   p = P{};
   p.multisine_f_min = 11.0;
@@ -478,7 +479,8 @@ TEST(Excitation, ScenarioLoaderNamesTheFullKeyPath) {
   EXPECT_EQ(sc.reference.period(), 0.0);
   EXPECT_FALSE(sc.is_tracking());
   // sample_reference adds the offset to the excitation
-  const double t = lash::excitation_schedule(sc.reference.excitation).plateaus.start + 3.0;
+  const auto pl = lash::excitation_plateau(sc.reference.excitation, 1);
+  const double t = pl.positive_start + 0.5 * pl.hold;
   const auto r = lash::sample_reference(sc.reference, t);
   const auto e = sample_excitation(sc.reference.excitation, t);
   EXPECT_DOUBLE_EQ(r.theta_sd, 0.25 + e.theta_sd);

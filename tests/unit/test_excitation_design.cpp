@@ -21,6 +21,15 @@ using lash::identify::ExcitationLimits;
 using lash::identify::InvalidExcitation;
 using lash::identify::RigidTorqueModel;
 
+/// The default excitation with faster ramps and plateaus (a_max 2 rad/s^2, v_max 0.5 rad/s, hold 2 s).
+ExcitationParams<double> fast() {
+  ExcitationParams<double> e;
+  e.acceleration = 2.0;
+  e.plateau_v_max = 0.5;
+  e.plateau_hold = 2.0;
+  return e;
+}
+
 PlantParams<double> paper_plant(lash::LoadTorqueScaling s) {
   PlantParams<double> p;
   p.load_torque_scaling = s;
@@ -103,7 +112,7 @@ TEST(RigidTorqueModel, DrivesANearlyRigidPlantAlongTheReferenceOpenLoop) {
 
 TEST(ExcitationDesign, WithoutLimitsKeepsTheRequestAndReportsItsPeaks) {
   const PlantParams<double> plant = paper_plant(lash::LoadTorqueScaling::physical);
-  const ExcitationParams<double> req;
+  const ExcitationParams<double> req = fast();
   const auto d = design_excitation(plant, req, {});
   EXPECT_EQ(d.params.acceleration, req.acceleration);
   EXPECT_EQ(d.params.multisine_rms_velocity, req.multisine_rms_velocity);
@@ -127,7 +136,7 @@ TEST(ExcitationDesign, WithoutLimitsKeepsTheRequestAndReportsItsPeaks) {
 TEST(ExcitationDesign, TheTorqueLimitLowersTheAccelerationAndTheMultisineToFit) {
   const PlantParams<double> plant = paper_plant(lash::LoadTorqueScaling::physical);
   const RigidTorqueModel m(plant);
-  const ExcitationParams<double> req;
+  const ExcitationParams<double> req = fast();
   ExcitationLimits lim;
   lim.torque_limit = 0.5;
   const auto d = design_excitation(plant, req, lim);
@@ -152,7 +161,7 @@ TEST(ExcitationDesign, TheTorqueLimitLowersTheAccelerationAndTheMultisineToFit) 
 TEST(ExcitationDesign, ImpossibleLimitsAreReportedWithTheLimitAndItsValue) {
   const PlantParams<double> physical = paper_plant(lash::LoadTorqueScaling::physical);
   const RigidTorqueModel m(physical);
-  const ExcitationParams<double> req;
+  const ExcitationParams<double> req = fast();
   ExcitationLimits lim;
   lim.torque_limit = 0.9 * m.drag_bound(req.plateau_v_max);  // friction and drag alone exceed it
   try {
@@ -187,7 +196,7 @@ TEST(ExcitationDesign, ImpossibleLimitsAreReportedWithTheLimitAndItsValue) {
 
 TEST(ExcitationDesign, MultisineAmplitudeIsItsPeakAndTheExcursionCapsIt) {
   const PlantParams<double> plant = paper_plant(lash::LoadTorqueScaling::physical);
-  ExcitationParams<double> req;
+  ExcitationParams<double> req = fast();
   ExcitationLimits lim;
   lim.multisine_amplitude = 0.3;
   auto d = design_excitation(plant, req, lim);
@@ -221,7 +230,7 @@ TEST(ExcitationDesign, MultisineAmplitudeIsItsPeakAndTheExcursionCapsIt) {
 }
 
 TEST(ExcitationDesign, InvalidRequestsNameTheField) {
-  ExcitationParams<double> req;
+  ExcitationParams<double> req = fast();
   req.plateau_v_min = 2.0;
   try {
     (void)design_excitation(paper_plant(lash::LoadTorqueScaling::physical), req, {});

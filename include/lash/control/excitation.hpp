@@ -53,7 +53,7 @@ template <typename T>
 struct ExcitationParams {
   // shared
   T max_excursion = T(0.5);  ///< E: |theta_sd - offset| <= E over the whole trajectory [rad]
-  T acceleration = T(2.0);   ///< a_max of every velocity change of (a) and (b) [rad/s^2]
+  T acceleration = T(0.5);   ///< a_max of every velocity change of (a) and (b) [rad/s^2]
   T rest = T(0.5);           ///< dwell at rest before each phase, between plateau moves and at the end [s]
   // (a) reversals
   int reversal_cycles = 3;          ///< n_rev back-and-forth cycles; 0 = phase skipped
@@ -62,8 +62,8 @@ struct ExcitationParams {
   // (b) plateaus
   int plateau_count = 6;            ///< n_p velocities; 0 = phase skipped
   T plateau_v_min = T(0.02);        ///< [rad/s]
-  T plateau_v_max = T(0.5);         ///< [rad/s]
-  T plateau_hold = T(2.0);          ///< requested hold per direction [s] (shortened to fit E)
+  T plateau_v_max = T(0.4);         ///< [rad/s]
+  T plateau_hold = T(1.5);          ///< requested hold per direction [s] (shortened to fit E)
   // (c) multisine
   int multisine_periods = 4;        ///< n_ms whole periods at full amplitude; 0 = phase skipped
   T multisine_period = T(5.0);      ///< T_p = 1 / f0 [s]
