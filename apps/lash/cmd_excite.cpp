@@ -3,7 +3,8 @@
 //             [--reversals N] [--reversal-amplitude RAD] [--reversal-velocity RAD/S]
 //             [--plateaus N] [--v-min RAD/S] [--v-max RAD/S] [--hold S]
 //             [--multisine-periods N] [--period S] [--f-min HZ] [--f-max HZ]
-//             [--multisine-amplitude RAD | --multisine-velocity RAD/S] [--fade S] [--rate HZ]
+//             [--multisine-amplitude RAD | --multisine-velocity RAD/S] [--multisine-max-velocity RAD/S]
+//             [--multisine-max-acceleration RAD/S2] [--fade S] [--rate HZ]
 //
 // Designs an identification excitation (lash/control/excitation.hpp, lash/identify/excitation_design.hpp)
 // for the base scenario's plant and writes
@@ -78,6 +79,8 @@ struct ExciteOptions {
       {"--multisine-velocity", "multisine_rms_velocity", "multisine RMS velocity [rad/s]", {}},
       {"--fade", "multisine_fade", "multisine fade-in and fade-out [s]", {}},
       {"--multisine-amplitude", nullptr, "multisine position peak [rad] (sets its RMS velocity)", {}},
+      {"--multisine-max-velocity", nullptr, "cap on the multisine's peak velocity [rad/s]", {}},
+      {"--multisine-max-acceleration", nullptr, "cap on the multisine's peak acceleration [rad/s^2]", {}},
       {"--torque-limit", nullptr, "peak motor torque [N m] (default: the base's sensors.torque_limit)", {}},
       {"--rate", nullptr, "CSV sample rate [Hz] (default 1000)", {}},
   };
@@ -87,7 +90,11 @@ struct ExciteOptions {
       if (flag == n.flag) return n;
     throw std::logic_error("no option " + flag);
   }
-  const NumberOption& option(const std::string& flag) const { return const_cast<ExciteOptions*>(this)->option(flag); }
+  const NumberOption& option(const std::string& flag) const {
+    for (const auto& n : numbers)
+      if (flag == n.flag) return n;
+    throw std::logic_error("no option " + flag);
+  }
 };
 
 double parse_double(const NumberOption& o) {
@@ -211,6 +218,9 @@ int run_excite(const ExciteOptions& o) {
   }
   if (const auto& a = o.option("--multisine-amplitude"); !a.text.empty()) limits.multisine_amplitude = parse_double(a);
   limits.fit_multisine_to_amplitude = o.option("--multisine-velocity").text.empty();
+  if (const auto& c = o.option("--multisine-max-velocity"); !c.text.empty()) limits.multisine_max_velocity = parse_double(c);
+  if (const auto& c = o.option("--multisine-max-acceleration"); !c.text.empty())
+    limits.multisine_max_acceleration = parse_double(c);
   double rate = 1000.0;
   if (const auto& r = o.option("--rate"); !r.text.empty()) {
     rate = parse_double(r);
@@ -225,9 +235,11 @@ int run_excite(const ExciteOptions& o) {
     throw_invalid(o, e.error());
   } catch (const lash::identify::ExcitationInfeasible& e) {
     using Limit = lash::identify::ExcitationInfeasible::Limit;
-    const bool torque = e.limit() == Limit::torque_limit;
-    const std::string flag = torque ? (o.option("--torque-limit").text.empty() ? "sensors.torque_limit" : "--torque-limit")
-                                    : "--multisine-amplitude";
+    std::string flag = "--multisine-amplitude";
+    if (e.limit() == Limit::torque_limit)
+      flag = o.option("--torque-limit").text.empty() ? "sensors.torque_limit" : "--torque-limit";
+    if (e.limit() == Limit::multisine_velocity) flag = "--multisine-max-velocity";
+    if (e.limit() == Limit::multisine_acceleration) flag = "--multisine-max-acceleration";
     throw lash::io::ConfigError(flag, e.what(), "got " + lash::io::format_number(e.value()));
   }
   const double rows_d = std::ceil(d.duration * rate - 1e-9) + 1.0;
@@ -334,9 +346,12 @@ int run_excite(const ExciteOptions& o) {
   if (d.multisine_limited_by_amplitude)
     std::cout << "  multisine RMS velocity lowered from " << lash::cli::fmt_g(d.requested_rms_velocity, 4)
               << " rad/s to fit the amplitude limit\n";
-  if (d.multisine_limited_by_torque)
-    std::cout << "  multisine lowered to RMS velocity " << lash::cli::fmt_g(q.multisine_rms_velocity, 4)
-              << " rad/s by the torque limit\n";
+  if (d.multisine_limited_by_torque || d.multisine_limited_by_velocity || d.multisine_limited_by_acceleration)
+    std::cout << "  multisine lowered to RMS velocity " << lash::cli::fmt_g(q.multisine_rms_velocity, 4) << " rad/s by "
+              << (d.multisine_limited_by_torque ? "the torque limit"
+                                                : (d.multisine_limited_by_velocity ? "--multisine-max-velocity"
+                                                                                   : "--multisine-max-acceleration"))
+              << "\n";
   std::cout << "wrote " << (dir / "excitation.csv").string() << " (" << rows << " rows at " << lash::cli::fmt_g(rate, 6)
             << " Hz) and " << (dir / "excitation.toml").string() << "\n";
   return 0;

@@ -177,28 +177,45 @@ ExcitationDesign design_excitation(const PlantParams<double>& plant, const Excit
     }
   }
 
-  // 3. Multisine: lambda <- min(lambda, (U_lim - C_max) / P) for its RMS velocity lambda.
-  if (multisine && std::isfinite(U_lim)) {
+  // 3. Multisine: its RMS velocity lambda <- min(lambda, (U_lim - C_max) / P, v_cap / v_1, a_cap / a_1).
+  const auto check_cap = [](const std::optional<double>& cap, Limit which) {
+    if (cap && !(*cap > 0.0)) throw ExcitationInfeasible(which, *cap, "must be > 0");
+  };
+  check_cap(limits.multisine_max_velocity, Limit::multisine_velocity);
+  check_cap(limits.multisine_max_acceleration, Limit::multisine_acceleration);
+  if (multisine && (std::isfinite(U_lim) || limits.multisine_max_velocity || limits.multisine_max_acceleration)) {
     ExcitationParams<double> unit = p;
     unit.multisine_rms_velocity = 1.0;
     const double dur = ex::multisine_duration(unit);
     const double h = std::min(2.5e-4, 1.0 / (200.0 * p.multisine_f_max));  // 200 points per period of f_max
-    double P = 0.0, v1 = 0.0;
+    double P = 0.0, v1 = 0.0, a1 = 0.0;
     for (double s = 0.0; s <= dur; s += h) {
       const ex::Kin<double> k = ex::multisine_phase(unit, s);
       P = std::max(P, std::fabs(model.inertia() * k.a + model.viscous() * k.v));
       v1 = std::max(v1, std::fabs(k.v));
+      a1 = std::max(a1, std::fabs(k.a));
     }
-    const double C = model.coulomb_bound(v1 * p.multisine_rms_velocity);
-    if (C >= U_lim)
-      throw ExcitationInfeasible(Limit::torque_limit, U_lim,
-                                 "Coulomb friction alone needs " + num(C) +
-                                     " N m at the motor (rigid-equivalent); no multisine fits: raise the limit or skip "
-                                     "the multisine (multisine_periods = 0)");
-    const double lambda = (U_lim - C) / (P * (1.0 + 1e-3));  // margin for the sampling of P
+    const double margin = 1.0 + 1e-3;  // for the sampling of the peaks
+    const double inf = std::numeric_limits<double>::infinity();
+    const double by_velocity = limits.multisine_max_velocity ? *limits.multisine_max_velocity / (v1 * margin) : inf;
+    const double by_acceleration =
+        limits.multisine_max_acceleration ? *limits.multisine_max_acceleration / (a1 * margin) : inf;
+    double by_torque = inf;
+    if (std::isfinite(U_lim)) {
+      const double C = model.coulomb_bound(v1 * p.multisine_rms_velocity);
+      if (C >= U_lim)
+        throw ExcitationInfeasible(Limit::torque_limit, U_lim,
+                                   "Coulomb friction alone needs " + num(C) +
+                                       " N m at the motor (rigid-equivalent); no multisine fits: raise the limit or skip "
+                                       "the multisine (multisine_periods = 0)");
+      by_torque = (U_lim - C) / (P * margin);
+    }
+    const double lambda = std::min({by_velocity, by_acceleration, by_torque});
     if (lambda < p.multisine_rms_velocity) {
       p.multisine_rms_velocity = lambda;
-      d.multisine_limited_by_torque = true;
+      d.multisine_limited_by_torque = lambda == by_torque;
+      d.multisine_limited_by_velocity = !d.multisine_limited_by_torque && lambda == by_velocity;
+      d.multisine_limited_by_acceleration = !d.multisine_limited_by_torque && !d.multisine_limited_by_velocity;
     }
   }
   if (const ParamError e = p.validate(); !e.ok()) throw InvalidExcitation(e);

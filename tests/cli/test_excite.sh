@@ -86,6 +86,9 @@ assert 0.285 < peak <= 0.29, peak
 acc = float(re.search(r"^\s*acceleration = ([0-9.e+-]+)", open(sys.argv[2]).read(), re.M).group(1))
 assert acc < 0.5, acc
 EOF
+# caps on the multisine's peaks
+expect_lash "--multisine-max-acceleration 1" 0 excite --out "$TMP/cap" "${SHORT[@]}" --multisine-max-acceleration 1
+expect_output "--multisine-max-acceleration 1" "by --multisine-max-acceleration"
 # the base's sensors.torque_limit is the default limit
 expect_lash "sensors.torque_limit of the base" 2 excite --out "$TMP/sens" --set simulation.sample_rate=1000 \
   --set sensors.torque_limit=0.1
@@ -117,6 +120,7 @@ bad_input "multisine above the amplitude" "--multisine-amplitude: exceeds the am
 bad_input "multisine velocity too large" "--multisine-velocity: makes the multisine's peak" "exceed max_excursion" -- --multisine-velocity 20
 bad_input "amplitude below the reversals" "reference.excitation.reversal_amplitude: must be <= max_excursion" \
   "max_excursion from --amplitude 0.01" -- --amplitude 0.01
+bad_input "multisine velocity cap 0" "--multisine-max-velocity: must be > 0" "(got 0)" -- --multisine-max-velocity 0
 bad_input "rate 0" "--rate: must be finite and > 0" "(got 0)" -- --rate 0
 bad_input "amplitude and velocity both" "excludes" -- --multisine-amplitude 0.1 --multisine-velocity 0.1
 bad_input "bad --set" "plant.Js: must be finite and > 0" "(got 0)" -- --set plant.Js=0

@@ -229,6 +229,38 @@ TEST(ExcitationDesign, MultisineAmplitudeIsItsPeakAndTheExcursionCapsIt) {
   }
 }
 
+TEST(ExcitationDesign, MultisinePeakVelocityAndAccelerationCaps) {
+  const PlantParams<double> plant = paper_plant(lash::LoadTorqueScaling::physical);
+  const ExcitationParams<double> req;  // multisine peaks: 0.086 rad/s, 4.76 rad/s^2
+  ExcitationLimits lim;
+  lim.multisine_max_velocity = 0.05;
+  auto d = design_excitation(plant, req, lim);
+  EXPECT_TRUE(d.multisine_limited_by_velocity);
+  EXPECT_LE(d.phases[2].max_abs_velocity, 0.05);
+  EXPECT_GT(d.phases[2].max_abs_velocity, 0.99 * 0.05);
+  lim.multisine_max_velocity.reset();
+  lim.multisine_max_acceleration = 2.0;
+  d = design_excitation(plant, req, lim);
+  EXPECT_TRUE(d.multisine_limited_by_acceleration);
+  EXPECT_FALSE(d.multisine_limited_by_velocity || d.multisine_limited_by_torque);
+  EXPECT_LE(d.phases[2].max_abs_acceleration, 2.0);
+  EXPECT_GT(d.phases[2].max_abs_acceleration, 0.99 * 2.0);
+  // the reversals and plateaus are not affected
+  EXPECT_EQ(d.params.acceleration, req.acceleration);
+  // the tighter of a cap and the torque limit binds
+  lim.torque_limit = 0.4;
+  d = design_excitation(plant, req, lim);
+  EXPECT_TRUE(d.multisine_limited_by_torque);
+  EXPECT_LE(d.phases[2].max_abs_torque, 0.4);
+  lim.multisine_max_acceleration = 0.0;
+  try {
+    (void)design_excitation(plant, req, lim);
+    FAIL();
+  } catch (const ExcitationInfeasible& e) {
+    EXPECT_EQ(e.limit(), ExcitationInfeasible::Limit::multisine_acceleration);
+  }
+}
+
 TEST(ExcitationDesign, InvalidRequestsNameTheField) {
   ExcitationParams<double> req = fast();
   req.plateau_v_min = 2.0;

@@ -64,6 +64,12 @@ lash::sim::Scenario every_field_changed() {
   c.filters.omega_f = 150; c.filters.zeta = 0.8; c.filters.omega_a = 300;
   auto& r = s.reference;
   r.kind = lash::ReferenceKind::step; r.amplitude = 0.3; r.frequency = 0.2; r.phase = 0.4; r.offset = 0.05; r.t0 = 1.5;
+  auto& x = r.excitation;  // [reference.excitation] (lash/control/excitation.hpp)
+  x.max_excursion = 0.8; x.acceleration = 1.0; x.rest = 0.25;
+  x.reversal_cycles = 2; x.reversal_amplitude = 0.03; x.reversal_velocity = 0.03;
+  x.plateau_count = 4; x.plateau_v_min = 0.03; x.plateau_v_max = 0.6; x.plateau_hold = 1.0;
+  x.multisine_periods = 2; x.multisine_period = 4.0; x.multisine_f_min = 0.25; x.multisine_f_max = 5.0;
+  x.multisine_rms_velocity = 0.04; x.multisine_fade = 0.5;
   s.initial.theta_s = -0.5; s.initial.dtheta_s = 0.01; s.initial.theta_e = -29.0; s.initial.dtheta_e = 0.02;
   s.initial.mu = 0.03;
   auto& m = s.simulation;

@@ -232,7 +232,7 @@ template <typename T>
 struct Reversals {
   T v, a, Ts, Tr, xr, L, P;
   int n;
-  Reversals(const ExcitationParams<T>& p) noexcept
+  explicit Reversals(const ExcitationParams<T>& p) noexcept
       : v(p.reversal_velocity), a(p.acceleration), Ts(T(2) * v / a), Tr(T(4) * v / a),
         xr(p.reversal_amplitude - v * Tr * (T(0.25) + T(1) / (pi_v<T> * pi_v<T>))), L(xr - v * Ts / T(2)),
         P(T(2) * Tr + T(4) * xr / v), n(p.reversal_cycles) {}

@@ -26,7 +26,9 @@
 //       = max(static level, max |F_c|) / S: lambda <- min(lambda, (U_lim - C_max) / (1.001 P)) (0.1 %
 //       for the sampling of P); impossible when C_max >= U_lim.
 // The multisine's amplitude: scaled to a requested position peak (multisine_peak_bound()), else its
-// RMS velocity kept, reduced if its peak would exceed max_excursion (unless asked not to).
+// RMS velocity kept, reduced if its peak would exceed max_excursion (unless asked not to); then lowered
+// to optional caps on its peak velocity and acceleration (peaks of the unit-RMS multisine sampled as P,
+// with the same 0.1 % margin) and to the torque limit.
 #include <array>
 #include <limits>
 #include <optional>
@@ -67,6 +69,8 @@ struct ExcitationLimits {
   /// Without multisine_amplitude: lower a multisine whose peak would exceed max_excursion (true), or
   /// leave it to validate() to reject (false: its RMS velocity was asked for explicitly).
   bool fit_multisine_to_amplitude = true;
+  std::optional<double> multisine_max_velocity;      ///< cap on the multisine's peak |velocity| [rad/s]
+  std::optional<double> multisine_max_acceleration;  ///< cap on its peak |acceleration| [rad/s^2]
 };
 
 /// Peaks of one phase of the designed excitation (sampled; position relative to the start).
@@ -85,7 +89,9 @@ struct ExcitationDesign {
   double requested_rms_velocity = 0.0;  ///< the multisine's before scaling [rad/s]
   bool acceleration_limited_by_torque = false;
   bool multisine_limited_by_amplitude = false;  ///< reduced to keep its peak <= max_excursion
-  bool multisine_limited_by_torque = false;
+  bool multisine_limited_by_torque = false;         ///< the binding cap of the multisine: torque,
+  bool multisine_limited_by_velocity = false;       ///< peak velocity
+  bool multisine_limited_by_acceleration = false;   ///< or peak acceleration
   double multisine_peak_bound = 0.0;    ///< multisine_peak_bound(params) [rad]
   std::vector<ExcitationPhaseSummary> phases;  ///< the phases that are not skipped, in order
   double duration = 0.0;                ///< excitation_duration(params) [s]
@@ -105,7 +111,7 @@ class InvalidExcitation : public std::invalid_argument {
 /// A limit that cannot be met: which one and its value; what() says why.
 class ExcitationInfeasible : public std::invalid_argument {
  public:
-  enum class Limit { torque_limit, multisine_amplitude };
+  enum class Limit { torque_limit, multisine_amplitude, multisine_velocity, multisine_acceleration };
   ExcitationInfeasible(Limit limit, double value, const std::string& why)
       : std::invalid_argument(why), limit_(limit), value_(value) {}
   Limit limit() const noexcept { return limit_; }
