@@ -371,7 +371,7 @@ lash::cli::Command lash::cli::add_excite(CLI::App& root) {
   CLI::Option* amp = nullptr;
   CLI::Option* vel = nullptr;
   for (auto& n : opts->numbers) {
-    CLI::Option* opt = sub->add_option(n.flag, n.text, n.help);
+    CLI::Option* opt = sub->add_option(n.flag, n.text, n.help)->type_name(n.integer ? "INT" : "NUMBER");
     if (std::string(n.flag) == "--multisine-amplitude") amp = opt;
     if (std::string(n.flag) == "--multisine-velocity") vel = opt;
   }
