@@ -63,10 +63,6 @@ if(LASH_BUILD_PYTHON)
   pybind11_add_module(lash_python MODULE NO_EXTRAS ${LASH_PYTHON_BINDING_SOURCES})
   set_target_properties(lash_python PROPERTIES OUTPUT_NAME _lash LIBRARY_OUTPUT_DIRECTORY ${LASH_PYTHON_DIR}/lash)
   target_link_libraries(lash_python PRIVATE lash::io lash_warnings)
-  # The batch least-squares identification, when the library defines it.
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/identify/two_mass_model.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/include/lash/identify/validation.hpp)
-    target_compile_definitions(lash_python PRIVATE LASH_PYTHON_HAVE_BATCH_IDENTIFY=1)
-  endif()
 
   # The pure-Python files, copied beside the module.
   file(GLOB LASH_PYTHON_FILES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/python/lash

@@ -1,7 +1,7 @@
 // Identification: lash.Log and the log reader (lash/io/log_csv.hpp), lash.Identification and its
 // outputs (lash/io/identification_output.hpp), and lash.refine_output_error
-// (lash/identify/output_error.hpp). The batch least-squares models are bound in identify_batch.cpp
-// when the library has them (LASH_PYTHON_HAVE_BATCH_IDENTIFY).
+// (lash/identify/output_error.hpp). The batch least-squares models and the validation are bound in
+// identify_batch.cpp.
 #include "identify.hpp"
 
 #include <pybind11/functional.h>
@@ -40,6 +40,20 @@ std::vector<double> vector_arg(py::handle v, const std::string& key, std::size_t
 
 std::string number_text(double v) { return float_text(v); }
 
+/// Run f(); an io::ConfigError under the CLI option's key ("--columns") is re-raised under the
+/// keyword argument's (`key`), the rest of the message unchanged.
+template <class F>
+auto rekeyed(const std::string& key, F&& f) {
+  try {
+    return f();
+  } catch (const io::ConfigError& e) {
+    const std::string what = e.what();
+    const std::string prefix = e.key() + ": ";
+    if (e.key().empty() || what.rfind(prefix, 0) != 0) throw;
+    throw io::ConfigError(key, what.substr(prefix.size()), "");
+  }
+}
+
 io::LogReadOptions read_options(py::handle columns, py::handle scales, double sampling_tolerance, std::size_t min_samples,
                                 double min_motion, bool require_load_position) {
   io::LogReadOptions o;
@@ -59,13 +73,14 @@ io::LogReadOptions read_options(py::handle columns, py::handle scales, double sa
     } else {
       config_error("columns", "expected {signal: column} or \"signal=COL,...\"", "got " + describe_value(columns));
     }
-    o.columns = io::parse_column_mapping(text);
+    o.columns = rekeyed("columns", [&] { return io::parse_column_mapping(text); });
   }
   if (!scales.is_none()) {
     if (!py::isinstance<py::dict>(scales)) config_error("scales", "expected {signal: factor}", "got " + describe_value(scales));
     for (auto [k, v] : py::reinterpret_borrow<py::dict>(scales)) {
       if (!is_number(v) || is_bool(v)) config_error("scales." + py::cast<std::string>(py::str(k)), "expected a number", "got " + describe_value(v));
-      o.scales.push_back(io::parse_log_scale(py::cast<std::string>(py::str(k)) + "=" + number_text(as_double(v))));
+      const std::string spec = py::cast<std::string>(py::str(k)) + "=" + number_text(as_double(v));
+      o.scales.push_back(rekeyed("scales", [&] { return io::parse_log_scale(spec); }));
     }
   }
   o.sampling_tolerance = sampling_tolerance;
@@ -143,6 +158,27 @@ identify::Identification identification_from_dict(py::handle d) {
     if (f.contains("samples")) id.fit.samples = py::cast<std::size_t>(py::int_(f["samples"]));
     if (f.contains("method")) id.fit.method = py::cast<std::string>(py::str(f["method"]));
     if (f.contains("iterations")) id.fit.iterations = py::cast<std::size_t>(py::int_(f["iterations"]));
+  }
+  if (doc.contains("preprocessing")) {
+    const py::handle p = doc["preprocessing"];
+    if (!py::isinstance<py::dict>(p)) config_error("preprocessing", "expected a dict", "got " + describe_value(p));
+    id.preprocessing = identify::Preprocessing{};
+    for (auto [k, v] : py::reinterpret_borrow<py::dict>(p)) {
+      const std::string f = py::cast<std::string>(py::str(k));
+      const std::string key = "preprocessing." + f;
+      if (f == "cutoff_hz") id.preprocessing.cutoff_hz = num(v, key);
+      else if (f == "velocity_threshold") id.preprocessing.velocity_threshold = num(v, key);
+      else if (f == "filter_order" || f == "decimation") {
+        if (!is_integer(v)) config_error(key, "expected an integer", "got " + describe_value(v));
+        (f == "filter_order" ? id.preprocessing.filter_order : id.preprocessing.decimation) = py::cast<int>(as_int(v));
+      } else if (f == "torque_zero_order_hold") {
+        if (!is_bool(v)) config_error(key, "expected True or False", "got " + describe_value(v));
+        id.preprocessing.torque_zero_order_hold = as_bool(v);
+      } else {
+        config_error(key, "unknown key (cutoff_hz, filter_order, decimation, velocity_threshold, torque_zero_order_hold)",
+                     "got " + describe_value(v));
+      }
+    }
   }
   return id;
 }
@@ -352,15 +388,17 @@ optional fit. E.g. the start of refine_output_error() from known or previously i
   }, "relative_error_percent [%], condition_number, residual_std [N m], samples, method, iterations.");
   idc.def_property_readonly("validation", [](const PyIdentification& x) -> py::object {
     if (!x.id.validation) return py::none();
-    const auto& v = *x.id.validation;
+    return validation_dict(*x.id.validation);
+  }, "On a second log (see lash.validate), or None.");
+  idc.def_property_readonly("preprocessing", [](const PyIdentification& x) {
     py::dict d;
-    d["source"] = v.source;
-    d["relative_error_percent"] = v.relative_error_percent;
-    d["position_rms_error"] = v.position_rms_error;
-    d["position_max_error"] = v.position_max_error;
-    d["position_method"] = v.position_method;
+    d["cutoff_hz"] = x.id.preprocessing.cutoff_hz;
+    d["filter_order"] = x.id.preprocessing.filter_order;
+    d["decimation"] = x.id.preprocessing.decimation;
+    d["velocity_threshold"] = x.id.preprocessing.velocity_threshold;
+    d["torque_zero_order_hold"] = x.id.preprocessing.torque_zero_order_hold;
     return d;
-  }, "On a second log: source, relative_error_percent [%], position_rms_error [rad], position_max_error [rad], position_method; or None.");
+  }, "The preprocessing used, automatic values resolved: cutoff_hz [Hz], filter_order, decimation, velocity_threshold [rad/s], torque_zero_order_hold.");
   idc.def_property_readonly("diagnostics", [](const PyIdentification& x) { return diagnostics_dict(x.id.diagnostics); },
                             "The data of the figures (arrays; empty when not available).");
   idc.def(
@@ -424,11 +462,11 @@ folder cannot be written.)doc");
   // ---------------------------------------------------------------- output error
   m.def(
       "refine_output_error",
-      [](py::handle log_h, py::handle loop_h, py::handle start_h, int max_iterations, double tolerance,
+      [](py::handle log_h, py::handle loop_h, py::handle start_h, std::optional<std::string> loop_run, int max_iterations, double tolerance,
          std::vector<double> horizons, double torque_weight, double position_weight, double filter_cutoff_hz,
          double relative_step, bool central_differences, bool ideal_encoders, unsigned threads, py::object on_iteration) {
         const PyLog log_in = log_arg(log_h, "log");
-        const PyScenario loop = scenario_arg(loop_h, "loop");
+        const sim::Scenario loop = loop_run_scenario(scenario_arg(loop_h, "loop"), loop_run, "loop");
         const PyIdentification start = identification_arg(start_h, "start");
         identify::OutputErrorOptions o;
         o.max_iterations = max_iterations;
@@ -468,13 +506,14 @@ folder cannot be written.)doc");
         identify::Identification out;
         try {
           py::gil_scoped_release nogil;
-          out = identify::refine_output_error(log_in.file.log, loop.file.scenario, start.id, o);
+          out = identify::refine_output_error(log_in.file.log, loop, start.id, o);
         } catch (const Stop&) {
         }
         if (raised) throw *raised;
         return PyIdentification{std::move(out)};
       },
-      py::arg("log"), py::arg("loop"), py::arg("start"), py::kw_only(), py::arg("max_iterations") = 20,
+      py::arg("log"), py::arg("loop"), py::arg("start"), py::kw_only(), py::arg("loop_run") = py::none(),
+      py::arg("max_iterations") = 20,
       py::arg("tolerance") = 1e-4, py::arg("horizons") = std::vector<double>{0.1, 0.3, 1.0}, py::arg("torque_weight") = 1.0,
       py::arg("position_weight") = 1.0, py::arg("filter_cutoff_hz") = 0.0, py::arg("relative_step") = 1e-3,
       py::arg("central_differences") = false, py::arg("ideal_encoders") = true, py::arg("threads") = 0,
@@ -483,7 +522,8 @@ folder cannot be written.)doc");
 (docs/identification-output-error.md, lash/identify/output_error.hpp).
 
 log: a lash.Log (or a log CSV path) of a closed loop with a known controller; loop: the Scenario that
-produced it (controller incl. controller.mode, reference, sensors, simulation; its plant is replaced);
+produced it (controller, reference, sensors, simulation; its plant is replaced), the run loop_run
+("baseline" | "compensated"; None: its first enabled run, as lash identify --loop);
 start: an Identification (or its dict) with Jm, fm, K, deadzone_halfwidth, Js, a0, a2 (+ a1, v_s).
 Levenberg-Marquardt over log coordinates on the horizons (fractions of the log) in turn; max_iterations
 accepted steps per stage; filter_cutoff_hz [Hz] low-passes both sides (0 = off); threads for the
@@ -492,9 +532,7 @@ the start and after every accepted step (stage, horizon [s], iteration, cost, to
 damping, values); an exception it raises stops the search and propagates. The GIL is released.
 Returns the refined Identification; lash.ConfigError for an unusable start, log or loop.)doc");
 
-#ifdef LASH_PYTHON_HAVE_BATCH_IDENTIFY
   init_identify_batch(m);
-#endif
 }
 
 }  // namespace lash::python

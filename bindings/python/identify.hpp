@@ -1,10 +1,12 @@
 #pragma once
 // The identification types shared by identify.cpp and identify_batch.cpp.
+#include <optional>
 #include <string>
 
 #include "common.hpp"
 #include "lash/identify/identification.hpp"
 #include "lash/io/log_csv.hpp"
+#include "lash/sim/scenario.hpp"
 
 namespace lash::python {
 
@@ -24,9 +26,15 @@ PyLog log_arg(py::handle v, const std::string& key);
 /// A lash.Identification, or a dict in the layout of identification.json.
 PyIdentification identification_arg(py::handle v, const std::string& key);
 
-#ifdef LASH_PYTHON_HAVE_BATCH_IDENTIFY
-/// lash.identify (identify_rigid / identify_two_mass) and lash.validate, when the library has them.
+class PyScenario;
+/// The run `run` ("baseline" / "compensated") of a scenario as the closed loop of a log, as
+/// `lash identify --loop FILE --loop-run RUN` takes it: None = its first enabled run (the baseline when
+/// both are). ConfigError(key + "_run", ...) for a run the scenario does not have.
+sim::Scenario loop_run_scenario(const PyScenario& s, const std::optional<std::string>& run, const std::string& key);
+/// A Validation as a dict.
+py::dict validation_dict(const identify::Validation& v);
+
+/// lash.identify (identify_rigid / identify_two_mass) and lash.validate (identify_batch.cpp).
 void init_identify_batch(py::module_& m);
-#endif
 
 }  // namespace lash::python

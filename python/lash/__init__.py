@@ -34,6 +34,7 @@ from ._lash import (  # noqa: F401  (the public API)
     SimulationResult,
     StabilityResult,
     __version__,
+    identify,
     parse_log,
     read_log,
     refine_output_error,
@@ -42,20 +43,15 @@ from ._lash import (  # noqa: F401  (the public API)
     simulate,
     stability,
     stability_map,
+    validate,
     version_info,
 )
-from . import _lash
 
 __all__ = [
     "COLUMNS", "COLUMN_UNITS", "DEFAULT_PRESET", "FAULTS", "PRESETS",
     "Command", "CompensatorRun", "CompensatorStatus", "ConfigError", "Diagnostics", "Error", "Estimate",
     "Identification", "LawSignals", "Log", "Measurement", "OutputError", "RealtimeCompensator",
     "ReferenceSample", "RouthResult", "Scenario", "SimulationResult", "StabilityResult",
-    "parse_log", "read_log", "refine_output_error", "routh", "shipped_scenarios", "simulate",
-    "stability", "stability_map", "version_info",
+    "identify", "parse_log", "read_log", "refine_output_error", "routh", "shipped_scenarios", "simulate",
+    "stability", "stability_map", "validate", "version_info",
 ]
-
-# The batch least-squares identification, when the library was built with it.
-if hasattr(_lash, "identify"):
-    from ._lash import identify, validate  # noqa: F401
-    __all__ += ["identify", "validate"]
