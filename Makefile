@@ -3,6 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 OUT   ?= out
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+PYTHON ?= /usr/bin/python3
 
 .PHONY: all deps configure build test reproduce bench clean
 
@@ -28,6 +29,9 @@ reproduce: deps build
 bench: deps build
 	cmake --build $(BUILD) -j $(JOBS) --target lash_bench
 	$(BUILD)/bench/lash_bench --benchmark_out=$(BUILD)/bench.json --benchmark_out_format=json
+	@if [ -f $(BUILD)/python/lash/__init__.py ]; then \
+	  PYTHONPATH=$(BUILD)/python $(PYTHON) bench/bench_python.py --bench-json $(BUILD)/bench.json --out $(BUILD)/bench_python.json; \
+	fi
 
 clean:
 	rm -rf $(BUILD)

@@ -4,6 +4,8 @@
 #                         with RHS counts and the final-state accuracy against a much smaller step
 #   bench_identify.cpp    identification of a 30 s 1 kHz two-mass log (and a rigid one) by least squares,
 #                         validate() on a second log (docs/identification.md, "Cost")
+#   bench_python.py       (not compiled; `make bench` runs it after lash_bench when the Python package is
+#                         built) lash.RealtimeCompensator.run() per sample against the C++ step's median
 find_package(benchmark REQUIRED)
 file(GLOB LASH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(lash_bench ${LASH_BENCH_SOURCES})
