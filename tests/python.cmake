@@ -7,6 +7,8 @@
 #                            <build>/examples/python/<name>/
 #   python.install           `cmake --install --component python` into a temporary prefix, then the
 #                            installed package imported from there (outside the build tree)
+#   python.configure_without_pybind11   the source tree configures with pybind11 hidden (the package
+#                            skipped with a message); -DLASH_BUILD_PYTHON=ON then fails naming it
 if(NOT TARGET lash_python)
   return()
 endif()
@@ -46,3 +48,9 @@ add_test(NAME python.install
                  -DEXPECTED_VERSION=${PROJECT_VERSION} -DCONFIG=$<CONFIG>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.cmake)
 set_tests_properties(python.install PROPERTIES TIMEOUT 300 LABELS "python;install")
+
+add_test(NAME python.configure_without_pybind11
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_ROOT=${CMAKE_CURRENT_BINARY_DIR}
+                 -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/python/configure_test.cmake)
+set_tests_properties(python.configure_without_pybind11 PROPERTIES TIMEOUT 300 LABELS python)

@@ -1,4 +1,7 @@
-// Shared helpers of the Python module (common.hpp): exceptions, json, values, numpy inputs.
+// The module lash._lash (python/lash/__init__.py re-exports it; guide and reference: docs/python.md)
+// and the helpers its parts share (common.hpp): exceptions, json, values, numpy inputs.
+// Parts: scenario.cpp (Scenario, simulate), analysis.cpp (routh, stability), realtime.cpp
+// (RealtimeCompensator), identify.cpp (logs, identification, output error, least squares).
 #include "common.hpp"
 
 #include <algorithm>
@@ -7,6 +10,8 @@
 #include <complex>
 #include <exception>
 #include <stdexcept>
+
+#include "lash/version.hpp"
 
 namespace lash::python {
 
@@ -332,3 +337,15 @@ void DictReader::check_unknown() const {
 }
 
 }  // namespace lash::python
+
+PYBIND11_MODULE(_lash, m) {
+  namespace lp = lash::python;
+  m.doc() = "lash: friction and backlash compensation for geared electrical actuators (C++ core). See docs/python.md.";
+  m.attr("__version__") = lash::version_string;
+  m.attr("version_info") = pybind11::make_tuple(lash::version_major, lash::version_minor, lash::version_patch);
+  lp::register_errors(m);
+  lp::init_scenario(m);
+  lp::init_analysis(m);
+  lp::init_realtime(m);
+  lp::init_identify(m);
+}

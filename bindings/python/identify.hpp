@@ -1,5 +1,5 @@
 #pragma once
-// The identification types shared by identify.cpp and identify_batch.cpp.
+// The identification types of identify.cpp, shared with the other parts of the module.
 #include <optional>
 #include <string>
 
@@ -34,7 +34,7 @@ sim::Scenario loop_run_scenario(const PyScenario& s, const std::optional<std::st
 /// A Validation as a dict.
 py::dict validation_dict(const identify::Validation& v);
 
-/// lash.identify (identify_rigid / identify_two_mass) and lash.validate (identify_batch.cpp).
+/// lash.identify (identify_rigid / identify_two_mass) and lash.validate.
 void init_identify_batch(py::module_& m);
 
 }  // namespace lash::python
