@@ -8,7 +8,9 @@ diverging run (paper_literal preset) is reported as a result; the GIL is release
 """
 import json
 import math
+import sys
 import threading
+import types
 
 import numpy as np
 import pytest
@@ -131,13 +133,21 @@ def test_bad_arguments():
         r.to_csv("/tmp/x.csv", significant_digits=40)
 
 
-def test_to_pandas():
+def test_to_pandas(monkeypatch):
     r = lash.simulate(lash.Scenario().set("simulation.duration", 0.2))
     try:
         import pandas  # noqa: F401
     except ImportError:
         with pytest.raises(ImportError, match="needs pandas"):
             r.to_pandas()
+        # What to_pandas() hands to pandas.DataFrame, with a stand-in module.
+        calls = []
+        fake = types.ModuleType("pandas")
+        fake.DataFrame = lambda data, columns, copy: calls.append((data, columns, copy)) or "frame"
+        monkeypatch.setitem(sys.modules, "pandas", fake)
+        assert r.to_pandas() == "frame"
+        data, columns, copied = calls[0]
+        assert columns == list(lash.COLUMNS) and copied is True and np.array_equal(data, r.data)
         return
     df = r.to_pandas()
     assert list(df.columns) == list(lash.COLUMNS) and len(df) == len(r)
