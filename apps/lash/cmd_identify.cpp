@@ -3,7 +3,7 @@
 //               [--units rotary|linear] [--asymmetric] [--stribeck|--no-stribeck]
 //               [--cutoff HZ] [--decimation N] [--torque-sampling hold|instant]
 //               [--loop SCENARIO.toml [--loop-run baseline|compensated]] [--refine output-error]
-//               [--validate OTHER.csv] [--base SCENARIO.toml] [--json] [--no-figures]
+//               [--validate OTHER.csv [--validate-loop SCENARIO.toml]] [--base SCENARIO.toml] [--json] [--no-figures]
 //
 // Identifies the actuator that produced a log (docs/identification.md): the inverse dynamic model and
 // least squares (lash/identify/least_squares_models.hpp), optionally refined by output error against
@@ -59,6 +59,7 @@ struct IdentifyOptions {
   std::string loop_run;
   std::string refine;
   std::string validate;
+  std::string validate_loop;
   std::string base;
   bool json = false;
   bool no_figures = false;
@@ -157,6 +158,8 @@ int run_identify(const IdentifyOptions& o) {
   if (!o.refine.empty() && o.model != "two-mass")
     throw cli::UsageError("--refine output-error: available for --model two-mass (got --model " + o.model + ")");
   if (!o.loop_run.empty() && o.loop.empty()) throw cli::UsageError("--loop-run: needs --loop SCENARIO.toml");
+  if (!o.validate_loop.empty() && o.validate.empty())
+    throw cli::UsageError("--validate-loop: needs --validate OTHER.csv, the log that loop produced");
 
   const io::LogReadOptions ro = read_options(o);
   const io::LogFile log = io::load_log_csv(o.log, ro);
@@ -164,6 +167,8 @@ int run_identify(const IdentifyOptions& o) {
   if (!o.validate.empty()) other = io::load_log_csv(o.validate, ro);
   std::optional<sim::Scenario> loop;
   if (!o.loop.empty()) loop = loop_scenario(o.loop, o.loop_run);
+  std::optional<sim::Scenario> validate_loop;
+  if (!o.validate_loop.empty()) validate_loop = loop_scenario(o.validate_loop, o.loop_run);
   std::optional<sim::Scenario> base;
   if (!o.base.empty()) base = loop_scenario(o.base, "");
   else if (loop) base = loop;
@@ -189,7 +194,7 @@ int run_identify(const IdentifyOptions& o) {
     if (!o.refine.empty()) id = checked("--refine", [&] { return identify::refine_output_error(log.log, *loop, id); });
   }
   if (other) {
-    const sim::Scenario* lp = loop ? &*loop : nullptr;
+    const sim::Scenario* lp = validate_loop ? &*validate_loop : nullptr;
     id.validation = checked(o.validate, [&] { return identify::validate(id, other->log, lp); });
   }
 
@@ -262,6 +267,9 @@ lash::cli::Command lash::cli::add_identify(CLI::App& root) {
   sub->add_option("--refine", o->refine, "output-error: refine by simulating --loop (two-mass)")
       ->check(CLI::IsMember({"output-error"}));
   sub->add_option("--validate", o->validate, "a second log of the same actuator (cross-validation)");
+  sub->add_option("--validate-loop", o->validate_loop,
+                  "the scenario of the closed loop that produced the --validate log: the position error is then "
+                  "that of a closed-loop simulation (default: the identified model driven by the logged torque)");
   sub->add_option("--base", o->base, "scenario whose controller, reference and settings scenario.toml takes "
                                      "(default: --loop, else the defaults of docs/scenarios.md)");
   sub->add_flag("--json", o->json, "print identification.json on stdout instead of the table");

@@ -50,6 +50,20 @@ StribeckSupport stribeck_support(const Prepared& p, const Channel& c, std::span<
   return s;
 }
 
+void flag_negative(std::initializer_list<Estimate*> group) {
+  const Estimate* bad = nullptr;
+  for (const Estimate* e : group)
+    if (e->identifiable && e->value < 0.0) bad = e;
+  if (!bad) return;
+  for (Estimate* e : group) {
+    if (!e->identifiable) continue;
+    e->identifiable = false;
+    e->note = bad->name + " came out negative (" + number(bad->value) + " " + bad->unit +
+              "): the model does not explain this log, so these values are fit artefacts (a friction curve needs "
+              "constant-velocity plateaus: lash excite)";
+  }
+}
+
 void flag_by_std(Estimate& e, double scale) {
   if (!e.identifiable) return;
   const double ref = std::max(std::fabs(e.value), scale);

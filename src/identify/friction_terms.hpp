@@ -7,6 +7,7 @@
 // s(v; v_s) = exp(-|v| / v_s) sign(v); ds/dv_s = exp(-|v| / v_s) v / v_s^2.
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <span>
 #include <string>
 
@@ -48,6 +49,12 @@ StribeckSupport stribeck_support(const Prepared& p, const Channel& c, std::span<
 /// Flags `e` not identifiable (with a note) when its std is not small against `scale` (the value itself
 /// for a magnitude, a natural size for a location such as an offset): std > 30 % of max(|value|, scale).
 void flag_by_std(Estimate& e, double scale = 0.0);
+
+/// Flags every estimate in `group` not identifiable when one of them, a physical magnitude that cannot
+/// be negative (an inertia, a stiffness, a friction coefficient), came out negative: the model does not
+/// explain this log (e.g. a friction curve sampled only in transients, without constant-velocity
+/// plateaus), so the group's values are fit artefacts, however small their standard deviations.
+void flag_negative(std::initializer_list<Estimate*> group);
 
 /// An Estimate with value and std (NaN std is kept as is).
 Estimate make_estimate(const std::string& name, const std::string& unit, double value, double std);

@@ -332,6 +332,15 @@ Identification identify_rigid(const Log& log, const RigidOptions& options) {
     }
     id.parameters.push_back(e);
   }
+  if (Estimate* J = id.find("J")) detail::flag_negative({J});
+  {
+    std::vector<Estimate*> friction;
+    for (const char* n : {"a0", "a2", "a0_pos", "a0_neg", "a2_pos", "a2_neg"})
+      if (Estimate* e = id.find(n)) friction.push_back(e);
+    // flag_negative() takes a fixed list: the symmetric or the per-direction terms.
+    if (friction.size() == 2) detail::flag_negative({friction[0], friction[1]});
+    if (friction.size() == 4) detail::flag_negative({friction[0], friction[1], friction[2], friction[3]});
+  }
   for (const Estimate& e : absent) id.parameters.push_back(e);
   if (options.stribeck) {
     if (with_stribeck) {

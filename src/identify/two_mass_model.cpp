@@ -465,6 +465,9 @@ Identification identify_two_mass(const Log& log, const TwoMassOptions& options) 
   Estimate a0 = est("a0", "N m", sol.theta[kA0], stats.std[kA0]);
   Estimate a2 = est("a2", "N m s/rad", sol.theta[kA2], stats.std[kA2]);
   for (Estimate* e : {&Jm, &fm, &K, &hw, &Js, &a0, &a2}) detail::flag_by_std(*e);
+  for (Estimate* e : {&Jm, &K, &hw, &Js}) detail::flag_negative({e});
+  detail::flag_negative({&fm});
+  detail::flag_negative({&a0, &a2});
   detail::flag_by_std(off, h);
   j0.identifiable = hw.identifiable;
   j0.note = "j0 = h / 4: the sigmoid transmission C = K (dtheta - 4 j0 tanh(dtheta / (4 j0))) has the asymptotic "

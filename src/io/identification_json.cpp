@@ -48,6 +48,7 @@ nlohmann::json identification_json(const identify::Identification& id, const std
   nlohmann::json fit = nlohmann::json::object();
   fit["relative_error_percent"] = num(id.fit.relative_error_percent);
   fit["condition_number"] = num(id.fit.condition_number);
+  fit["iterations"] = id.fit.iterations;
   fit["residual_std"] = num(id.fit.residual_std);
   fit["samples"] = id.fit.samples;
   fit["method"] = id.fit.method;

@@ -200,6 +200,38 @@ TEST(PaperConstants, ShippedVariantsChangeOnlyTheirOwnKeys) {
   EXPECT_EQ(gauss.simulation.integrator, lash::sim::Integrator::auto_switch);
 }
 
+// Scenarios of actuators that are not the paper's: every mechanical and friction value differs from
+// the paper's, so that a test passing on them does not lean on the paper's numbers.
+constexpr const char* kOwnActuators[] = {"identification-bench"};
+
+TEST(PaperConstants, OwnActuatorsDifferFromThePapersInEveryValue) {
+  for (const char* name : kOwnActuators) {
+    SCOPED_TRACE(name);
+    const Scenario s = shipped(name);
+    const auto& p = s.plant;
+    EXPECT_NE(p.Jm, paper::Jm);
+    EXPECT_NE(p.fm, paper::fm);
+    EXPECT_NE(p.Js, paper::Js);
+    EXPECT_NE(p.N0, paper::N0);
+    EXPECT_NE(p.K, paper::simulation::K);
+    EXPECT_NE(p.K, paper::experiment::K);
+    EXPECT_NE(p.backlash.j0, paper::simulation::j0);
+    EXPECT_NE(p.backlash.j0, paper::experiment::j0);
+    EXPECT_NE(p.friction.a0, paper::a0);
+    EXPECT_NE(p.friction.a1, paper::a1);
+    EXPECT_NE(p.friction.a2, paper::a2);
+    EXPECT_NE(p.friction.v_s, paper::v_s);
+    EXPECT_EQ(p.load_torque_scaling, lash::LoadTorqueScaling::physical);
+    // The controller's model follows the plant (the file sets no [controller.model]).
+    EXPECT_EQ(s.controller.model.Js, p.Js);
+    EXPECT_EQ(s.controller.model.K, p.K);
+  }
+  // The bench runs its excitation to the end.
+  const Scenario b = shipped("identification-bench");
+  EXPECT_EQ(b.reference.kind, lash::ReferenceKind::excitation);
+  EXPECT_NEAR(b.simulation.duration, lash::excitation_duration(b.reference.excitation), 1e-9);
+}
+
 // Every file in scenarios/ is covered above (a new one must be added here).
 TEST(PaperConstants, EveryShippedScenarioIsChecked) {
   int n = 0;
@@ -208,10 +240,11 @@ TEST(PaperConstants, EveryShippedScenarioIsChecked) {
       const std::string stem = e.path().stem().string();
       bool listed = false;
       for (const ShippedCase& c : kShipped) listed = listed || stem == c.name;
-      EXPECT_TRUE(listed) << stem << ".toml is not in kShipped";
+      for (const char* own : kOwnActuators) listed = listed || stem == own;
+      EXPECT_TRUE(listed) << stem << ".toml is not in kShipped or kOwnActuators";
       ++n;
     }
-  EXPECT_EQ(n, static_cast<int>(std::size(kShipped)));
+  EXPECT_EQ(n, static_cast<int>(std::size(kShipped) + std::size(kOwnActuators)));
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ namespace lash::io {
 ///   {"schema": "lash.identify/1", "model": "rigid" | "two-mass", "units": "rotary" | "linear",
 ///    "source": the log (when given), "gear_ratio": N0 (two-mass only),
 ///    "parameters": {name: {"value", "std", "rel_std_percent", "unit", "identifiable", "note"}},
-///    "fit": {"relative_error_percent", "condition_number", "residual_std", "samples", "method"},
+///    "fit": {"relative_error_percent", "condition_number", "residual_std", "samples", "method", "iterations"},
 ///    "validation": {"source", "relative_error_percent", "position_rms_error", "position_max_error",
 ///                   "position_method"} (only when id.validation is set)}
 /// (JSON objects: keys in sorted order, as nlohmann::json keeps them.) A parameter that is not identifiable has "value" and
