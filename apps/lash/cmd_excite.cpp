@@ -18,7 +18,7 @@
 // (docs/model.md §7.1, §9). The base's [reference.excitation] (defaults if absent) is the starting
 // point; the options set its fields. The torque limit (--torque-limit, else the base's
 // sensors.torque_limit) lowers the acceleration and the multisine by the rule of
-// docs/identification-excitation.md. Everything is checked before anything is written; both files are
+// docs/identification.md, "Excitation design". Everything is checked before anything is written; both files are
 // written atomically. Exit status: 0 written; 2 bad input or a limit that cannot be met (the message
 // names the option); 3 an output that cannot be written.
 #include <cerrno>
@@ -266,7 +266,7 @@ int run_excite(const ExciteOptions& o) {
   }
   lash::io::validate(sc);  // e.g. a base dt longer than the excitation
   std::ostringstream toml;
-  toml << "# Identification excitation written by `lash excite` (docs/identification-excitation.md) from\n"
+  toml << "# Identification excitation written by `lash excite` (docs/identification.md, \"Excitation design\") from\n"
        << "# " << base.source << ". A complete scenario: `lash simulate excitation.toml --out DIR`.\n"
        << "preset = \"" << base.preset << "\"\n"
        << lash::io::scenario_to_toml(sc) << "\n[runs]\nbaseline = " << (base.runs.baseline ? "true" : "false")

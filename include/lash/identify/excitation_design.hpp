@@ -1,6 +1,6 @@
 #pragma once
 // Design of an identification excitation (lash/control/excitation.hpp) for a given plant, under an
-// amplitude and a torque limit: what `lash excite` runs (docs/identification-excitation.md).
+// amplitude and a torque limit: what `lash excite` runs (docs/identification.md, "Excitation design").
 //
 // Torque estimate: the rigid-equivalent inverse dynamics at the motor. With the link rigid and the dead
 // zone closed (theta_e = N0 theta_s), the plant's equations (lash/model/plant.hpp)
