@@ -269,7 +269,7 @@ void init_identify_batch(py::module_& m) {
       [](py::handle log_h, const std::string& model_arg, std::optional<double> gear_ratio, const std::string& units,
          bool asymmetric, std::optional<bool> stribeck, double cutoff_hz, int filter_order, int decimation,
          double velocity_threshold, const std::string& torque_sampling, py::handle refine, py::handle loop_h,
-         std::optional<std::string> loop_run, py::handle validate_h) {
+         std::optional<std::string> loop_run, py::handle validate_h, py::handle validate_loop_h) {
         const std::string model = choice("model", model_arg, {"rigid", "two-mass"});
         if (model == "two-mass" && !(gear_ratio && *gear_ratio > 0.0))
           config_error("gear_ratio", "the two-mass model needs the reduction ratio N0 > 0",
@@ -284,6 +284,8 @@ void init_identify_batch(py::module_& m) {
           if (model != "two-mass") config_error("refine", "available for model \"two-mass\"", "got model \"" + model + "\"");
         }
         if (loop_run && loop_h.is_none()) config_error("loop_run", "needs loop=", "got loop=None");
+        if (!validate_loop_h.is_none() && validate_h.is_none())
+          config_error("validate_loop", "needs validate=, the log that loop produced", "got validate=None");
         identify::Preprocessing pre;
         pre.cutoff_hz = cutoff_hz;
         pre.filter_order = filter_order;
@@ -296,6 +298,9 @@ void init_identify_batch(py::module_& m) {
         if (!validate_h.is_none()) other = log_arg(validate_h, "validate");
         std::optional<sim::Scenario> loop;
         if (!loop_h.is_none()) loop = loop_run_scenario(scenario_arg(loop_h, "loop"), loop_run, "loop");
+        std::optional<sim::Scenario> validate_loop;
+        if (!validate_loop_h.is_none())
+          validate_loop = loop_run_scenario(scenario_arg(validate_loop_h, "validate_loop"), loop_run, "loop");
 
         identify::Identification id;
         {
@@ -316,7 +321,7 @@ void init_identify_batch(py::module_& m) {
             if (want_refine) id = checked("refine", [&] { return identify::refine_output_error(log.file.log, *loop, id); });
           }
           if (other) {
-            const sim::Scenario* lp = loop ? &*loop : nullptr;
+            const sim::Scenario* lp = validate_loop ? &*validate_loop : nullptr;
             id.validation = checked(log_key(*other), [&] { return identify::validate(id, other->file.log, lp); });
           }
         }
@@ -326,7 +331,7 @@ void init_identify_batch(py::module_& m) {
       py::arg("asymmetric") = false, py::arg("stribeck") = py::none(), py::arg("cutoff_hz") = 0.0, py::arg("filter_order") = 4,
       py::arg("decimation") = 0, py::arg("velocity_threshold") = 0.0, py::arg("torque_sampling") = "hold",
       py::arg("refine") = py::none(), py::arg("loop") = py::none(), py::arg("loop_run") = py::none(),
-      py::arg("validate") = py::none(),
+      py::arg("validate") = py::none(), py::arg("validate_loop") = py::none(),
       R"doc(Identify an actuator from a log, as ``lash identify`` does (docs/identification.md).
 
 log: a lash.Log, or the path of a log CSV (read with the default options; use read_log for others).
@@ -338,7 +343,9 @@ cutoff_hz [Hz] of the zero-phase low-pass on the positions, filter_order, decima
   "instant" (a measured sample).
 refine="output-error": then refine by closed-loop simulation of `loop` (a Scenario; loop_run "baseline"
   or "compensated", default its first run, as --loop-run).
-validate: a second log; the result's validation holds the torque and position errors on it.
+validate: a second log; the result's validation holds the torque and position errors on it: the
+  positions of a closed-loop simulation of validate_loop (the Scenario that produced that log, its run
+  loop_run) when given, else of the identified model driven by the logged torque (--validate-loop).
 Returns an Identification (to_dict() is identification.json). lash.ConfigError for a bad option or a
 log the method cannot use (named as the CLI names it). The GIL is released.)doc");
 

@@ -641,6 +641,7 @@ def identify(
     loop: Optional[_ScenarioLike] = None,
     loop_run: Optional[str] = None,
     validate: Optional[_LogLike] = None,
+    validate_loop: Optional[_ScenarioLike] = None,
 ) -> Identification: ...
 def validate(
     identification: _IdentificationLike, log: _LogLike, loop: Optional[_ScenarioLike] = None, loop_run: Optional[str] = None

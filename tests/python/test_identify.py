@@ -209,12 +209,21 @@ def test_identify_and_validate_equal_the_cli(cli, tmp_path):
     est = tmp_path / "sim" / "output-error-case" / "baseline.csv"
     val = tmp_path / "sim" / "other" / "baseline.csv"
     _, out, _ = cli("identify", est, "--out", tmp_path / "id", "--model", "two-mass", "--gear-ratio", 30, "--json",
-                    "--no-figures", "--refine", "output-error", "--loop", toml, "--validate", val)
+                    "--no-figures", "--refine", "output-error", "--loop", toml, "--validate", val,
+                    "--validate-loop", other)
     expected = json.loads(out)
     loop_file = lash.Scenario.from_toml(toml)
-    got = lash.identify(str(est), "two-mass", gear_ratio=30, refine="output-error", loop=loop_file, validate=str(val))
+    other_file = lash.Scenario.from_toml(other)
+    got = lash.identify(str(est), "two-mass", gear_ratio=30, refine="output-error", loop=loop_file, validate=str(val),
+                        validate_loop=other_file)
     assert got.to_dict(source=str(est)) == expected
     assert got.validation["position_method"].startswith("closed loop") and got.validation["source"] == str(val)
+    # Without --validate-loop: the open-loop position comparison, as the CLI.
+    _, out2, _ = cli("identify", est, "--out", tmp_path / "id2", "--model", "two-mass", "--gear-ratio", 30, "--json",
+                     "--no-figures", "--validate", val)
+    ls_val = lash.identify(str(est), "two-mass", gear_ratio=30, validate=str(val))
+    assert ls_val.to_dict(source=str(est)) == json.loads(out2)
+    assert ls_val.validation["position_method"].startswith("open loop")
     # The least squares alone, then validate() separately: the same validation as identify(validate=).
     ls = lash.identify(lash.read_log(est), "two-mass", gear_ratio=30)
     assert ls.fit["method"] != got.fit["method"]
@@ -222,7 +231,7 @@ def test_identify_and_validate_equal_the_cli(cli, tmp_path):
         ref = dict(Jm=TRUTH["Jm"], K=TRUTH["K"], deadzone_halfwidth=TRUTH["h"], Js=TRUTH["Js"], a0=TRUTH["a0"])[name]
         assert abs(ls[name].value / ref - 1.0) < 0.10, (name, ls[name].value)
         assert abs(got[name].value / ref - 1.0) < 0.03, (name, got[name].value)
-    v = lash.validate(got, str(val), loop=loop_file)
+    v = lash.validate(got, str(val), loop=other_file)
     assert v == got.validation
     assert lash.validate(got, str(val))["position_method"].startswith("open loop")
 
@@ -257,6 +266,7 @@ def test_identify_rigid_noise_free():
     ({"model": "rigid", "refine": "gradient"}, r'^refine: expected one of "output-error"'),
     ({"model": "rigid", "torque_sampling": "x"}, r'^torque_sampling: expected one of "hold", "instant"'),
     ({"model": "rigid", "loop_run": "baseline"}, r"^loop_run: needs loop="),
+    ({"model": "rigid", "validate_loop": lash.Scenario()}, r"^validate_loop: needs validate="),
     ({"model": "two-mass", "gear_ratio": 30.0, "validate": lash.Log(t=[0.0], motor_position=[0.0], torque=[0.0]),
       "loop": lash.Scenario(), "loop_run": "nope"}, r"^loop_run: no such run"),
 ])
