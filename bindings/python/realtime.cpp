@@ -464,24 +464,25 @@ dtheta_e, dtheta_s [rad/s], ddtheta_s [rad/s^2]: measured signals (used with vel
 = "measured"). Continues from the compensator's state; the commands are exactly those of step()
 called sample by sample. diagnostics=True also returns every LawSignals and Diagnostics field.
 Returns a CompensatorRun.)doc")
-      .def_property_readonly("params", [](const PyCompensator& self) { return to_dict(self.c.params()); },
+      .def_property_readonly("params", [](PyCompensator& self) { Busy b(self); return to_dict(self.c.params()); },
                              "The parameters (a dict with every key of RealtimeParams).")
       .def_property_readonly("sample_period", [](const PyCompensator& self) { return self.c.params().sample_period; },
                              "Ts [s].")
       .def_property_readonly("configured", [](const PyCompensator& self) { return self.c.configured(); })
-      .def_property_readonly("initialised", [](const PyCompensator& self) { return self.c.initialised(); },
+      .def_property_readonly("initialised", [](PyCompensator& self) { Busy b(self); return self.c.initialised(); },
                              "reset() (or a first usable step) has started the loop.")
       .def_property_readonly("default_profile", [](const PyCompensator& self) { return self.c.default_profile(); },
                              "The default configuration: step() runs its compiled-for-speed copy.")
-      .def_property_readonly("state", [](const PyCompensator& self) {
+      .def_property_readonly("state", [](PyCompensator& self) {
+        Busy b(self);
         const auto& x = self.c.state();
         return array_of(std::vector<double>(x.begin(), x.end()));
       }, "Controller state [mu_hat, j0_hat [rad], z_f [N m], dz_f [N m/s], accel [rad/s^2]].")
-      .def_property_readonly("last_command", [](const PyCompensator& self) { return self.c.last_command(); },
+      .def_property_readonly("last_command", [](PyCompensator& self) { Busy b(self); return self.c.last_command(); },
                              "Last torque commanded [N m].")
-      .def("copy", [](const PyCompensator& self) { return PyCompensator(self); }, "An independent copy (state included).")
-      .def("__copy__", [](const PyCompensator& self) { return PyCompensator(self); })
-      .def("__deepcopy__", [](const PyCompensator& self, py::handle) { return PyCompensator(self); }, py::arg("memo"));
+      .def("copy", [](PyCompensator& self) { Busy b(self); return PyCompensator(self); }, "An independent copy (state included).")
+      .def("__copy__", [](PyCompensator& self) { Busy b(self); return PyCompensator(self); })
+      .def("__deepcopy__", [](PyCompensator& self, py::handle) { Busy b(self); return PyCompensator(self); }, py::arg("memo"));
 }
 
 }  // namespace lash::python

@@ -8,7 +8,6 @@
 
 #include <pybind11/stl/filesystem.h>
 
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -48,8 +47,6 @@ std::vector<io::Override> overrides_arg(py::handle v) {
   flatten(v, "", out);
   return out;
 }
-
-std::optional<std::string> preset_arg(const std::optional<std::string>& p) { return p; }
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -166,12 +163,6 @@ std::shared_ptr<PyResult> run_simulation(const PyScenario& s, const std::string&
   return out;
 }
 
-// Column docstrings live as long as the module (pybind11 keeps the pointers).
-std::deque<std::string>& docs() {
-  static std::deque<std::string> d;
-  return d;
-}
-
 }  // namespace
 
 PyScenario PyScenario::from_scenario(const sim::Scenario& sc, const std::string& source) {
@@ -226,7 +217,7 @@ Scenario() is the defaults (the paper's simulation, preset "paper_corrected"); u
 from_string, from_dict or shipped to start from a document.)doc");
   sc.def(py::init([](std::optional<std::string> preset) {
            PyScenario s;
-           s.preset = preset_arg(preset);
+           s.preset = preset;
            s.reparse();
            return s;
          }),
@@ -461,10 +452,10 @@ sample_rate [Hz], decimation, duration [s], run (status and behaviour), paramete
     return l;
   }, "The column names (lash.COLUMNS).");
   for (std::size_t i = 0; i < names.size(); ++i) {
-    docs().push_back("Column " + std::string(names[i]) + " [" + (units[i].empty() ? std::string("-") : std::string(units[i])) +
-                     "] (docs/signals.md), read-only.");
+    const std::string doc = "Column " + std::string(names[i]) + " [" +
+                            (units[i].empty() ? std::string("-") : std::string(units[i])) + "] (docs/signals.md), read-only.";
     res.def_property_readonly(std::string(names[i]).c_str(), [i](py::object self) { return column_view(self, i); },
-                              docs().back().c_str());
+                              doc.c_str());  // pybind11 copies the name and the docstring
   }
   res.def("__getitem__", [](py::object self, const std::string& name) { return column_view(self, column_index(name)); },
           py::arg("column"), "The column called `column` (lash.COLUMNS).");
