@@ -25,9 +25,7 @@ import math
 import os
 import sys
 
-EXIT_OK = 0
-EXIT_FAIL = 1
-EXIT_USAGE = 2
+from lash_plotting import EXIT_FAIL, EXIT_USAGE, draw_all, import_pyplot, prepare_out_dir, style_axes
 
 DEFAULT_N0 = 59.0
 HYSTERESIS_WINDOW_S = 20.0  # last two periods of the 10 s sine
@@ -391,27 +389,6 @@ def fmt(v, unit):
     return "%.3g %s" % (v, unit)
 
 
-def style_axes(ax, xlabel, ylabel):
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.grid(True, alpha=0.3)
-
-
-def save(fig, out_dir, stem, dpi):
-    final = os.path.join(out_dir, stem + ".png")
-    tmp = os.path.join(out_dir, ".%s.png.tmp%d" % (stem, os.getpid()))
-    try:
-        fig.savefig(tmp, format="png", dpi=dpi)
-        os.replace(tmp, final)
-    finally:
-        if os.path.exists(tmp):
-            try:
-                os.remove(tmp)
-            except OSError:
-                pass
-    return final
-
-
 def plot_time_pair(ax, before, after, col, desired=None, desired_label=None):
     """Overlay `col` vs t for the before/after runs (and optionally a desired signal)."""
     if desired is not None:
@@ -649,12 +626,9 @@ def main(argv=None):
             raise ConfigError("run directory not found: %s" % args.run_dir)
         data = load_inputs(args.run_dir, args.selected)
         out_dir = args.out if args.out is not None else os.path.join(args.run_dir, "figures")
-        try:
-            os.makedirs(out_dir, exist_ok=True)
-        except OSError as exc:
-            raise ConfigError("cannot create output folder %s: %s" % (out_dir, exc))
-        if not os.access(out_dir, os.W_OK):
-            raise ConfigError("output folder is not writable: %s" % out_dir)
+        problem = prepare_out_dir(out_dir)
+        if problem:
+            raise ConfigError(problem)
     except ConfigError as exc:
         print("lash_figures: error: %s" % exc, file=sys.stderr)
         return EXIT_USAGE
@@ -668,35 +642,12 @@ def main(argv=None):
             if math.isfinite(te):
                 T_FULL[sc] = max(T_FULL.get(sc, te), te)
 
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except Exception as exc:  # pragma: no cover - environment problem
-        print("lash_figures: error: cannot import matplotlib: %s" % exc, file=sys.stderr)
+    plt = import_pyplot("lash_figures", args.dpi)
+    if plt is None:
         return EXIT_FAIL
-    matplotlib.rcParams.update({
-        "font.size": 10, "axes.titlesize": 11, "figure.titlesize": 12,
-        "legend.framealpha": 0.9, "agg.path.chunksize": 20000, "savefig.dpi": args.dpi,
-    })
-
     stems = {f[0]: f[1] for f in FIGURES}
-    status = EXIT_OK
-    for key in args.selected:
-        fig = None
-        try:
-            fig = DRAWERS[key](plt, data, ctx)
-            path = save(fig, out_dir, stems[key], args.dpi)
-            print("wrote %s" % path)
-            sys.stdout.flush()
-        except Exception as exc:
-            print("lash_figures: error: drawing %s failed: %s: %s" % (
-                stems[key], type(exc).__name__, exc), file=sys.stderr)
-            status = EXIT_FAIL
-        finally:
-            if fig is not None:
-                plt.close(fig)
-    return status
+    return draw_all(plt, [(stems[k], lambda k=k: DRAWERS[k](plt, data, ctx)) for k in args.selected],
+                    out_dir, args.dpi, "lash_figures")
 
 
 if __name__ == "__main__":

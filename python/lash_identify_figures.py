@@ -31,9 +31,7 @@ import math
 import os
 import sys
 
-EXIT_OK = 0
-EXIT_FAIL = 1
-EXIT_USAGE = 2
+from lash_plotting import EXIT_FAIL, EXIT_USAGE, draw_all, import_pyplot, prepare_out_dir
 
 C_MEAS = "#7f7f7f"
 C_MODEL = "#1f77b4"
@@ -255,64 +253,29 @@ DRAWERS = {"torque_fit": draw_torque_fit, "friction": draw_friction, "transmissi
            "residual_histogram": draw_residual_histogram}
 
 
-def save(fig, out_dir, stem, dpi):
-    final = os.path.join(out_dir, stem + ".png")
-    tmp = os.path.join(out_dir, ".%s.png.tmp%d" % (stem, os.getpid()))
-    try:
-        fig.savefig(tmp, format="png", dpi=dpi)
-        os.replace(tmp, final)
-    finally:
-        if os.path.exists(tmp):
-            try:
-                os.remove(tmp)
-            except OSError:
-                pass
-    return final
-
-
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
     try:
         report, figures = load_inputs(args.dir)
         out_dir = args.out if args.out is not None else os.path.join(args.dir, "figures")
-        try:
-            os.makedirs(out_dir, exist_ok=True)
-        except OSError as exc:
-            raise ConfigError("cannot create output folder %s: %s" % (out_dir, exc))
-        if not os.access(out_dir, os.W_OK):
-            raise ConfigError("output folder is not writable: %s" % out_dir)
+        problem = prepare_out_dir(out_dir)
+        if problem:
+            raise ConfigError(problem)
     except ConfigError as exc:
         print("lash_identify_figures: error: %s" % exc, file=sys.stderr)
         return EXIT_USAGE
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except Exception as exc:  # environment problem
-        print("lash_identify_figures: error: cannot import matplotlib: %s" % exc, file=sys.stderr)
+    plt = import_pyplot("lash_identify_figures", args.dpi)
+    if plt is None:
         return EXIT_FAIL
-    matplotlib.rcParams.update({"font.size": 10, "axes.titlesize": 11, "agg.path.chunksize": 20000,
-                                "savefig.dpi": args.dpi})
-    status = EXIT_OK
+    jobs = []
     for stem, _, _ in FIGURES:
-        if stem not in figures:
-            stale = os.path.join(out_dir, stem + ".png")
-            if os.path.exists(stale):
-                os.remove(stale)
+        if stem in figures:
+            jobs.append((stem, lambda stem=stem: DRAWERS[stem](plt, report, figures[stem])))
             continue
-        fig = None
-        try:
-            fig = DRAWERS[stem](plt, report, figures[stem])
-            print("wrote %s" % save(fig, out_dir, stem, args.dpi))
-            sys.stdout.flush()
-        except Exception as exc:
-            print("lash_identify_figures: error: drawing %s failed: %s: %s" % (stem, type(exc).__name__, exc),
-                  file=sys.stderr)
-            status = EXIT_FAIL
-        finally:
-            if fig is not None:
-                plt.close(fig)
-    return status
+        stale = os.path.join(out_dir, stem + ".png")
+        if os.path.exists(stale):
+            os.remove(stale)
+    return draw_all(plt, jobs, out_dir, args.dpi, "lash_identify_figures")
 
 
 if __name__ == "__main__":

@@ -11,8 +11,9 @@ partial PNG. Needs numpy and matplotlib (Agg backend, no display).
 """
 import argparse
 import math
-import os
 import sys
+
+from lash_plotting import save_as
 
 
 def main(argv=None):
@@ -75,10 +76,10 @@ def main(argv=None):
     n_st = int(stable.sum())
     ax.set_title((a.title + "\n" if a.title else "") + f"stable (blue) {n_st} / {stable.size} cells; hatched: unstable")
     fig.tight_layout()
-    tmp = a.png + ".tmp.png"
-    fig.savefig(tmp)
-    plt.close(fig)
-    os.replace(tmp, a.png)
+    try:
+        save_as(fig, a.png)
+    finally:
+        plt.close(fig)
     return 0
 
 

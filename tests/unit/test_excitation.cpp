@@ -489,6 +489,35 @@ TEST(Excitation, ScenarioLoaderNamesTheFullKeyPath) {
   EXPECT_NE(e.dtheta_sd, 0.0);
 }
 
+TEST(Excitation, MultisinePeakIsCheckedOnlyWhenTheReferenceIsAnExcitation) {
+  // multisine_rms_velocity = 5 makes the peak exceed max_excursion: only the peak scan sees it
+  lash::ReferenceParams<double> r;
+  r.excitation.multisine_rms_velocity = 5.0;
+  ASSERT_FALSE(r.excitation.validate().ok());
+  EXPECT_TRUE(r.excitation.validate_nested().ok()) << r.excitation.validate_nested().reason;
+  r.kind = lash::ReferenceKind::sine;
+  EXPECT_TRUE(r.validate().ok()) << r.validate().reason;
+  r.kind = lash::ReferenceKind::excitation;
+  const lash::ParamError e = r.validate();
+  ASSERT_FALSE(e.ok());
+  EXPECT_STREQ(e.field, "excitation.multisine_rms_velocity");
+  // the cheap rules still apply to the table whatever the kind
+  r.kind = lash::ReferenceKind::step;
+  r.excitation = P{};
+  r.excitation.plateau_v_min = 0.6;
+  EXPECT_STREQ(r.validate().field, "excitation.plateau_v_min");
+  // and through the scenario loader, with the full key path
+  try {
+    (void)lash::io::parse_scenario(
+        "[reference]\nkind = \"excitation\"\n[reference.excitation]\nmultisine_rms_velocity = 5.0\n", "<t>");
+    FAIL() << "accepted";
+  } catch (const lash::io::ConfigError& ce) {
+    EXPECT_EQ(ce.key(), "reference.excitation.multisine_rms_velocity") << ce.what();
+  }
+  EXPECT_NO_THROW((void)lash::io::parse_scenario(
+      "[reference]\nkind = \"sine\"\n[reference.excitation]\nmultisine_rms_velocity = 5.0\n", "<t>"));
+}
+
 // ---------------------------------------------------------------------------------------------------
 TEST(Excitation, FloatAndDoubleAgree) {
   const P d;

@@ -33,8 +33,10 @@
 //
 // sample_excitation() is closed form (no table, no state): noexcept, no allocation, C++17, float or
 // double. Its cost is O(n) trigonometric evaluations in the multisine and O(n_p) in the plateaus.
-// validate() also bounds the multisine's peak by a scan of one period (16 k_max points x n harmonics):
-// run it once at configuration, not per sample.
+// validate() also bounds the multisine's peak by a scan of one period (16 k_max points x n harmonics,
+// up to ~1 ms): run it once at configuration, not per sample. As a table of [reference],
+// validate_nested() runs every rule but that scan, and ReferenceParams::validate() adds the scan only
+// when the reference is an excitation (so a sine or step scenario does not pay for it).
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -78,8 +80,13 @@ struct ExcitationParams {
   static constexpr int kMaxHarmonicIndex = 1000;  ///< k_max <= this (bounds validate()'s scan)
   static constexpr int kMaxHarmonics = 200;       ///< n <= this (bounds the cost of a sample)
 
-  /// Field ranges, then the rules of the phases that are not skipped (see validate_phases()).
-  ParamError validate() const noexcept;
+  /// Field ranges, then the rules of the phases that are not skipped, the multisine's peak included.
+  ParamError validate() const noexcept { return validate_rules(true); }
+  /// validate() without the scan of the multisine's peak (the check as a table of [reference]).
+  ParamError validate_nested() const noexcept { return validate_rules(false); }
+
+ private:
+  ParamError validate_rules(bool scan_peak) const noexcept;
 };
 
 /// Schema of ExcitationParams (lash/core/schema.hpp): [reference.excitation].
@@ -591,7 +598,7 @@ inline ReferenceSample<T> sample_excitation(const ExcitationParams<T>& p, T t) n
 }
 
 template <typename T>
-ParamError ExcitationParams<T>::validate() const noexcept {
+ParamError ExcitationParams<T>::validate_rules(bool scan_peak) const noexcept {
   namespace ex = detail::excitation;
   LASH_RETURN_IF_INVALID(schema::check_fields(*this));
   if (reversal_cycles <= 0 && plateau_count <= 0 && multisine_periods <= 0)
@@ -628,6 +635,7 @@ ParamError ExcitationParams<T>::validate() const noexcept {
     if (b.count() > kMaxHarmonics)
       return schema::error(*this, multisine_f_max, "more than 200 harmonics in [multisine_f_min, multisine_f_max]",
                            static_cast<double>(multisine_f_max));
+    if (!scan_peak) return {};
     const T peak = multisine_peak_bound(*this);
     const T tol = T(1000) * std::numeric_limits<T>::epsilon();
     if (peak > max_excursion * (T(1) + tol)) {

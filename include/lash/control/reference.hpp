@@ -33,9 +33,14 @@ struct ReferenceParams {
   T t0 = T(0);            ///< step time [s]
   ExcitationParams<T> excitation{};  ///< kind = excitation: the trajectory (its fields are always checked)
 
-  /// Field ranges (the excitation's rules included), then: a sine needs a frequency > 0.
+  /// Field ranges (the excitation's rules included; its multisine peak only for kind = excitation),
+  /// then: a sine needs a frequency > 0.
   ParamError validate() const noexcept {
     LASH_RETURN_IF_INVALID(schema::check_fields(*this));
+    if (kind == ReferenceKind::excitation) {
+      ParamError e = excitation.validate();
+      if (!e.ok()) return e.prepend("excitation");
+    }
     if (kind == ReferenceKind::sine && !(frequency > T(0)))
       return schema::error(*this, frequency, "must be finite and > 0 for a sine", static_cast<double>(frequency));
     return {};

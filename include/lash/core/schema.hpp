@@ -27,6 +27,7 @@
 // -fno-exceptions -fno-rtti; validate() links on a target without printf or malloc).
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 
 #include "lash/core/param_error.hpp"
 
@@ -146,9 +147,16 @@ constexpr double enum_value(E v) noexcept {
 
 namespace detail {
 
+template <class S, class = void>
+struct has_validate_nested : std::false_type {};
+template <class S>
+struct has_validate_nested<S, std::void_t<decltype(std::declval<const S&>().validate_nested())>> : std::true_type {};
+
 /// Checks every field of one struct against its range / name table; the first failure wins. Nested
 /// tables are checked by their own validate() (which runs their cross-field rules too), with the
-/// table's key prepended to the path.
+/// table's key prepended to the path; a table whose full check is costly and needed only when the
+/// owner uses it provides validate_nested() (its cheap rules), and the owner's validate() runs the
+/// full validate() when it applies.
 class FieldValidator {
  public:
   ParamError error{};
@@ -179,7 +187,8 @@ class FieldValidator {
   template <class S>
   void table(const Table& t, S& s) noexcept {
     if (!error.ok()) return;
-    error = s.validate();
+    if constexpr (has_validate_nested<S>::value) error = s.validate_nested();
+    else error = s.validate();
     error.prepend(t.key);
   }
   template <class F>
