@@ -93,9 +93,8 @@ RigidTorqueModel::RigidTorqueModel(const PlantParams<double>& plant)
 
 double RigidTorqueModel::coulomb(double v) const noexcept {
   const FrictionParams<double>& f = plant_.friction;
-  // paper_dynamic at its steady state mu = mu_c sgn(v): G mu_c = a0
-  const double mu = f.model == FrictionModel::paper_dynamic ? f.mu_c() * sgn_eps(v, f.eps) : 0.0;
-  return (friction_torque(f, v, mu) - f.a2 * v) / S_;
+  // the steady state (paper_dynamic at mu = mu_c sgn(v), G mu_c = a0; lugre / dahl at dz/dt = 0)
+  return (steady_state_friction(f, v) - f.a2 * v) / S_;
 }
 
 double RigidTorqueModel::drag_bound(double v_peak) const noexcept {

@@ -45,6 +45,12 @@ const char* after_prefix(const char* path, const char* prefix) noexcept {
 ParamError Scenario::validate() const noexcept {
   LASH_RETURN_IF_INVALID(schema::check_fields(*this));
   const char* simulation_key = schema::key_of(*this, simulation);
+  if (plant.friction.bristle() && plant.friction.z_update == BristleUpdate::exact && is_adaptive(simulation.integrator))
+    return schema::error(plant.friction, plant.friction.z_update,
+                         "exact steps z per fixed step: it needs a fixed-step integrator (euler, rk4, dopri5)",
+                         schema::enum_value(plant.friction.z_update), schema::name_of(kBristleUpdateNames, plant.friction.z_update))
+        .prepend(schema::key_of(plant, plant.friction))
+        .prepend(schema::key_of(*this, plant));
   if (sensors.active()) {
     // Sensors and the torque limit act through the RealtimeCompensator, which is a sampled controller.
     if (!(simulation.sample_rate > 0.0))

@@ -128,6 +128,7 @@ SimulationResult run_continuous(const Scenario& sc, int stages) {
   const ClosedLoopSystem sys = detail::closed_loop(sc);
   const CompensatingController<double>& ctrl = sys.controller();
   ClosedLoopState x = sys.initial_state(sc.initial_plant_state(), 0.0);
+  const bool exact_z = sc.plant.friction.bristle() && sc.plant.friction.z_update == BristleUpdate::exact;
 
   const std::size_t n_steps = detail::step_count(sp);
   SimulationResult res = detail::empty_result(sp);
@@ -142,7 +143,14 @@ SimulationResult run_continuous(const Scenario& sc, int stages) {
       if (!record_row(res, t, x, e)) break;
     }
     if (k == n_steps) break;
-    stepper.do_step(sys, x, t, sp.dt);
+    if (exact_z) {
+      const ClosedLoopState before = x;
+      stepper.do_step(sys, x, t, sp.dt);
+      x[PlantIndex::mu] = advance_friction_state(sc.plant.friction, before[PlantIndex::mu], before[PlantIndex::theta_s],
+                                                 x[PlantIndex::theta_s], x[PlantIndex::mu], sp.dt);
+    } else {
+      stepper.do_step(sys, x, t, sp.dt);
+    }
     // projected integration: the stages may cross the bound the rate projection enforces
     x[kPlantStates + ControllerIndex::j0_hat] = ctrl.project_j0(x[kPlantStates + ControllerIndex::j0_hat]);
     res.rhs_evaluations += static_cast<std::size_t>(stages);
@@ -233,7 +241,9 @@ SimulationResult run_sampled(const Scenario& sc, int stages) {
     auto plant_sys = [&plant, U](const Plant<double>::State& s, Plant<double>::State& ds, double) {
       plant.derivatives(s, U, ds);
     };
+    const Plant<double>::State before = xp;
     stepper.do_step(plant_sys, xp, t, sp.dt);
+    plant.finish_step(before, xp, sp.dt);
     res.rhs_evaluations += static_cast<std::size_t>(stages);
     ++res.steps;
     if (!states_ok(res, stacked(), sp)) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include <functional>
+#include <limits>
 #include <random>
 #include <vector>
 #include <stdexcept>
@@ -84,6 +85,18 @@ TEST(ClosedLoopJacobian, MatchesCentralDifferencesForEveryOption) {
       {"tustin_gauss", [](auto& s) { s.plant.friction.model = lash::FrictionModel::tustin_gauss; }},
       {"paper_dynamic", [](auto& s) { s.plant.friction.model = lash::FrictionModel::paper_dynamic; }},
       {"exact sign", [](auto& s) { s.plant.friction.eps = 0.0; s.controller.friction_observer.eps = 0.0; }},
+      {"lugre", [](auto& s) { s.plant.friction.model = lash::FrictionModel::lugre; }},
+      {"lugre constant sigma1", [](auto& s) {
+         s.plant.friction.model = lash::FrictionModel::lugre;
+         s.plant.friction.v_d = std::numeric_limits<double>::infinity();
+       }},
+      {"dahl", [](auto& s) { s.plant.friction.model = lash::FrictionModel::dahl; }},
+      {"no play", [](auto& s) { s.plant.backlash.model = lash::BacklashModel::none; }},
+      {"smooth dead zone", [](auto& s) { s.plant.backlash.model = lash::BacklashModel::smooth; }},
+      {"physical backlash", [](auto& s) {
+         s.plant.backlash.model = lash::BacklashModel::physical;
+         s.plant.backlash.damping = 0.05;
+       }},
       {"deadzone 4 j0", [](auto& s) {
          s.plant.backlash.model = lash::BacklashModel::deadzone;
          s.plant.backlash.deadzone_halfwidth = lash::DeadzoneHalfwidth::four_j0;

@@ -194,8 +194,8 @@ TEST(Schema, EveryWrongTypeIsRejectedByTheLoaderWithTheKeyPath) {
 
 TEST(Schema, EnumRangesComeFromTheNameTables) {
   lash::FrictionParams<double> f;
-  f.model = static_cast<lash::FrictionModel>(4);
-  EXPECT_STREQ(f.validate().reason, "must be one of tustin_level, tustin_excess, tustin_gauss, paper_dynamic");
+  f.model = static_cast<lash::FrictionModel>(6);
+  EXPECT_STREQ(f.validate().reason, "must be one of tustin_level, tustin_excess, tustin_gauss, paper_dynamic, lugre, dahl");
   f.model = lash::FrictionModel::paper_dynamic;
   EXPECT_TRUE(f.validate().ok());
   lash::BacklashParams<double> b;

@@ -5,9 +5,11 @@
 //                                        S = N0 (physical, docs/model.md §8.1: the gear delivers N0 C)
 //   motor  J_m theta_e'' + f_m theta_e' + C = U
 //   link   C = K dtheta + w,  dtheta = theta_e - N0 theta_s          (21), (22); C from lash/model/transmission.hpp
+//          (the physical backlash model also reads dtheta' = theta_e' - N0 theta_s')
 //
 // State x = [theta_e, theta_e', theta_s, theta_s', mu] (rad, rad/s, rad, rad/s, -); mu is the internal state of the
-// paper_dynamic friction model (its derivative is 0 for the static models). U [N m].
+// friction model: mu of paper_dynamic [-], the bristle deflection z of lugre / dahl [rad] (its derivative is 0
+// for the static models). U [N m].
 // Immutable model: Plant holds only parameters; derivatives() is a pure function of (x, U).
 // Real-time safe, noexcept, C++17.
 #include <array>
@@ -97,12 +99,24 @@ class Plant {
   PlantForces<T> forces(const State& x) const noexcept {
     PlantForces<T> f;
     f.dtheta = x[PlantIndex::theta_e] - p_.N0 * x[PlantIndex::theta_s];
-    f.C = transmitted_torque(p_.backlash, p_.K, f.dtheta);
+    f.C = transmitted_torque(p_.backlash, p_.K, f.dtheta, deflection_rate(x));
     f.w = f.C - p_.K * f.dtheta;
     const T applied = S_ * f.C;
     f.F = friction_with_stick(p_.friction, x[PlantIndex::dtheta_s], applied, x[PlantIndex::mu]);
     f.ddtheta_s = (applied - f.F) / p_.Js;
     return f;
+  }
+
+  /// dtheta' = theta_e' - N0 theta_s' [rad/s].
+  T deflection_rate(const State& x) const noexcept {
+    return x[PlantIndex::dtheta_e] - p_.N0 * x[PlantIndex::dtheta_s];
+  }
+
+  /// After one fixed step from `before` to `after` (length dt): the exact bristle step of z for
+  /// friction.z_update = exact (lash/model/friction.hpp), nothing otherwise.
+  void finish_step(const State& before, State& after, T dt) const noexcept {
+    after[PlantIndex::mu] = advance_friction_state(p_.friction, before[PlantIndex::mu], before[PlantIndex::theta_s],
+                                                   after[PlantIndex::theta_s], after[PlantIndex::mu], dt);
   }
 
   /// dx/dt for control torque U.

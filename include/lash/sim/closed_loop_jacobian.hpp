@@ -3,8 +3,9 @@
 // plant theta_e, theta_e', theta_s, theta_s', mu | controller mu_hat, j0_hat, z_f, z_f', accel filter y), for the
 // stiff integrator (lash/integrators/rodas4.hpp). It differentiates, term by term, exactly what
 // Plant<double>::derivatives and CompensatingController<double>::evaluate compute:
-//   plant   C(dtheta) (sigmoid: C' = K tanh^2(dtheta / 4 j0); deadzone: K outside the zone),
-//           F(v, mu) of every friction model (d/dv of [level(v)] sgn_eps(v) + a2 v), S C - F over Js
+//   plant   C(dtheta, dtheta') of every transmission model (transmitted_torque_partials()),
+//           F(v, mu) of every friction model (d/dv of [level(v)] sgn_eps(v) + a2 v; lugre / dahl: the bristle
+//           law's partials in v and z, and the rows of dz/dt), S C - F over Js
 //   law     e_s, e_s', the oracle or filtered load acceleration, F_hat, w_hat (with d c_hat/d j0_hat for
 //           c_mode = online), z_d, the z_d filter, theta_ed, theta_eref and U of (31) (docs/model.md §5.4 form)
 //   rates   observers (11), (38) incl. projection, the filters.
@@ -51,19 +52,21 @@ class ClosedLoopJacobian {
     const double S = pp.load_scale();
     const double v = x[dtheta_s];
     const double dtheta = x[theta_e] - pp.N0 * x[theta_s];
-    double dC = 0.0;  // dC/d dtheta
-    if (pp.backlash.model == BacklashModel::deadzone) {
-      dC = std::fabs(dtheta) > pp.backlash.halfwidth() ? pp.K : 0.0;
-    } else {
-      const double th = std::tanh(dtheta / (4.0 * pp.backlash.j0));
-      dC = pp.K * th * th;
-    }
+    const TransmissionPartials<double> dC =
+        transmitted_torque_partials(pp.backlash, pp.K, dtheta, x[dtheta_e] - pp.N0 * v);
     Grad gC{};
-    gC[theta_e] = dC;
-    gC[theta_s] = -pp.N0 * dC;
+    gC[theta_e] = dC.d_dtheta;
+    gC[theta_s] = -pp.N0 * dC.d_dtheta;
+    gC[dtheta_e] = dC.d_ddtheta;
+    gC[dtheta_s] = -pp.N0 * dC.d_ddtheta;
     const FrictionParams<double>& fp = pp.friction;
     double dF_dv = fp.a2, dF_dmu = 0.0;
-    {
+    BristlePartials<double> bristle{};
+    if (fp.bristle()) {
+      bristle = fp.bristle_law().partials(v, x[mu]);
+      dF_dv = bristle.dF_dv;
+      dF_dmu = bristle.dF_dz;
+    } else {
       const double s = sgn_eps(v, fp.eps), ds = sgn_eps_derivative(v, fp.eps), as = std::fabs(s);
       const double av = std::fabs(v) / fp.v_s;
       switch (fp.model) {
@@ -172,6 +175,10 @@ class ClosedLoopJacobian {
     }
     J[dtheta_e][dtheta_e] -= pp.fm / pp.Jm;
     J[theta_s][dtheta_s] = 1.0;
+    if (fp.bristle() && fp.z_update == BristleUpdate::ode) {
+      J[mu][mu] = bristle.dzdot_dz;
+      J[mu][dtheta_s] = bristle.dzdot_dv;
+    }
     if (fp.model == FrictionModel::paper_dynamic) {
       const double jp = fp.pole();
       J[mu][mu] = -jp;

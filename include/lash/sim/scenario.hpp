@@ -79,7 +79,7 @@ struct InitialState {
   double dtheta_s = 0.0;               ///< [rad/s]
   std::optional<double> theta_e;       ///< [rad]; default N0 * theta_s (no link deflection)
   double dtheta_e = 0.0;               ///< [rad/s]; the load velocity times N0 is NOT implied
-  double mu = 0.0;                     ///< paper_dynamic friction state
+  double mu = 0.0;                     ///< friction state: mu (paper_dynamic), bristle z [rad] (lugre, dahl)
   ParamError validate() const noexcept;
 };
 
@@ -91,7 +91,7 @@ void describe(V& v, InitialState& s) {
   v.optional_number({"theta_e", "rad", "motor position; default N0 theta_s (no link deflection)", schema::finite()},
                     s.theta_e);
   v.number({"dtheta_e", "rad/s", "motor velocity (not implied by dtheta_s)", schema::finite()}, s.dtheta_e);
-  v.number({"mu", "", "paper_dynamic friction state", schema::finite()}, s.mu);
+  v.number({"mu", "", "friction state: mu (paper_dynamic) or bristle deflection z in rad (lugre, dahl)", schema::finite()}, s.mu);
 }
 
 struct Scenario {
