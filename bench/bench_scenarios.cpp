@@ -1,6 +1,9 @@
 // The paper scenarios simulated end to end with lash::sim::simulate():
 //   scenario/experiment/...   paper experiment, 20 s regulation from -pi/2, compensated (docs/model.md §7.2)
 //   scenario/simulation/...   paper simulation, 50 s tracking of 0.5 sin(0.2 pi t), compensated (§7.1)
+//   scenario/experiment-lugre/...        the experiment on the LuGre plant (scenarios/paper-experiment-lugre.toml)
+//   scenario/experiment-lugre-exact/...  the same with the exact per-step bristle update (z_update = exact)
+//   scenario/experiment-physical/...     the experiment with physical backlash (paper-experiment-physical.toml)
 // for each integrator setting (name: integrator, step or tolerance, recording):
 //   rows:1ms   the shipped recording (a row every 1 ms: 20 001 / 50 001 rows of 32 columns)
 //   rows:end   rows only at t = 0 and at the end (integration cost alone)
@@ -26,7 +29,7 @@ using lash::sim::Integrator;
 using lash::sim::Scenario;
 
 struct Setting {
-  const char* scenario;  // "experiment" | "simulation"
+  const char* scenario;  // "experiment" | "simulation" | "experiment-lugre" | "experiment-lugre-exact" | "experiment-physical"
   Integrator integrator;
   double dt;             // fixed step; rosenbrock4: output grid step
   double tol;            // rosenbrock4 rtol = atol (0 for fixed-step)
@@ -45,8 +48,10 @@ const char* integrator_name(Integrator i) {
 }
 
 Scenario make(const Setting& s, double dt_scale = 1.0, double tol_scale = 1.0) {
-  Scenario sc = std::string(s.scenario) == "experiment" ? lash::bench::paper_experiment()
-                                                        : lash::bench::paper_simulation();
+  const std::string name = s.scenario;
+  const bool exact = name == "experiment-lugre-exact";
+  Scenario sc = lash::bench::paper_scenario("paper-" + (exact ? std::string("experiment-lugre") : name));
+  if (exact) sc.plant.friction.z_update = lash::BristleUpdate::exact;
   auto& sp = sc.simulation;
   sp.integrator = s.integrator;
   sp.dt = s.dt * dt_scale;
@@ -169,6 +174,13 @@ const bool registered = [] {
       {"simulation", Integrator::rosenbrock4, 1e-4, 1e-7, true},
       {"simulation", Integrator::auto_switch, 1e-4, 1e-6, true},
       {"simulation", Integrator::auto_switch, 1e-4, 1e-7, true},
+      {"experiment-lugre", Integrator::rk4, 1e-4, 0.0, true},
+      {"experiment-lugre", Integrator::rosenbrock4, 1e-4, 1e-6, true},
+      {"experiment-lugre", Integrator::auto_switch, 1e-4, 1e-6, true},
+      {"experiment-lugre-exact", Integrator::rk4, 1e-4, 0.0, true},
+      {"experiment-lugre-exact", Integrator::rk4, 1e-3, 0.0, true},
+      {"experiment-physical", Integrator::rk4, 1e-4, 0.0, true},
+      {"experiment-physical", Integrator::auto_switch, 1e-4, 1e-6, true},
   };
   for (const Setting& s : settings) {
     char name[160];
