@@ -183,6 +183,7 @@ TEST(LuGre, PreslidingDisplacementIsSpringLikeWithStiffnessSigma0) {
   double t = 0;
   for (int k = 0; k < 400000; ++k, t += 1e-5) mass.step(s, t, 1e-5, force);
   const double x_rest = -(mass.law.Fs / mass.law.sigma0) * std::log(1.0 - 0.95);
+  std::printf("presliding at 0.95 Fs: x = %.4g m, rest estimate %.4g m\n", s[0], x_rest);
   EXPECT_GT(s[0], x_rest);
   EXPECT_LT(s[0], 1.2 * x_rest);
   EXPECT_LT(std::fabs(s[1]), 1e-5);
