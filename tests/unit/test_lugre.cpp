@@ -19,23 +19,9 @@ namespace {
 
 using Law = lash::BristleLaw<double>;
 
-Law canudas() {
-  Law b;
-  b.sigma0 = 1e5;
-  b.sigma1 = std::sqrt(1e5);
-  b.sigma2 = 0.4;
-  b.Fc = 1.0;
-  b.Fs = 1.5;
-  b.v_s = 1e-3;
-  return b;  // constant micro-damping (v_d = inf), as in the paper's simulations
-}
-
-Law dahl(double sigma0, double Fc) {
-  Law b;
-  b.sigma0 = sigma0;
-  b.Fc = b.Fs = Fc;
-  return b;
-}
+// {sigma0, sigma1, sigma2, Fc, Fs, v_s}, constant micro-damping (v_d = inf) as in the paper's simulations
+Law canudas() { return Law{1e5, std::sqrt(1e5), 0.4, 1.0, 1.5, 1e-3}; }
+Law dahl(double sigma0, double Fc) { return Law{sigma0, 0.0, 0.0, Fc, Fc, 1.0}; }
 
 /// A unit mass on bristle friction driven by an external force: state [x, v, z], classical RK4.
 struct Mass {
@@ -315,13 +301,7 @@ TEST(LuGre, BristleStateStaysInsideFsOverSigma0) {
 TEST(LuGre, ExactStepIsExactForConstantVelocityAndStableWhereEulerIsNot) {
   // The Grenoble DC-servo set (Olsson et al. 1998): sigma0 = 260 N m/rad, Fc = 0.28, Fs = 0.33 N m,
   // v_s = 0.01 rad/s. At v = 0.5 rad/s explicit Euler on z needs T < 2 g / (sigma0 |v|) = 4.3 ms.
-  Law b;
-  b.sigma0 = 260;
-  b.sigma1 = 0.6;
-  b.sigma2 = 0.0176;
-  b.Fc = 0.28;
-  b.Fs = 0.33;
-  b.v_s = 0.01;
+  const Law b{260.0, 0.6, 0.0176, 0.28, 0.33, 0.01};
   const double v = 0.5, g = b.g(v);
   EXPECT_NEAR(2 * g / (b.sigma0 * v), 4.3077e-3, 1e-7);
   // exactness: one exact step of 1 ms equals a fine RK4 solution

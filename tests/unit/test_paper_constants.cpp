@@ -175,6 +175,8 @@ constexpr ShippedCase kShipped[] = {
     {"paper-simulation-encoders", false, 2000.0},
     {"paper-experiment", true, 0.0},
     {"paper-experiment-encoders", true, 2000.0},
+    {"paper-experiment-lugre", true, 0.0},
+    {"paper-experiment-physical", true, 0.0},
 };
 
 TEST(PaperConstants, ShippedScenariosHaveThePapersValues) {
@@ -198,6 +200,19 @@ TEST(PaperConstants, ShippedVariantsChangeOnlyTheirOwnKeys) {
   const Scenario gauss = shipped("paper-simulation-gauss");
   EXPECT_EQ(gauss.plant.friction.model, lash::FrictionModel::tustin_gauss);
   EXPECT_EQ(gauss.simulation.integrator, lash::sim::Integrator::auto_switch);
+  // the experiment on the other plant models (docs/plant-models.md)
+  const auto lugre = shipped("paper-experiment-lugre").plant.friction;
+  EXPECT_EQ(lugre.model, lash::FrictionModel::lugre);
+  const lash::FrictionParams<double> defaults{};
+  EXPECT_EQ(lugre.sigma0, defaults.sigma0);
+  EXPECT_EQ(lugre.sigma1, defaults.sigma1);
+  EXPECT_EQ(lugre.v_d, defaults.v_d);
+  EXPECT_EQ(lugre.z_update, lash::BristleUpdate::ode);
+  const Scenario physical = shipped("paper-experiment-physical");
+  EXPECT_EQ(physical.plant.backlash.model, lash::BacklashModel::physical);
+  EXPECT_EQ(physical.plant.backlash.damping, lash::BacklashParams<double>{}.damping);
+  EXPECT_EQ(physical.plant.load_torque_scaling, lash::LoadTorqueScaling::physical);
+  EXPECT_EQ(physical.plant.friction.model, lash::FrictionModel::tustin_level);
 }
 
 // Scenarios of actuators that are not the paper's: every mechanical and friction value differs from

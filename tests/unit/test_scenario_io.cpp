@@ -46,8 +46,10 @@ lash::sim::Scenario every_field_changed() {
   p.friction.model = lash::FrictionModel::tustin_gauss;
   p.friction.a0 = 7; p.friction.a1 = 9.5; p.friction.a2 = 12; p.friction.v_s = 0.2; p.friction.eps = 2e-3;
   p.friction.stick_band = 1e-3; p.friction.G = 14; p.friction.lambda = 2;
+  p.friction.sigma0 = 2e4; p.friction.sigma1 = 150; p.friction.v_d = 0.05; p.friction.z_update = lash::BristleUpdate::exact;
   p.backlash.model = lash::BacklashModel::deadzone; p.backlash.j0 = 0.2;
   p.backlash.deadzone_halfwidth = lash::DeadzoneHalfwidth::four_j0;
+  p.backlash.smooth_eps = 0.02; p.backlash.damping = 0.05;
   auto& c = s.controller;
   c.mode = lash::ControllerMode::pure_pd;
   c.outer_loop_sign = 1;
@@ -348,7 +350,7 @@ TEST(ScenarioIo, UnknownEnumListsTheChoices) {
   const auto m = error_of_text("[plant.friction]\nmodel = \"coulomb\"\n");
   EXPECT_EQ(m,
             "plant.friction.model: expected one of \"tustin_level\", \"tustin_excess\", \"tustin_gauss\", "
-            "\"paper_dynamic\" (got string \"coulomb\")");
+            "\"paper_dynamic\", \"lugre\", \"dahl\" (got string \"coulomb\")");
 }
 
 TEST(ScenarioIo, BadScenarioName) {
