@@ -10,7 +10,7 @@
 // Steady state (dz/dt = 0 at constant v): z_ss = g(v) sgn(v) / sigma0, F_ss = g(v) sgn(v) + sigma2 v (the
 // Stribeck curve). If |z(0)| <= max(Fs, Fc) / sigma0 then |z(t)| stays there. The velocity-dependent
 // micro-damping fades sigma1 out once the contact slides, which keeps the damping term from feeding
-// energy in during sliding (the model with constant sigma1 is passive only when sigma2 >
+// energy in during sliding (with constant sigma1, v -> F is input-strictly passive only when sigma2 >
 // sigma1 (Fs - Fc) / Fc).
 //
 // Exact step: for a displacement dx over one step at (held) velocity v, dz/dx = 1 - sigma0 sgn(dx) z / g(v)
