@@ -25,7 +25,7 @@ import math
 import os
 import sys
 
-EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+from lash_plotting import EXIT_FAIL, EXIT_OK, EXIT_USAGE, save_as
 
 # Canudas de Wit et al. (1995), Table I; unit mass.
 S0, S1, S2, FC, FS, VS = 1e5, math.sqrt(1e5), 0.4, 1.0, 1.5, 1e-3
@@ -126,7 +126,7 @@ def lugre_figure(plt, np, out, dpi):
     ax[1, 2].legend(fontsize=7)
 
     fig.tight_layout()
-    save(fig, os.path.join(out, "plant_models_lugre.png"), dpi)
+    save_as(fig, os.path.join(out, "plant_models_lugre.png"), dpi)
 
 
 def softplus(x, np):
@@ -157,7 +157,7 @@ def transmission_figure(plt, np, out, dpi, runs):
     else:
         ax[1].set_axis_off()
     fig.tight_layout()
-    save(fig, os.path.join(out, "plant_models_transmission.png"), dpi)
+    save_as(fig, os.path.join(out, "plant_models_transmission.png"), dpi)
 
 
 def read_csv(path):
@@ -169,12 +169,6 @@ def read_csv(path):
             for h, v in zip(header, row):
                 cols[h].append(float(v))
     return cols
-
-
-def save(fig, path, dpi):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=dpi)
-    os.replace(tmp, path)
 
 
 def main(argv):
