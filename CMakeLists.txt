@@ -17,7 +17,8 @@ include(GNUInstallDirs)
 #                          and the configured lash/version.hpp. What firmware uses.
 #   lash::lash  lash       C++20 library: src/sim, src/analysis (+ the header-only include/lash/integrators);
 #                          Eigen and Boost.Odeint in its public headers.
-#   lash::io    lash_io    scenarios and outputs: src/io; nlohmann-json in its public headers, toml++ inside.
+#   lash::io    lash_io    scenarios and outputs: src/io, and sweeps: src/sweep (lash/sweep/*.hpp);
+#                          nlohmann-json in its public headers, toml++ and SQLite inside.
 #   lash_cli               the command-line tool (apps/lash), on top of lash::io.
 # tests/layering checks that the headers respect these boundaries.
 
@@ -26,6 +27,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)  # the sweep database (src/sweep/database.cpp); Debian: libsqlite3-dev
 
 # Warnings for our own targets only (not forced on consumers).
 add_library(lash_warnings INTERFACE)
@@ -56,13 +58,14 @@ target_link_libraries(lash PUBLIC lash_core Eigen3::Eigen Boost::headers
 # lash::io -----------------------------------------------------------------------------------------------
 # nlohmann-json is PUBLIC: lash/io/{scenario,output,run_output}.hpp name nlohmann::json in their API.
 # toml++ is used only inside src/io (cmake/install.cmake: how the installed static library links it).
-file(GLOB LASH_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+file(GLOB LASH_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/sweep/*.cpp)
 add_library(lash_io ${LASH_IO_SOURCES})
 add_library(lash::io ALIAS lash_io)
 target_compile_features(lash_io PUBLIC cxx_std_20)
 set_target_properties(lash_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(lash_io PUBLIC lash nlohmann_json::nlohmann_json
-                              PRIVATE $<BUILD_INTERFACE:PkgConfig::TOMLPP> $<BUILD_INTERFACE:lash_warnings>)
+                              PRIVATE $<BUILD_INTERFACE:PkgConfig::TOMLPP> $<BUILD_INTERFACE:SQLite::SQLite3>
+                                      $<BUILD_INTERFACE:lash_warnings>)
 if(BUILD_SHARED_LIBS)
   # An installed liblash_io.so finds liblash.so beside it (RUNPATH applies to direct dependencies only).
   set_target_properties(lash_io PROPERTIES INSTALL_RPATH "$ORIGIN")

@@ -34,6 +34,8 @@ if(_lash_io_type STREQUAL "STATIC_LIBRARY")
   # The build tree links toml++ through PkgConfig::TOMLPP (BUILD_INTERFACE only); the installed
   # target names the CMake package's imported target instead.
   target_link_libraries(lash_io INTERFACE "$<INSTALL_INTERFACE:$<LINK_ONLY:tomlplusplus::tomlplusplus>>")
+  # SQLite (the sweep database, src/sweep) likewise, by its library name (Debian: libsqlite3-dev).
+  target_link_libraries(lash_io INTERFACE "$<INSTALL_INTERFACE:$<LINK_ONLY:sqlite3>>")
 else()
   set(LASH_STATIC_LIBRARY OFF)
 endif()

@@ -3,7 +3,9 @@
 # Usage: scripts/install-deps.sh [--with-firmware]
 set -euo pipefail
 pkgs=(cmake make g++ libeigen3-dev libboost-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-      libgtest-dev libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest)
+      libsqlite3-dev libgtest-dev libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest)
+# MPI sweeps (`lash sweep` under mpirun, tests/sweep_mpi.cmake) are optional and skip cleanly without
+# Open MPI: apt-get install libopenmpi-dev openmpi-bin
 # Firmware tests (tests/firmware.cmake) are optional and skip cleanly without these: about 100 MB to
 # download and ~0.9 GB installed (qemu-system-arm pulls in many libraries), ~1 min on the build machine.
 # libstdc++-arm-none-eabi-dev supplies the C++ headers the Cortex-M build needs (nothing is linked).
