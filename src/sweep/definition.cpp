@@ -280,6 +280,12 @@ SweepDefinition parse_sweep(std::string_view text_in, const std::string& source,
       p.integer = integer_keys.count(p.key) > 0;
       if (p.distribution == Distribution::relative) {
         const nlohmann::json* bv = at_path(base_json, p.key);
+        if (!bv) {
+          // Not a key of the base: let the loader name it ("unknown key (did you mean ...?)").
+          std::vector<io::Override> probe = def.fixed;
+          probe.push_back({p.key, "1.0"});
+          (void)io::parse_scenario_file(def.base_text, def.base_source, def.preset, probe);
+        }
         if (!bv || !bv->is_number())
           throw ConfigError("parameters.\"" + p.key + "\"", "a relative distribution needs a numeric key of the base scenario",
                             bv ? "got " + bv->dump() : "no such number in the base");
