@@ -33,8 +33,8 @@
 //
 // sample_excitation() is closed form (no table, no state): noexcept, no allocation, C++17, float or
 // double. Its cost is O(n) trigonometric evaluations in the multisine and O(n_p) in the plateaus.
-// validate() also bounds the multisine's peak by a scan of one period (16 k_max points x n harmonics):
-// run it once at configuration, not per sample.
+// validate() also bounds the multisine's peak by a scan of one period (16 k_max points x n harmonics,
+// about 16 k_max n / 16 trigonometric calls): run it once at configuration, not per sample.
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -563,10 +563,43 @@ inline T multisine_peak_bound(const ExcitationParams<T>& p) noexcept {
   const T V = ex::multisine_harmonic_velocity(p, b);
   const int N = 16 * b.k_max;
   const T h = p.multisine_period / static_cast<T>(N);
+  // x_ms on the grid, in blocks of kBlock points: each harmonic's phase is evaluated as in
+  // ex::multisine() at the block's first point and advanced by exact rotations of 2 pi k / N over the
+  // block (4 trigonometric calls per harmonic and block instead of 2 per harmonic and point; the
+  // rotation adds a relative rounding error of about kBlock epsilons to each term).
+  constexpr int kBlock = 64;
+  T x[kBlock];
+  const int n = b.count();
+  const long two_n = 2L * static_cast<long>(n);
+  const T w0 = T(2) * pi_v<T> / p.multisine_period;
   T peak = T(0);
-  for (int i = 0; i < N; ++i) {
-    const T x = std::fabs(ex::multisine(p, b, V, static_cast<T>(i) * h).x);
-    if (x > peak) peak = x;
+  for (int i0 = 0; i0 < N; i0 += kBlock) {
+    const int m = N - i0 < kBlock ? N - i0 : kBlock;
+    for (int r = 0; r < m; ++r) x[r] = T(0);
+    const T u0 = static_cast<T>(i0) * h / p.multisine_period;
+    const T u = u0 - std::floor(u0);
+    for (int j = 1; j <= n; ++j) {
+      const int kk = b.k_min + j - 1;
+      const long q = (static_cast<long>(j) * static_cast<long>(j - 1)) % two_n;
+      T c = static_cast<T>(kk) * u;
+      c -= std::floor(c);
+      c -= static_cast<T>(q) / static_cast<T>(two_n);
+      const T th = T(2) * pi_v<T> * c;
+      T sn = std::sin(th), cs = std::cos(th);
+      const T d = T(2) * pi_v<T> * static_cast<T>(kk) / static_cast<T>(N);
+      const T sd = std::sin(d), cd = std::cos(d);
+      const T inv_w = T(1) / (w0 * static_cast<T>(kk));
+      for (int r = 0; r < m; ++r) {
+        x[r] += sn * inv_w;
+        const T s2 = sn * cd + cs * sd;
+        cs = cs * cd - sn * sd;
+        sn = s2;
+      }
+    }
+    for (int r = 0; r < m; ++r) {
+      const T a = std::fabs(V * x[r]);
+      if (a > peak) peak = a;
+    }
   }
   T acc = T(0);
   for (int kk = b.k_min; kk <= b.k_max; ++kk) acc += T(2) * pi_v<T> * static_cast<T>(kk) / p.multisine_period;
