@@ -94,6 +94,11 @@ endif()
 if(LASH_INSTALL_SCENARIOS)
   install(FILES ${LASH_INSTALL_SCENARIOS} DESTINATION ${LASH_INSTALL_DATADIR}/scenarios COMPONENT io)
 endif()
+# Sweep files (their `base` paths are relative: ../<scenario>.toml).
+file(GLOB LASH_INSTALL_SWEEPS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/sweeps/*.toml)
+if(LASH_INSTALL_SWEEPS)
+  install(FILES ${LASH_INSTALL_SWEEPS} DESTINATION ${LASH_INSTALL_DATADIR}/scenarios/sweeps COMPONENT io)
+endif()
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/lashConfig.cmake.in
   ${PROJECT_BINARY_DIR}/lashConfig.cmake

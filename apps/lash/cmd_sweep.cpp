@@ -140,7 +140,7 @@ int run_sweep_cmd(const SweepOptions& o) {
   const lash::sweep::SweepDatabase done = lash::sweep::SweepDatabase::open_existing(db);
   std::cout << "sweep " << def.name << ": " << done.count() << " of " << def.samples << " samples in " << db.string();
   for (const auto& [status, n] : done.status_counts()) std::cout << ", " << status << " " << n;
-  std::cout << "\n";
+  std::cout << "\n" << std::flush;  // before the script's own output
   if (script) {
     const fs::path figs = figures_dir(o, db);
     const std::string cmd = lash::cli::shell_quote(lash::cli::python_exe()) + " " + lash::cli::shell_quote(script->string()) +
