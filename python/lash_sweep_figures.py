@@ -74,6 +74,25 @@ def main_metric(rows, wanted):
     return "max_abs_e_s"
 
 
+def panels(plt, count, cols, width, height):
+    """A figure of `count` panels on rows of `cols` (the unused ones hidden) and its axes, flat."""
+    c = max(1, min(cols, count))
+    r = max(1, math.ceil(count / c))
+    fig, axes = plt.subplots(r, c, figsize=(width * c, height * r), squeeze=False)
+    flat = list(axes.flat)
+    for ax in flat[count:]:
+        ax.axis("off")
+    return fig, flat
+
+
+def save(plt, fig, out, name, dpi, written):
+    fig.tight_layout()
+    p = os.path.join(out, name)
+    fig.savefig(p, dpi=dpi)
+    plt.close(fig)
+    written.append(p)
+
+
 def draw(meta, keys, rows, out, wanted, dpi):
     import matplotlib
     matplotlib.use("Agg")
@@ -93,36 +112,24 @@ def draw(meta, keys, rows, out, wanted, dpi):
     written = []
 
     # 1. distributions
-    cols = 4
-    nrows = max(1, math.ceil(len(names) / cols))
-    fig, axes = plt.subplots(nrows, cols, figsize=(4 * cols, 2.8 * nrows), squeeze=False)
-    for ax, m in zip(axes.flat, names):
+    fig, axes = panels(plt, len(names), 4, 4.0, 2.8)
+    for ax, m in zip(axes, names):
         for run in RUNS:
             v = [x for x in (metric(r, run, m) for r in rows) if x is not None]
             if v:
                 ax.hist(v, bins=40, alpha=0.55, color=COLOURS[run], label=f"{run} ({len(v)})")
         ax.set_title(m, fontsize=9)
         ax.tick_params(labelsize=7)
-    for ax in list(axes.flat)[len(names):]:
-        ax.axis("off")
     if names:
-        axes.flat[0].legend(fontsize=7)
+        axes[0].legend(fontsize=7)
     fig.suptitle(f"{name}: distribution of each metric ({n} samples; completed runs)")
-    fig.tight_layout()
-    p = os.path.join(out, "sweep_metrics.png")
-    fig.savefig(p, dpi=dpi)
-    plt.close(fig)
-    written.append(p)
+    save(plt, fig, out, "sweep_metrics.png", dpi, written)
 
     # 2. main metric against each parameter
     pk = numeric_keys(keys, rows)
     if pk:
-        pc = min(3, len(pk))
-        pr = math.ceil(len(pk) / pc)
-        fig, axes = plt.subplots(pr, pc, figsize=(4.2 * pc, 3.2 * pr), squeeze=False)
-        for ax in list(axes.flat)[len(pk):]:
-            ax.axis("off")
-        for ax, k in zip(axes.flat, pk):
+        fig, axes = panels(plt, len(pk), 3, 4.2, 3.2)
+        for ax, k in zip(axes, pk):
             for run in ("compensated", "baseline"):
                 pts = [(r["params"][k], metric(r, run, main)) for r in rows]
                 pts = [(x, y) for x, y in pts if y is not None and isinstance(x, (int, float))]
@@ -132,29 +139,21 @@ def draw(meta, keys, rows, out, wanted, dpi):
             ax.set_ylabel(main, fontsize=8)
             ax.tick_params(labelsize=7)
             ax.set_yscale("log")
-        axes.flat[0].legend(fontsize=7, markerscale=3)
+        axes[0].legend(fontsize=7, markerscale=3)
         fig.suptitle(f"{name}: {main} against each swept parameter")
-        fig.tight_layout()
-        p = os.path.join(out, "sweep_parameters.png")
-        fig.savefig(p, dpi=dpi)
-        plt.close(fig)
-        written.append(p)
+        save(plt, fig, out, "sweep_parameters.png", dpi, written)
 
     # 3. status and success rate per parameter bin
-    sc = min(4, 1 + len(pk))
-    sr = math.ceil((1 + len(pk)) / sc)
-    fig, axes = plt.subplots(sr, sc, figsize=(3.6 * sc, 3.0 * sr), squeeze=False)
-    for ax in list(axes.flat)[1 + len(pk):]:
-        ax.axis("off")
+    fig, axes = panels(plt, 1 + len(pk), 4, 3.6, 3.0)
     counts = {s: sum(1 for r in rows if r["status"] == s) for s in ("ok", "diverged", "error")}
-    ax = axes.flat[0]
+    ax = axes[0]
     ax.bar(list(counts), [100.0 * c / max(1, n) for c in counts.values()], color=["tab:green", "tab:orange", "tab:gray"])
     for i, c in enumerate(counts.values()):
         ax.text(i, 100.0 * c / max(1, n), str(c), ha="center", va="bottom", fontsize=8)
     ax.set_ylabel("% of samples")
     ax.set_ylim(0, 110)
     ax.set_title(f"status ({n} samples)", fontsize=9)
-    for ax, k in zip(list(axes.flat)[1:], pk):
+    for ax, k in zip(axes[1:], pk):
         xs = [r["params"][k] for r in rows]
         lo, hi = min(xs), max(xs)
         bins = 10
@@ -171,11 +170,7 @@ def draw(meta, keys, rows, out, wanted, dpi):
         ax.set_ylabel("success rate [%]", fontsize=8)
         ax.tick_params(labelsize=7)
     fig.suptitle(f"{name}: success rate (ok = every run completed)")
-    fig.tight_layout()
-    p = os.path.join(out, "sweep_status.png")
-    fig.savefig(p, dpi=dpi)
-    plt.close(fig)
-    written.append(p)
+    save(plt, fig, out, "sweep_status.png", dpi, written)
 
     # 4. compensated against baseline
     pts = [(metric(r, "baseline", main), metric(r, "compensated", main)) for r in rows if r["status"] == "ok"]
@@ -193,11 +188,7 @@ def draw(meta, keys, rows, out, wanted, dpi):
         ax.set_ylabel(f"compensated {main}")
         ax.set_title(f"compensated better in {better} of {len(pts)} ok samples", fontsize=9)
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        p = os.path.join(out, "sweep_compare.png")
-        fig.savefig(p, dpi=dpi)
-        plt.close(fig)
-        written.append(p)
+        save(plt, fig, out, "sweep_compare.png", dpi, written)
     return written
 
 

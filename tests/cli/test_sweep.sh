@@ -47,6 +47,18 @@ cmp -s "$TMP/stdout" "$TMP/ref1.csv" && ok "1 and 2 threads: identical tables" |
 expect_lash "export json" 0 sweep --export json --db "$TMP/ref2.db"
 expect_json "json export" "len(d['samples']) == 160 and d['definition']['samples'] == 160 and all(s['idx'] == i for i, s in enumerate(d['samples']))"
 
+# ------------------------------------------------------------------ figures (python/lash_sweep_figures.py)
+if "$PY" -c 'import numpy, matplotlib' 2>/dev/null; then
+  expect_lash "figures of a complete sweep" 0 sweep "$SW" --out "$TMP/ref1" --threads 1
+  for f in sweep_metrics sweep_parameters sweep_status sweep_compare; do
+    expect_true "figure $f.png" test -s "$TMP/ref1/figures/$f.png"
+  done
+  expect_exit "figure script on a file that is not a sweep" 2 "$PY" "$SRC/python/lash_sweep_figures.py" --db "$SW" --out "$TMP/nofig"
+  expect_absent "figure script on a bad db" "$TMP/nofig"
+else
+  ok "figures skipped: $PY cannot import numpy and matplotlib"
+fi
+
 # ------------------------------------------------------------------ SIGKILL mid-run, then resume
 make_sweep "$TMP/long.toml" 400
 K="$TMP/killed"

@@ -407,6 +407,18 @@ inline MultisineBand band(const ExcitationParams<T>& p) noexcept {
 /// The unwindowed multisine at tau (from the start of the full-amplitude part) with per-harmonic
 /// velocity amplitude V. The angles are reduced in cycles (fractions of turns), so float keeps
 /// its precision over long runs: theta_j = 2 pi frac(k frac(tau / T_p) - j (j - 1) / (2 n)).
+/// The phase of harmonic j (1-based, frequency k = k_min + j - 1) at the fraction u in [0, 1) of the
+/// period: 2 pi frac(k u - j (j - 1) / (2 n)).
+template <typename T>
+inline T harmonic_phase(const MultisineBand& b, int j, T u) noexcept {
+  const long two_n = 2L * static_cast<long>(b.count());
+  const long q = (static_cast<long>(j) * static_cast<long>(j - 1)) % two_n;
+  T c = static_cast<T>(b.k_min + j - 1) * u;
+  c -= std::floor(c);
+  c -= static_cast<T>(q) / static_cast<T>(two_n);
+  return T(2) * pi_v<T> * c;
+}
+
 template <typename T>
 inline Kin<T> multisine(const ExcitationParams<T>& p, const MultisineBand& b, T V, T tau) noexcept {
   Kin<T> k;
@@ -415,14 +427,9 @@ inline Kin<T> multisine(const ExcitationParams<T>& p, const MultisineBand& b, T 
   const T u0 = tau / p.multisine_period;
   const T u = u0 - std::floor(u0);
   const T w0 = T(2) * pi_v<T> / p.multisine_period;
-  const long two_n = 2L * static_cast<long>(n);
   for (int j = 1; j <= n; ++j) {
     const int kk = b.k_min + j - 1;
-    const long q = (static_cast<long>(j) * static_cast<long>(j - 1)) % two_n;
-    T c = static_cast<T>(kk) * u;
-    c -= std::floor(c);
-    c -= static_cast<T>(q) / static_cast<T>(two_n);
-    const T th = T(2) * pi_v<T> * c;
+    const T th = harmonic_phase(b, j, u);
     const T w = w0 * static_cast<T>(kk);
     const T sn = std::sin(th), cs = std::cos(th);
     k.x += sn / w;
@@ -570,7 +577,6 @@ inline T multisine_peak_bound(const ExcitationParams<T>& p) noexcept {
   constexpr int kBlock = 64;
   T x[kBlock];
   const int n = b.count();
-  const long two_n = 2L * static_cast<long>(n);
   const T w0 = T(2) * pi_v<T> / p.multisine_period;
   T peak = T(0);
   for (int i0 = 0; i0 < N; i0 += kBlock) {
@@ -580,11 +586,7 @@ inline T multisine_peak_bound(const ExcitationParams<T>& p) noexcept {
     const T u = u0 - std::floor(u0);
     for (int j = 1; j <= n; ++j) {
       const int kk = b.k_min + j - 1;
-      const long q = (static_cast<long>(j) * static_cast<long>(j - 1)) % two_n;
-      T c = static_cast<T>(kk) * u;
-      c -= std::floor(c);
-      c -= static_cast<T>(q) / static_cast<T>(two_n);
-      const T th = T(2) * pi_v<T> * c;
+      const T th = ex::harmonic_phase(b, j, u);
       T sn = std::sin(th), cs = std::cos(th);
       const T d = T(2) * pi_v<T> * static_cast<T>(kk) / static_cast<T>(N);
       const T sd = std::sin(d), cd = std::cos(d);
