@@ -34,6 +34,8 @@ if(_lash_io_type STREQUAL "STATIC_LIBRARY")
   # The build tree links toml++ through PkgConfig::TOMLPP (BUILD_INTERFACE only); the installed
   # target names the CMake package's imported target instead.
   target_link_libraries(lash_io INTERFACE "$<INSTALL_INTERFACE:$<LINK_ONLY:tomlplusplus::tomlplusplus>>")
+  # SQLite (the sweep database, src/sweep) likewise, by its library name (Debian: libsqlite3-dev).
+  target_link_libraries(lash_io INTERFACE "$<INSTALL_INTERFACE:$<LINK_ONLY:sqlite3>>")
 else()
   set(LASH_STATIC_LIBRARY OFF)
 endif()
@@ -91,6 +93,11 @@ if(LASH_INSTALL_PY)
 endif()
 if(LASH_INSTALL_SCENARIOS)
   install(FILES ${LASH_INSTALL_SCENARIOS} DESTINATION ${LASH_INSTALL_DATADIR}/scenarios COMPONENT io)
+endif()
+# Sweep files (their `base` paths are relative: ../<scenario>.toml).
+file(GLOB LASH_INSTALL_SWEEPS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/sweeps/*.toml)
+if(LASH_INSTALL_SWEEPS)
+  install(FILES ${LASH_INSTALL_SWEEPS} DESTINATION ${LASH_INSTALL_DATADIR}/scenarios/sweeps COMPONENT io)
 endif()
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/lashConfig.cmake.in
