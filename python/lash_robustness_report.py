@@ -18,6 +18,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lash_plotting import save_as  # noqa: E402
 from lash_sweep_figures import load  # noqa: E402
 
 GROWTH = 1.05
@@ -125,7 +126,7 @@ def main(argv):
         ax2.set_title("the compensated loop against the viscous coefficient", fontsize=9)
         fig.tight_layout()
         os.makedirs(os.path.dirname(os.path.abspath(a.figure)), exist_ok=True)
-        fig.savefig(a.figure, dpi=110)
+        save_as(fig, a.figure, 110)
         print(f"\nwrote {a.figure}")
     return 0
 

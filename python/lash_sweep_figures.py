@@ -23,7 +23,7 @@ import os
 import sqlite3
 import sys
 
-EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+from lash_plotting import EXIT_FAIL, EXIT_OK, EXIT_USAGE, save_as
 RUNS = ("baseline", "compensated")
 COLOURS = {"baseline": "tab:red", "compensated": "tab:blue"}
 SKIP = {"window_start", "window_end", "kind"}
@@ -87,10 +87,10 @@ def panels(plt, count, cols, width, height):
 
 def save(plt, fig, out, name, dpi, written):
     fig.tight_layout()
-    p = os.path.join(out, name)
-    fig.savefig(p, dpi=dpi)
-    plt.close(fig)
-    written.append(p)
+    try:
+        written.append(save_as(fig, os.path.join(out, name), dpi))
+    finally:
+        plt.close(fig)
 
 
 def draw(meta, keys, rows, out, wanted, dpi):
