@@ -9,6 +9,8 @@
 // paper's printed (41) for comparison (docs/model.md §6.3). --limits adds each gain's stable interval;
 // --map writes OUT/stability_map.csv (p1,p2,stable,max_real_part) and OUT/stability_map.png
 // (python/lash_stability_map.py, run with /usr/bin/python3 or $LASH_PYTHON).
+// --sampled: the sampled-data loop as RealtimeCompensator runs it (stability_sampled.cpp,
+// lash/analysis/sampled_loop.hpp), schema "lash.stability.sampled/1".
 // JSON schema "lash.stability/1": docs/stability.md.
 // Exit status: 0 analysed (whatever the verdict), 1 the PNG could not be made (CSV written), 2 bad input.
 #include <cmath>
@@ -36,6 +38,7 @@
 #include "lash/io/output.hpp"
 #include "lash/io/scenario.hpp"
 #include "routh_report.hpp"
+#include "stability_sampled.hpp"
 #include "scenario_options.hpp"
 
 namespace {
@@ -59,6 +62,7 @@ struct StabilityOptions {
   std::vector<std::string> maps;
   std::string out;
   bool no_png = false;
+  cli::SampledOptions sampled;
 };
 
 double parse_number(const std::string& s, const std::string& what) {
@@ -105,6 +109,9 @@ MapAxis parse_map(const std::string& spec) {
 
 struct Setup {
   ControllerParams<double> params;
+  PlantParams<double> plant{};
+  sim::SensorParams sensors{};
+  double sample_rate = 0.0;  ///< the scenario's controller rate [Hz] (0: continuous)
   std::string source = "defaults";
   std::string preset = "paper_corrected";
   std::string gains = "sim";
@@ -123,14 +130,16 @@ Setup build_setup(const StabilityOptions& o) {
   if (!o.file.empty()) {
     const io::ScenarioFile f = o.overrides.load(o.file);
     s.params = f.scenario.controller;
+    s.plant = f.scenario.plant;
+    s.sensors = f.scenario.sensors;
+    s.sample_rate = f.scenario.simulation.sample_rate;
     s.source = o.file;
     s.preset = f.preset;
     s.gains = "file";
   } else {
     if (!o.overrides.sets.empty()) throw cli::UsageError("--set needs a scenario file (use --param NAME=VALUE without one)");
-    PlantParams<double> plant{};
-    apply_preset(s.preset, plant, s.params);
-    s.params.model = NominalModel<double>::from_plant(plant);
+    apply_preset(s.preset, s.plant, s.params);
+    s.params.model = NominalModel<double>::from_plant(s.plant);
   }
   if (!o.gains.empty()) {
     apply_gain_set(s.params, o.gains == "exp" ? PaperGainSet::experiment : PaperGainSet::simulation);
@@ -193,6 +202,15 @@ int run_stability(const StabilityOptions& o) {
   }
 
   const Setup s = build_setup(o);
+  if (o.sampled.enabled) {
+    const ErrorSystem es0(s.params, s.side);
+    const StabilityAssessment a0 = assess_stability(es0.characteristic_polynomial());
+    cli::SampledSetup ss{s.plant, s.params, s.sensors, s.sample_rate, s.side, s.source, s.preset, s.gains,
+                         to_string(a0.verdict)};
+    cli::SampledOptions so = o.sampled;
+    so.out = o.out;
+    return cli::run_sampled_stability(so, ss, o.json);
+  }
   const ErrorSystem es(s.params, s.side);
   const Polynomial P = es.characteristic_polynomial();
   const Polynomial Pdet = es.characteristic_polynomial_from_matrix();
@@ -364,6 +382,7 @@ lash::cli::Command lash::cli::add_stability(CLI::App& root) {
   sub->add_option("--map", opts->maps, "map axis P:lo:hi:n[:log]; give it twice (x then y)");
   sub->add_option("--out", opts->out, "folder for --map: stability_map.csv and stability_map.png");
   sub->add_flag("--no-png", opts->no_png, "with --map: write the CSV only");
+  opts->sampled.add_to(*sub);
   sub->footer(
       "Parameters: KP1 KD1 KP2 KD2 k1 k0 k2 k3 j Gk0 G Js Jm K N0 fm lambda v_s (j sets lambda = j v_s; Gk0 sets k0 = Gk0/G).\n"
       "Exit status: 0 analysed (any verdict), 1 PNG not made (CSV written), 2 bad input.");

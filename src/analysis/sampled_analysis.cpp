@@ -99,15 +99,16 @@ SampledAnalysis analyse_sampled(const SampledLoop& loop, int n_freq, double omeg
       const double s = g0 / (g0 - g1);
       const double w = w0 * std::pow(w1 / w0, s);
       const cd Lc = loop_gain(loop, w);
-      const double phi = std::arg(Lc);           // (-pi, pi]
-      const double pm = pi - std::fabs(phi);     // angle to -1 along the unit circle
+      // Phase margin: the angle between L and -1 at the crossover, pi - |arg L| in [0, pi] (the phase
+      // the loop may lose there before the curve passes through -1; the verdict says on which side it is).
+      const double pm = pi - std::fabs(std::arg(Lc));
       const double pm_deg = pm * 180.0 / pi;
       if (pm_deg < m.phase_margin) {
         m.phase_margin = pm_deg;
         m.crossover_frequency = w;
       }
-      // Extra delay tau that rotates L(w) onto -1: phi - w tau = -pi (mod 2 pi), tau >= 0.
-      double rot = wrap(phi + pi);
+      // Extra delay tau that rotates L(w) onto -1: arg L - w tau = -pi (mod 2 pi), tau >= 0.
+      double rot = wrap(std::arg(Lc) + pi);
       if (rot < 0) rot += 2 * pi;
       m.delay_margin = std::min(m.delay_margin, rot / w);
     }
