@@ -45,7 +45,7 @@ target_include_directories(lash_core INTERFACE
 
 # lash::lash ---------------------------------------------------------------------------------------------
 file(GLOB LASH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp
-                           ${PROJECT_SOURCE_DIR}/src/identify/*.cpp)
+                           ${PROJECT_SOURCE_DIR}/src/identify/*.cpp ${PROJECT_SOURCE_DIR}/src/tune/*.cpp)
 add_library(lash ${LASH_SOURCES})
 add_library(lash::lash ALIAS lash)
 target_compile_features(lash PUBLIC cxx_std_20)

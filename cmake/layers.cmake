@@ -4,5 +4,5 @@
 #   lash  lash::lash  simulation, analysis, identification and the generic integrators (Eigen, Boost)
 #   io    lash::io    scenario files and outputs (toml++, nlohmann-json)
 set(LASH_LAYER_core_DIRS core model control realtime)
-set(LASH_LAYER_lash_DIRS integrators sim analysis identify)
+set(LASH_LAYER_lash_DIRS integrators sim analysis identify tune)
 set(LASH_LAYER_io_DIRS io)

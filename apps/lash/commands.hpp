@@ -38,5 +38,6 @@ Command add_reproduce(CLI::App& root);  // cmd_reproduce.cpp
 Command add_routh(CLI::App& root);      // cmd_routh.cpp
 Command add_simulate(CLI::App& root);   // cmd_simulate.cpp
 Command add_stability(CLI::App& root);  // cmd_stability.cpp
+Command add_tune(CLI::App& root);       // cmd_tune.cpp
 
 }  // namespace lash::cli
