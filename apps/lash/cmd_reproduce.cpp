@@ -8,7 +8,13 @@
 //   DIR/transmission.csv          (Fig. 3: C/(K j0) against dtheta/j0, sigmoid and dead zones)
 //   DIR/metrics.json              (every run's metrics and status, and the claims)
 //   DIR/figures/*.png             (python/lash_figures.py, unless --no-figures)
-// and prints the table "claim | paper | baseline | compensated | verdict".
+// and prints the table "claim | paper | baseline | compensated | verdict". Beside them it runs the two
+// physical scenarios (physical-experiment.toml, physical-simulation.toml: the paper's actuator with the
+// physical load-torque scaling and gains from lash tune, each in its own preset; --set applies to them,
+// --preset does not) and writes
+//   DIR/physical/{physical-experiment,physical-simulation}/{baseline,compensated}.csv, run.json
+//   DIR/physical/metrics.json     (their metrics and claims, lash::sim::evaluate_physical_claims)
+// with a second table; --check covers those claims too.
 //
 // Exit status: 0 done; 1 the figure script failed, or --check and a claim failed; 2 bad input,
 // unwritable --out, or figures requested but python3/matplotlib missing (checked before running).
@@ -50,11 +56,19 @@ int run_reproduce(const ReproduceOptions& o) {
   std::vector<lash::io::ScenarioFile> files;
   files.push_back(o.overrides.load(*dir / "paper-simulation.toml"));
   files.push_back(o.overrides.load(*dir / "paper-experiment.toml"));
+  // The physical scenarios keep their own preset (they are tuned for it); --set applies.
+  lash::cli::ScenarioOverrides phys_overrides = o.overrides;
+  phys_overrides.preset.clear();
+  std::vector<lash::io::ScenarioFile> phys;
+  phys.push_back(phys_overrides.load(*dir / "physical-simulation.toml"));
+  phys.push_back(phys_overrides.load(*dir / "physical-experiment.toml"));
+  const fs::path phys_out = fs::path(o.out) / "physical";
 
   std::optional<fs::path> script;
   const std::string py = lash::cli::python_exe();
   if (!o.no_figures) script = lash::cli::require_figure_script("lash_figures.py");
   lash::io::prepare_outputs(o.out, files);
+  lash::io::prepare_outputs(phys_out, phys);
 
   // 2. Run (all four runs concurrently unless --serial), then write everything.
   std::cout << "running " << files[0].scenario.name << " and " << files[1].scenario.name
@@ -63,6 +77,10 @@ int run_reproduce(const ReproduceOptions& o) {
   const auto claims = lash::sim::evaluate_paper_claims(outcomes[1].claims_input(), outcomes[0].claims_input());
   lash::io::write_file_atomic(fs::path(o.out) / "transmission.csv", lash::io::transmission_csv());
   lash::io::write_outputs(o.out, outcomes, &claims);
+  const auto phys_outcomes = lash::io::run_scenario_files(phys, !o.serial);
+  const auto phys_claims =
+      lash::sim::evaluate_physical_claims(phys_outcomes[1].claims_input(), phys_outcomes[0].claims_input());
+  lash::io::write_outputs(phys_out, phys_outcomes, &phys_claims);
 
   // 3. Report.
   std::cout << "\n";
@@ -74,7 +92,12 @@ int run_reproduce(const ReproduceOptions& o) {
     for (const auto& s : outcomes)
       for (const auto& r : s.runs) std::cout << "  " << s.file.scenario.name << "/" << r.name << ": " << r.summary.behaviour() << "\n";
   }
-  std::cout << "\ndata in " << o.out << " (metrics.json, transmission.csv, <scenario>/{baseline,compensated}.csv, run.json)\n";
+  std::cout << "\nphysical load-torque scaling, gains from lash tune (" << phys[0].scenario.name << ", "
+            << phys[1].scenario.name << "; docs/tuning.md):\n\n";
+  for (const auto& s : phys_outcomes) lash::cli::print_run_summary(std::cout, s);
+  std::cout << "\n";
+  lash::cli::print_claims(std::cout, phys_claims);
+  std::cout << "\ndata in " << o.out << " (metrics.json, transmission.csv, <scenario>/{baseline,compensated}.csv, run.json; physical/)\n";
 
   int rc = 0;
   if (script) {
@@ -94,6 +117,11 @@ int run_reproduce(const ReproduceOptions& o) {
     for (const auto& c : claims)
       if (!c.passed) {
         std::cerr << "lash: --check: claim failed: " << c.name << "\n";
+        rc = 1;
+      }
+    for (const auto& c : phys_claims)
+      if (!c.passed) {
+        std::cerr << "lash: --check: physical claim failed: " << c.name << "\n";
         rc = 1;
       }
   }

@@ -100,6 +100,33 @@ bool measure(ClaimResult& c, const Pair& p, Get get) {
   return both_completed(p) && c.baseline && c.compensated;
 }
 
+/// Stability (docs/model.md §5.5): every run completes and its error envelope does not grow.
+ClaimResult stability_claim(const Pair& reg, const Pair& trk, const char* paper_text) {
+  ClaimResult c;
+  c.name = "error envelope growth [-]";
+  c.paper = paper_text;
+  c.criterion = fmt("every run completes and growth <= %g (max |e_s| last period / first steady period)",
+                    kGrowingOscillationThreshold);
+  c.baseline = trk.b ? trk.b->envelope_growth : std::nullopt;
+  c.compensated = trk.c ? trk.c->envelope_growth : std::nullopt;
+  const auto ok = [](const RunSummary* r) {
+    return r && r->completed() && (!r->envelope_growth || *r->envelope_growth <= kGrowingOscillationThreshold);
+  };
+  c.passed = ok(trk.b) && ok(trk.c) && ok(reg.b) && ok(reg.c);
+  std::string n;
+  const auto add = [&](const char* label, const RunSummary* r) {
+    if (!r) return;
+    const std::string b = r->behaviour();
+    if (b != "completed") n += std::string(n.empty() ? "" : "; ") + label + ": " + b;
+  };
+  add("tracking baseline", trk.b);
+  add("tracking compensated", trk.c);
+  add("regulation baseline", reg.b);
+  add("regulation compensated", reg.c);
+  c.note = n;
+  return c;
+}
+
 }  // namespace
 
 std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking) {
@@ -161,32 +188,32 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
     }
     out.push_back(std::move(c));
   }
+  out.push_back(stability_claim(reg, trk, "stable, no growing oscillation (docs/model.md §5.5: needs s_out = -1)"));
+  return out;
+}
+
+std::vector<ClaimResult> evaluate_physical_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking) {
+  std::vector<ClaimResult> out;
+  const Pair reg = pair_of(regulation), trk = pair_of(tracking);
   {
-    // Stability (docs/model.md §5.5): the tracking-error envelope of the compensated tracking run.
     ClaimResult c;
-    c.name = "error envelope growth [-]";
-    c.paper = "stable, no growing oscillation (docs/model.md §5.5: needs s_out = -1)";
-    c.criterion = fmt("every run completes and growth <= %g (max |e_s| last period / first steady period)",
-                      kGrowingOscillationThreshold);
-    c.baseline = trk.b ? trk.b->envelope_growth : std::nullopt;
-    c.compensated = trk.c ? trk.c->envelope_growth : std::nullopt;
-    const auto ok = [](const RunSummary* r) {
-      return r && r->completed() && (!r->envelope_growth || *r->envelope_growth <= kGrowingOscillationThreshold);
-    };
-    c.passed = ok(trk.b) && ok(trk.c) && ok(reg.b) && ok(reg.c);
-    std::string n;
-    const auto add = [&](const char* label, const RunSummary* r) {
-      if (!r) return;
-      const std::string b = r->behaviour();
-      if (b != "completed") n += std::string(n.empty() ? "" : "; ") + label + ": " + b;
-    };
-    add("tracking baseline", trk.b);
-    add("tracking compensated", trk.c);
-    add("regulation baseline", reg.b);
-    add("regulation compensated", reg.c);
-    c.note = n;
+    c.name = "regulation static error [rad]";
+    c.paper = "(physical scaling, tuned gains)";
+    c.criterion = fmt("both stable and compensated < %g x baseline", kPhysicalStaticRatio);
+    c.passed = measure(c, reg, [](const Metrics& m) { return m.static_error; }) &&
+               *c.compensated < kPhysicalStaticRatio * *c.baseline;
     out.push_back(std::move(c));
   }
+  {
+    ClaimResult c;
+    c.name = "tracking max |e_s| [rad]";
+    c.paper = "(physical scaling, tuned gains)";
+    c.criterion = "both stable and compensated < baseline";
+    c.passed = measure(c, trk, [](const Metrics& m) { return std::optional<double>(m.max_abs_e_s); }) &&
+               *c.compensated < *c.baseline;
+    out.push_back(std::move(c));
+  }
+  out.push_back(stability_claim(reg, trk, "stable (physical scaling, tuned gains)"));
   return out;
 }
 

@@ -70,4 +70,12 @@ struct ClaimResult {
 /// Check every claim. `regulation` is the paper-experiment pair, `tracking` the paper-simulation pair.
 std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking);
 
+/// The physical scenarios (the paper's actuator with the physical load-torque scaling and tuned gains,
+/// scenarios/physical-{experiment,simulation}.toml; docs/tuning.md) must show:
+///   regulation static error: both loops stable and compensated < kPhysicalStaticRatio x baseline;
+///   tracking max |e_s|: compensated < baseline;
+///   stability: every run completes and its error envelope does not grow (as for the paper's runs).
+inline constexpr double kPhysicalStaticRatio = 0.1;
+std::vector<ClaimResult> evaluate_physical_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking);
+
 }  // namespace lash::sim
