@@ -64,12 +64,18 @@ std::optional<Gains<double>> place_base_loop(const ControllerParams<double>& c, 
 std::optional<StartingPoint> initial_gains(const ControllerParams<double>& c, double rate, double estimator_bandwidth) {
   StartingPoint sp;
   const double filt = std::min({c.filters.omega_f, c.filters.omega_a, estimator_bandwidth});
-  sp.omega_inner = std::min(2 * pi * rate / 100.0, filt / 2.0);
-  sp.omega_outer = sp.omega_inner / 4.0;
-  for (int i = 0; i < 12; ++i, sp.omega_outer /= 2) {
-    if (auto g = place_base_loop(c, sp.omega_inner, sp.omega_outer, sp.zeta)) {
-      sp.gains = *g;
-      return sp;
+  const double w_rule = std::min(2 * pi * rate / 100.0, filt / 2.0);
+  // The rule's pair first; then slower and faster inner pairs (never above filt / 2) and outer pairs
+  // from wi / 4 towards wi / 64 and up to wi: the first that places the poles with positive gains.
+  for (double fi : {1.0, 0.5, 1.5, 2.0, 0.25}) {
+    const double wi = std::min(w_rule * fi, filt / 2.0);
+    for (double fo : {0.25, 0.125, 0.0625, 0.03125, 0.015625, 0.5, 1.0}) {
+      if (auto g = place_base_loop(c, wi, wi * fo, sp.zeta)) {
+        sp.gains = *g;
+        sp.omega_inner = wi;
+        sp.omega_outer = wi * fo;
+        return sp;
+      }
     }
   }
   return std::nullopt;

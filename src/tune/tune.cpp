@@ -261,9 +261,19 @@ TuneResult tune(const sim::Scenario& sc, const TuneOptions& o) {
     R.history.push_back(best);
     return J;
   };
-  const NelderMeadResult nm = nelder_mead(cost, to_x(first), std::log(2.0), o.max_evaluations, 1e-4, 1e-3);
-  R.evaluations = nm.evaluations;
-  R.iterations = nm.iterations;
+  // Nelder-Mead, restarted from its best point with a fresh simplex (half the step) while the budget
+  // lasts: a collapsed simplex then gets out of a narrow valley.
+  NelderMeadResult nm;
+  nm.x = to_x(first);
+  nm.f = best;
+  double step = std::log(2.0);
+  while (R.evaluations < o.max_evaluations) {
+    NelderMeadResult r = nelder_mead(cost, nm.x, step, o.max_evaluations - R.evaluations, 1e-4, 1e-3);
+    R.evaluations += r.evaluations;
+    R.iterations += r.iterations;
+    if (r.f < nm.f || R.iterations == r.iterations) nm = r;
+    step = std::max(step / 2, 0.05);
+  }
   const GainSet tuned = nm.f < std::min(R.scenario.cost, R.start.cost) ? of_x(nm.x) : first;
   R.tuned = evaluate(sc, tuned, o, itae0, tv0);
   R.tuned_scenario = sc;

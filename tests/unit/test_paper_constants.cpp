@@ -232,6 +232,39 @@ TEST(PaperConstants, OwnActuatorsDifferFromThePapersInEveryValue) {
   EXPECT_NEAR(b.simulation.duration, lash::excitation_duration(b.reference.excitation), 1e-9);
 }
 
+// The paper's actuators with the physical load-torque scaling and gains from lash tune
+// (docs/tuning.md): the plant is the paper's, the scaling physical, the gains are not the paper's.
+struct PhysicalCase {
+  const char* name;
+  bool experiment;  ///< the experiment's actuator (K, j0 of docs/model.md §7.2), else the simulation's
+};
+constexpr PhysicalCase kPhysical[] = {{"physical-experiment", true}, {"physical-simulation", false}};
+
+TEST(PaperConstants, PhysicalScenariosArePapersActuatorsWithTunedGains) {
+  for (const PhysicalCase& c : kPhysical) {
+    SCOPED_TRACE(c.name);
+    const auto f = lash::io::load_scenario_file(std::filesystem::path(LASH_SCENARIO_DIR) / (std::string(c.name) + ".toml"));
+    const Scenario& s = f.scenario;
+    EXPECT_EQ(f.preset, "physical");
+    const auto& p = s.plant;
+    EXPECT_EQ(p.Jm, paper::Jm);
+    EXPECT_EQ(p.fm, paper::fm);
+    EXPECT_EQ(p.Js, paper::Js);
+    EXPECT_EQ(p.N0, paper::N0);
+    EXPECT_EQ(p.friction.a0, paper::a0);
+    EXPECT_EQ(p.friction.a1, paper::a1);
+    EXPECT_EQ(p.friction.a2, paper::a2);
+    EXPECT_EQ(p.K, c.experiment ? paper::experiment::K : paper::simulation::K);
+    EXPECT_EQ(p.backlash.j0, c.experiment ? paper::experiment::j0 : paper::simulation::j0);
+    EXPECT_EQ(p.load_torque_scaling, lash::LoadTorqueScaling::physical);
+    EXPECT_EQ(s.controller.model.load_torque_scaling, lash::LoadTorqueScaling::physical);
+    EXPECT_EQ(s.controller.model.K, p.K);
+    EXPECT_NE(s.controller.gains.KP1, c.experiment ? paper::experiment::KP1 : paper::simulation::KP1);
+    EXPECT_NE(s.controller.gains.KP2, c.experiment ? paper::experiment::KP2 : paper::simulation::KP2);
+    EXPECT_EQ(s.is_tracking(), !c.experiment);
+  }
+}
+
 // Every file in scenarios/ is covered above (a new one must be added here).
 TEST(PaperConstants, EveryShippedScenarioIsChecked) {
   int n = 0;
@@ -241,10 +274,11 @@ TEST(PaperConstants, EveryShippedScenarioIsChecked) {
       bool listed = false;
       for (const ShippedCase& c : kShipped) listed = listed || stem == c.name;
       for (const char* own : kOwnActuators) listed = listed || stem == own;
-      EXPECT_TRUE(listed) << stem << ".toml is not in kShipped or kOwnActuators";
+      for (const PhysicalCase& c : kPhysical) listed = listed || stem == c.name;
+      EXPECT_TRUE(listed) << stem << ".toml is not in kShipped, kOwnActuators or kPhysical";
       ++n;
     }
-  EXPECT_EQ(n, static_cast<int>(std::size(kShipped) + std::size(kOwnActuators)));
+  EXPECT_EQ(n, static_cast<int>(std::size(kShipped) + std::size(kOwnActuators) + std::size(kPhysical)));
 }
 
 }  // namespace

@@ -10,7 +10,10 @@
 // c0 gives KP2 and c1 gives KD2 as functions of KP1, and c2 is one scalar equation in KP1, solved by
 // a log-spaced scan and bisection. The bandwidth rule: wi = min(2 pi f_s / 100, min(omega_f, omega_a,
 // estimator bandwidths) / 2) (well inside the sample rate f_s and the law's filters), wo = wi / 4, both
-// pairs damped zeta = 0.8; when no positive gains solve it, wo is halved (up to 12 times).
+// pairs damped zeta = 0.8; when no positive gains solve it, wo = wi / 8 ... wi / 64, wi / 2, wi, then the
+// same with wi x 0.5, 1.5, 2, 0.25 (capped at the filter limit). The outer pair cannot be placed below
+// about the load's reflected-stiffness frequency (the terms (fm + KD1) N0 of A1 then exceed the target),
+// so a stiff drive may have no solution: the scenario's gains are then the start.
 // k1 and the observer gains are kept from the scenario. Not real-time code.
 #include <optional>
 
