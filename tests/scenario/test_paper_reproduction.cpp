@@ -114,3 +114,20 @@ TEST(PaperLiteral, OuterLoopSignPlusOneGivesGrowingOscillation) {
 }
 
 }  // namespace
+
+// The physical scenarios (paper actuators, physical load-torque scaling, gains from lash tune): both
+// loops complete without a growing oscillation, the compensated static error is below 10 % of the
+// baseline's and the compensated tracking error below the baseline's (docs/tuning.md).
+TEST(PhysicalScenarios, TunedGainsMeetTheCriteria) {
+  const Pair reg = run_pair("physical-experiment.toml");
+  const Pair trk = run_pair("physical-simulation.toml");
+  ASSERT_TRUE(reg.baseline.completed() && reg.compensated.completed());
+  ASSERT_TRUE(trk.baseline.completed() && trk.compensated.completed());
+  ASSERT_TRUE(reg.mb.static_error && reg.mc.static_error);
+  EXPECT_LT(*reg.mc.static_error, lash::sim::kPhysicalStaticRatio * *reg.mb.static_error);
+  EXPECT_LT(trk.mc.max_abs_e_s, trk.mb.max_abs_e_s);
+  const auto claims = lash::sim::evaluate_physical_claims({reg.baseline, reg.compensated}, {trk.baseline, trk.compensated});
+  ASSERT_EQ(claims.size(), 3u);
+  for (const auto& c : claims) EXPECT_TRUE(c.passed) << c.name << ": " << c.criterion << " " << c.note;
+  RecordProperty("static_error_ratio", std::to_string(*reg.mc.static_error / *reg.mb.static_error));
+}

@@ -14,8 +14,6 @@
 #include <cmath>
 #include <complex>
 #include <vector>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "lash/analysis/sampled_loop.hpp"
@@ -92,7 +90,6 @@ TEST(SampledLoop, EigenvaluesConvergeToContinuousAtFirstOrder) {
         EXPECT_GT(order, 0.85) << i;
         EXPECT_LT(order, 1.15) << i;
       }
-      if (std::getenv("LASH_DEBUG")) for (double e : err) std::printf("err %g\n", e);
       EXPECT_LT(err.back(), 0.015);
       RecordProperty("error_64kHz_delay" + std::to_string(delay), std::to_string(err.back()));
     }
@@ -189,7 +186,6 @@ Measured simulate(LoopSetup s, double rate, double t0, double t1, bool kick) {
     }
     if (!std::isfinite(xp[PlantIndex::dtheta_s]) || std::fabs(xp[PlantIndex::dtheta_s] - v) > 0.5) {
       out.finite = false;  // left the sliding region (or diverged)
-      if (std::getenv("LASH_DEBUG")) std::printf("left at t=%g v=%g\n", t, xp[PlantIndex::dtheta_s]);
       break;
     }
     const double a = xp[PlantIndex::dtheta_s] - v_prev;
@@ -212,9 +208,6 @@ Measured simulate(LoopSetup s, double rate, double t0, double t1, bool kick) {
   }
   // Least-squares slope of log peak against time; frequency from the mean peak spacing.
   const double N = static_cast<double>(t_peak.size());
-  if (std::getenv("LASH_DEBUG")) {
-    std::printf("peaks %zu\n", t_peak.size());
-  }
   if (N < 10) return out;
   double st = 0, sa = 0, stt = 0, sta = 0;
   for (std::size_t i = 0; i < t_peak.size(); ++i) {
@@ -225,7 +218,6 @@ Measured simulate(LoopSetup s, double rate, double t0, double t1, bool kick) {
   }
   out.sigma = (N * sta - st * sa) / (N * stt - st * st);
   out.omega = 2 * pi * (N - 1) / (t_peak.back() - t_peak.front());
-  if (std::getenv("LASH_DEBUG")) std::printf("sigma %g omega %g\n", out.sigma, out.omega);
   return out;
 }
 
