@@ -100,7 +100,8 @@ int run_sampled_stability(const SampledOptions& o, const SampledSetup& s, bool a
                   {"delay_margin_samples", number_or_null(m.delay_margin / T)},
                   {"modulus_margin", m.modulus_margin},
                   {"modulus_frequency", m.modulus_frequency},
-                  {"open_loop_unstable", m.open_loop_unstable}};
+                  {"open_loop_unstable", m.open_loop_unstable},
+                  {"open_loop_on_circle", m.open_loop_on_circle}};
 
   std::ostringstream t;
   t << "lash stability --sampled: " << s.source << ", preset " << s.preset << ", gains " << s.gains << "\n";
@@ -132,7 +133,7 @@ int run_sampled_stability(const SampledOptions& o, const SampledSetup& s, bool a
   for (const cd& p : a.continuous) t << " " << fmt_complex(p, 5);
   t << "\n  error system (40) verdict: " << s.continuous_verdict << "\n";
   t << "\nMargins, loop broken at the torque input (L = -C (zI - A)^-1 B; " << m.open_loop_unstable
-    << " open-loop eigenvalue(s) outside the unit circle):\n";
+    << " open-loop eigenvalue(s) outside the unit circle, " << m.open_loop_on_circle << " on it):\n";
   t << "  gain margin     " << (std::isfinite(m.gain_margin) ? fmt_g(20 * std::log10(m.gain_margin), 4) + " dB at " +
                                                                   fmt_g(m.gain_margin_frequency, 4) + " rad/s"
                                                             : std::string("infinite (no phase crossover)"));

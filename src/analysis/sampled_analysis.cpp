@@ -66,8 +66,12 @@ SampledAnalysis analyse_sampled(const SampledLoop& loop, int n_freq, double omeg
   if (!a.modes.empty()) a.slowest = a.modes.front();
   a.continuous = eigenvalues(loop.Acont);
   std::sort(a.continuous.begin(), a.continuous.end(), [](cd x, cd y) { return x.real() > y.real(); });
-  for (const cd& z : eigenvalues(loop.A))
-    if (std::abs(z) > 1.0 + 1e-9) ++a.margins.open_loop_unstable;
+  // Open-loop eigenvalues: the rigid-body double integrator sits at z = 1, which rounding moves by
+  // about sqrt(machine epsilon); within 1e-6 of the unit circle counts as on it.
+  for (const cd& z : eigenvalues(loop.A)) {
+    if (std::abs(z) > 1.0 + 1e-6) ++a.margins.open_loop_unstable;
+    else if (std::abs(z) >= 1.0 - 1e-6) ++a.margins.open_loop_on_circle;
+  }
 
   // Frequency response, log-spaced up to the Nyquist frequency.
   const double w_hi = pi / loop.T;

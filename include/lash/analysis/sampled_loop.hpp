@@ -99,7 +99,8 @@ struct LoopMargins {
   double delay_margin = std::numeric_limits<double>::infinity();  ///< extra delay to instability [s]
   double modulus_margin = 0.0;      ///< min |1 + L| over the grid
   double modulus_frequency = 0.0;   ///< [rad/s]
-  int open_loop_unstable = 0;       ///< eigenvalues of A with |z| > 1
+  int open_loop_unstable = 0;       ///< eigenvalues of A with |z| > 1 + 1e-6
+  int open_loop_on_circle = 0;      ///< eigenvalues of A within 1e-6 of the unit circle (integrators)
 };
 
 struct FrequencyResponse {
