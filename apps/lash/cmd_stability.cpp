@@ -354,10 +354,7 @@ int run_stability(const StabilityOptions& o) {
     j["map"] = mj;
   }
 
-  if (o.json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::cout << text.str();
+  cli::print_report(o.json, j, text.str());
   return status;
 }
 

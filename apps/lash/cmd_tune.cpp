@@ -211,10 +211,7 @@ int run_tune(const TuneCliOptions& o) {
     }
   }
   text << "\n";
-  if (o.json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::cout << text.str();
+  cli::print_report(o.json, j, text.str());
   return status;
 }
 

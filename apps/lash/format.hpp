@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -39,6 +40,14 @@ inline nlohmann::json complex_list_json(const std::vector<std::complex<double>>&
   nlohmann::json a = nlohmann::json::array();
   for (const auto& x : z) a.push_back({{"re", x.real()}, {"im", x.imag()}});
   return a;
+}
+
+/// A subcommand's report on stdout: the JSON (indented by 2) with --json, else the text.
+inline void print_report(bool as_json, const nlohmann::json& j, const std::string& text) {
+  if (as_json)
+    std::cout << j.dump(2) << "\n";
+  else
+    std::cout << text;
 }
 
 }  // namespace lash::cli

@@ -180,10 +180,7 @@ int run_sampled_stability(const SampledOptions& o, const SampledSetup& s, bool a
     j["files"] = files;
     io::write_file_atomic(dir / "sampled.json", j.dump(2) + "\n");
   }
-  if (as_json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::cout << t.str();
+  print_report(as_json, j, t.str());
   return status;
 }
 

@@ -25,10 +25,8 @@ Scenario shipped(const std::string& name) {
   return lash::io::load_scenario_file(std::filesystem::path(LASH_SCENARIO_DIR) / (name + ".toml")).scenario;
 }
 
-/// Values common to both experiments of the paper: plant inertias, friction, observers, filters, step.
-void expect_common(const Scenario& s, const std::string& what) {
-  SCOPED_TRACE(what);
-  const auto& p = s.plant;
+/// The paper's plant inertias, ratio and friction (both experiments).
+void expect_paper_plant(const lash::PlantParams<double>& p) {
   EXPECT_EQ(p.Jm, paper::Jm);
   EXPECT_EQ(p.fm, paper::fm);
   EXPECT_EQ(p.Js, paper::Js);
@@ -40,6 +38,13 @@ void expect_common(const Scenario& s, const std::string& what) {
   EXPECT_EQ(p.friction.eps, paper::eps);
   EXPECT_EQ(p.friction.G, paper::G);
   EXPECT_EQ(p.friction.lambda, paper::lambda);
+}
+
+/// Values common to both experiments of the paper: plant inertias, friction, observers, filters, step.
+void expect_common(const Scenario& s, const std::string& what) {
+  SCOPED_TRACE(what);
+  const auto& p = s.plant;
+  expect_paper_plant(p);
   const auto& c = s.controller;
   // The controller's nominal model is the plant's.
   using Model = lash::NominalModel<double>;
@@ -247,13 +252,7 @@ TEST(PaperConstants, PhysicalScenariosArePapersActuatorsWithTunedGains) {
     const Scenario& s = f.scenario;
     EXPECT_EQ(f.preset, "physical");
     const auto& p = s.plant;
-    EXPECT_EQ(p.Jm, paper::Jm);
-    EXPECT_EQ(p.fm, paper::fm);
-    EXPECT_EQ(p.Js, paper::Js);
-    EXPECT_EQ(p.N0, paper::N0);
-    EXPECT_EQ(p.friction.a0, paper::a0);
-    EXPECT_EQ(p.friction.a1, paper::a1);
-    EXPECT_EQ(p.friction.a2, paper::a2);
+    expect_paper_plant(p);
     EXPECT_EQ(p.K, c.experiment ? paper::experiment::K : paper::simulation::K);
     EXPECT_EQ(p.backlash.j0, c.experiment ? paper::experiment::j0 : paper::simulation::j0);
     EXPECT_EQ(p.load_torque_scaling, lash::LoadTorqueScaling::physical);
