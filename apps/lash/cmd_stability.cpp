@@ -201,6 +201,11 @@ int run_stability(const StabilityOptions& o) {
     for (std::string t; std::getline(ss, t, ',');) limit_params.push_back(parse_param_name(t, "--limit-params"));
   }
 
+  const cli::SampledOptions& so0 = o.sampled;
+  if (so0.enabled && (!o.maps.empty() || o.limits))
+    throw cli::UsageError("--sampled cannot be combined with --map or --limits (they analyse the continuous loop)");
+  if (!so0.enabled && (so0.rate > 0 || so0.ideal_sensors || so0.velocity > 0 || so0.no_figures || so0.delay != 1))
+    throw cli::UsageError("--rate, --delay, --ideal-sensors, --velocity and --no-figures need --sampled");
   const Setup s = build_setup(o);
   if (o.sampled.enabled) {
     const ErrorSystem es0(s.params, s.side);

@@ -11,6 +11,8 @@ expect_lash "negative --delay" 2 stability --sampled --delay -1
 expect_lash "zero --rate" 2 stability --sampled --rate 0
 expect_lash "rate too low for the estimators" 2 stability --sampled "$EXP" --rate 100
 expect_stderr "names the field" "motor_filter.bandwidth"
+expect_lash "--rate without --sampled" 2 stability "$EXP" --rate 500
+expect_lash "--sampled with --limits" 2 stability "$EXP" --sampled --limits
 
 # the paper's experiment: stable at 1 kHz with a one-sample delay, unstable at 400 Hz (the test
 # SampledLoop.SimulationDivergesWhereUnstableAndDecaysAtTheModesRate runs both)
