@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(GNUInstallDirs)
+include(${PROJECT_SOURCE_DIR}/cmake/sanitizers.cmake)  # LASH_SANITIZE, LASH_BUILD_FUZZERS
 
 # The layers (docs/packaging.md), each a target and a component of find_package(lash):
 #   lash::core  lash_core  INTERFACE, C++17, standard library only: include/lash/{core,model,control,realtime}
@@ -29,7 +30,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # Warnings for our own targets only (not forced on consumers).
 add_library(lash_warnings INTERFACE)
-target_compile_options(lash_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-restrict)
+target_compile_options(lash_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # lash::core ---------------------------------------------------------------------------------------------
 set(LASH_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)

@@ -55,11 +55,23 @@ void out(const char* s) { std::fputs(s, stdout); }
 }  // namespace
 #endif
 
+#if defined(LASH_FW_STEP_COST)
+#include "step_cost.hpp"  // instructions and stack of every step (run_firmware_test.sh cost)
+extern "C" void lash_fw_cost_report() { lash_fw_cost::report(out); }
+#endif
+
 extern "C" __attribute__((noinline)) void lash_fw_step(lash::RealtimeCompensator<float>& c,
                                                      const lash::Measurement<float>& m,
                                                      const lash::ReferenceSample<float>& r,
                                                      lash::Command<float>& cmd) noexcept {
+#if defined(LASH_FW_STEP_COST)
+  const std::uint32_t sp = lash_fw_cost::stack_pointer();
+  lash_fw_cost::begin();
+  c.step(m, r, cmd);  // the hot-path form, into the caller's Command
+  lash_fw_cost::end(sp);
+#else
   cmd = c.step(m, r);
+#endif
 }
 
 extern "C" __attribute__((noinline)) lash::RlsStatus lash_fw_rls_update(lash::FrictionRls<float>& r, float y,

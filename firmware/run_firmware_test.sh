@@ -8,6 +8,11 @@
 #       run the cross-compiled harness under qemu-system-arm -M mps2-an386 (Cortex-M4F) with
 #       semihosting and compare its checksums with the host float run of the same source: the
 #       compensator's (bit-identical, or within 1e-4 relative: libm) and the RLS's (bit-identical).
+#   run_firmware_test.sh cost <src-dir> <out-dir> <max-instructions> <max-stack-bytes>
+#       cross-compile the harness with -DLASH_FW_STEP_COST (firmware/step_cost.hpp) over the whole paper
+#       experiment (40000 samples = 20 s at 2 kHz), run it under qemu -icount shift=10, and check the
+#       exact instruction count of the worst step and its stack use against the budgets (the static
+#       -fstack-usage figures of the step's functions are printed too).
 set -uo pipefail
 mode=$1 src=$2 out=$3
 SKIP=77
@@ -136,8 +141,43 @@ qemu)
   echo "FAIL: checksums differ (target $tc, host $hc)"
   exit 1
   ;;
+cost)
+  max_insn=$4 max_stack=$5
+  for t in arm-none-eabi-g++ arm-none-eabi-gcc qemu-system-arm; do
+    command -v "$t" >/dev/null || { echo "SKIP: $t not found"; exit $SKIP; }
+  done
+  [[ -f "$out/harness.elf" ]] || { echo "SKIP: $out/harness.elf missing (cross build skipped or failed)"; exit $SKIP; }
+  qemu-system-arm -M help | grep -q '^mps2-an386' || { echo "SKIP: this qemu has no mps2-an386 board"; exit $SKIP; }
+  c="$out/cost"
+  mkdir -p "$c"
+  COST=(-DLASH_FW_STEP_COST -DLASH_FW_SAMPLES=40000 -DLASH_FW_ICOUNT_SHIFT=10)
+  (cd "$c" && arm-none-eabi-g++ "${CFLAGS[@]}" "${COST[@]}" -fstack-usage -c "$src/firmware/harness.cpp" -o harness.o &&
+     arm-none-eabi-g++ "${CFLAGS[@]}" "${COST[@]}" -c "$src/firmware/startup_cortex_m.cpp" -o startup.o) ||
+    { echo "FAIL: cross-compilation (cost build)"; exit 1; }
+  arm-none-eabi-gcc "${LDFLAGS[@]}" "$c/harness.o" "$c/startup.o" -lm -o "$c/harness_cost.elf" ||
+    { echo "FAIL: link (cost build)"; exit 1; }
+  echo "static stack (-fstack-usage, bytes) of the step's functions:"
+  grep -E "step|lash_fw_step|fast_tanh|next" "$c/harness.su" | sed 's/^/  /' || true
+  result=$(timeout 600 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
+           -icount shift=10 -semihosting-config enable=on,target=native -kernel "$c/harness_cost.elf" 2>&1)
+  rc=$?
+  echo "$result"
+  [[ $rc -eq 0 ]] || { echo "FAIL: the cost harness failed on the target (exit $rc)"; exit 1; }
+  line=$(grep '^lash-fw-cost ' <<<"$result")
+  get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<"$line"; }
+  samples=$(get samples) calib=$(get calibration) imax=$(get insn_max) imean=$(get insn_mean) imin=$(get insn_min)
+  stack=$(get stack_max) worst=$(get worst_sample)
+  [[ "$samples" == 40000 ]] || { echo "FAIL: expected 40000 measured steps, got '$samples'"; exit 1; }
+  [[ "$calib" == 1000 ]] || { echo "FAIL: calibration: 1000 nops counted as '$calib' (the count is not exact)"; exit 1; }
+  echo "STEP COST (Cortex-M4F, -Os, qemu -icount): instructions per step min $imin, mean $imean, max $imax" \
+       "(sample $worst of 40000); stack $stack B; budgets $max_insn instructions, $max_stack B"
+  fail=0
+  [[ "$imax" -le "$max_insn" ]] || { echo "FAIL: worst step $imax instructions > budget $max_insn"; fail=1; }
+  [[ "$stack" -le "$max_stack" ]] || { echo "FAIL: step stack $stack B > budget $max_stack B"; fail=1; }
+  exit $fail
+  ;;
 *)
-  echo "usage: $0 cross|qemu <src-dir> <out-dir> [host-harness]"
+  echo "usage: $0 cross|qemu|cost <src-dir> <out-dir> [host-harness | max-instructions max-stack-bytes]"
   exit 2
   ;;
 esac

@@ -7,6 +7,7 @@
 #                              the friction RLS on a deterministic sequence) built for the host, run.
 #   firmware.cortex_m4f_build  cross-compiled with arm-none-eabi-g++ for Cortex-M4F; prints the code size
 #                              of the step and of the RLS update. SKIPPED (exit 77) when the toolchain is missing.
+#   firmware.cortex_m4f_step_cost  instructions and stack per step under qemu -icount, against a budget (below).
 #   firmware.cortex_m4f_qemu   run under qemu-system-arm -M mps2-an386 with semihosting; the float
 #                              checksum of the compensator must match the host run, and the RLS estimates
 #                              (theta_hex) must be bit-identical to it. SKIPPED when qemu is missing.
@@ -48,3 +49,15 @@ add_test(NAME firmware.cortex_m4f_qemu
          COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/run_firmware_test.sh qemu ${PROJECT_SOURCE_DIR} ${LASH_FW_OUT}
                  $<TARGET_FILE:lash_fw_harness_host>)
 set_tests_properties(firmware.cortex_m4f_qemu PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED lash_fw_elf TIMEOUT 300)
+
+# firmware.cortex_m4f_step_cost: the exact instruction count and the stack of every
+# RealtimeCompensator<float>::step over the whole paper experiment (40000 samples, 20 s at 2 kHz) under
+# qemu -icount (firmware/step_cost.hpp), checked against the budgets below. Measured (docs/realtime.md,
+# "Cost per step"): worst step 774 instructions (the first, which starts the estimators; 629 after it),
+# mean 477, stack 420 B. Budgets: about +55 % on each, room for the modes still being added to the step.
+set(LASH_FW_STEP_INSN_BUDGET 1200)
+set(LASH_FW_STEP_STACK_BUDGET 640)
+add_test(NAME firmware.cortex_m4f_step_cost
+         COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/run_firmware_test.sh cost ${PROJECT_SOURCE_DIR} ${LASH_FW_OUT}
+                 ${LASH_FW_STEP_INSN_BUDGET} ${LASH_FW_STEP_STACK_BUDGET})
+set_tests_properties(firmware.cortex_m4f_step_cost PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED lash_fw_elf TIMEOUT 900)

@@ -10,8 +10,9 @@
 //   DIR/figures/*.png             (python/lash_figures.py, unless --no-figures)
 // and prints the table "claim | paper | baseline | compensated | verdict".
 //
-// Exit status: 0 done; 1 the figure script failed, or --check and a claim failed; 2 bad input,
-// unwritable --out, or figures requested but python3/matplotlib missing (checked before running).
+// Exit status: 0 done; 1 the figure script failed, or --check and a claim failed; 2 bad input, or
+// figures requested but python3/matplotlib missing (checked before running); 3 --out or a file cannot
+// be written; 128 + signal when interrupted (temporaries removed, lash/io/interrupt.hpp).
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -112,7 +113,8 @@ lash::cli::Command lash::cli::add_reproduce(CLI::App& root) {
   opts->overrides.add_to(*sub, "paper_literal | paper_corrected (default) | physical",
                          "override one key in both scenarios, e.g. --set simulation.duration=5 (repeatable)");
   sub->footer(
-      "Exit status: 0 done; 1 figure script failed or (--check) a claim failed; 2 bad input, unwritable --out,\n"
-      "or python3 + matplotlib missing without --no-figures (checked before anything runs).");
+      "Exit status: 0 done; 1 figure script failed or (--check) a claim failed; 2 bad input, or python3 +\n"
+      "matplotlib missing without --no-figures (checked before anything runs); 3 --out or a file cannot be\n"
+      "written; 128 + N killed by signal N (SIGINT 130, SIGTERM 143; temporaries removed, nothing partial).");
   return make_command(sub, opts, &run_reproduce);
 }

@@ -6,10 +6,6 @@
 // cross-check. JSON schema "lash.routh/1": docs/stability.md.
 // Exit status: 0 analysed (whatever the verdict), 2 bad input (degree 0, a leading or trailing zero
 // coefficient, a non-finite or unparsable coefficient).
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,6 +14,7 @@
 
 #include "commands.hpp"
 #include "lash/analysis/routh.hpp"
+#include "lash/io/polynomial_args.hpp"
 #include "routh_report.hpp"
 
 namespace {
@@ -27,27 +24,8 @@ struct RouthOptions {
   bool json = false;
 };
 
-double parse_coefficient(const std::string& s, std::size_t index) {
-  const char* b = s.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(b, &end);
-  if (end == b || *end != '\0')
-    throw lash::cli::UsageError("coefficient " + std::to_string(index) + ": not a number (" + s + ")");
-  if (!std::isfinite(v) || errno == ERANGE)
-    throw lash::cli::UsageError("coefficient " + std::to_string(index) + ": must be finite (" + s + ")");
-  return v;
-}
-
 int run_routh(const RouthOptions& o) {
-  std::vector<double> c;
-  for (std::size_t i = 0; i < o.coefficients.size(); ++i) c.push_back(parse_coefficient(o.coefficients[i], i));
-  const auto P = lash::analysis::Polynomial::from_descending(c);
-  try {
-    lash::analysis::validate_for_routh(P);
-  } catch (const std::invalid_argument& e) {
-    throw lash::cli::UsageError(e.what());
-  }
+  const auto P = lash::io::parse_polynomial(o.coefficients);  // ConfigError (exit status 2) naming the argument
   const auto a = lash::analysis::assess_stability(P);
   if (o.json) {
     nlohmann::json out = {{"schema", "lash.routh/1"}};

@@ -4,7 +4,8 @@
 //   DIR/<scenario name>/{baseline,compensated}.csv, DIR/<scenario name>/run.json, DIR/metrics.json
 // (metrics.json keeps the other scenarios already in it). Every input is validated and DIR checked
 // for writability before anything runs; files are written atomically once every run has finished.
-// Exit status: 0 done (a diverged run is an outcome, reported, not an error); 2 bad input.
+// Exit status: 0 done (a diverged run is an outcome, reported, not an error); 2 bad input; 3 an output
+// that cannot be written; 128 + signal when interrupted (nothing partial left, lash/io/interrupt.hpp).
 #include <iostream>
 #include <optional>
 #include <string>
@@ -51,6 +52,7 @@ lash::cli::Command lash::cli::add_simulate(CLI::App& root) {
   sub->add_flag("--serial", opts->serial, "run the runs one after the other (default: concurrently)");
   sub->footer(
       "Writes OUT/<name>/{baseline,compensated}.csv, OUT/<name>/run.json and OUT/metrics.json.\n"
-      "Exit status: 0 done (diverged runs are reported, not errors), 2 bad input or unwritable --out.");
+      "Exit status: 0 done (diverged runs are reported, not errors), 2 bad input, 3 --out or a file cannot be\n"
+      "written, 128 + N killed by signal N (SIGINT 130, SIGTERM 143; temporaries removed, nothing partial).");
   return make_command(sub, opts, &run_simulate);
 }

@@ -10,7 +10,8 @@
 // --map writes OUT/stability_map.csv (p1,p2,stable,max_real_part) and OUT/stability_map.png
 // (python/lash_stability_map.py, run with /usr/bin/python3 or $LASH_PYTHON).
 // JSON schema "lash.stability/1": docs/stability.md.
-// Exit status: 0 analysed (whatever the verdict), 1 the PNG could not be made (CSV written), 2 bad input.
+// Exit status: 0 analysed (whatever the verdict), 1 the PNG could not be made (CSV written), 2 bad input,
+// 3 --out or the map CSV cannot be written.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -366,6 +367,6 @@ lash::cli::Command lash::cli::add_stability(CLI::App& root) {
   sub->add_flag("--no-png", opts->no_png, "with --map: write the CSV only");
   sub->footer(
       "Parameters: KP1 KD1 KP2 KD2 k1 k0 k2 k3 j Gk0 G Js Jm K N0 fm lambda v_s (j sets lambda = j v_s; Gk0 sets k0 = Gk0/G).\n"
-      "Exit status: 0 analysed (any verdict), 1 PNG not made (CSV written), 2 bad input.");
+      "Exit status: 0 analysed (any verdict), 1 PNG not made (CSV written), 2 bad input, 3 output failure.");
   return make_command(sub, opts, &run_stability);
 }

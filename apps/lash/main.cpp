@@ -5,9 +5,13 @@
 
 #include "commands.hpp"
 #include "lash/io/error.hpp"
+#include "lash/io/interrupt.hpp"
 #include "lash/version.hpp"
 
 int main(int argc, char** argv) {
+  // SIGINT/SIGTERM/SIGHUP remove this run's temporaries and empty new folders, then end the process by
+  // that signal (status 128 + signal); SIGXFSZ is ignored so a file-size limit is an output failure.
+  lash::io::remove_outputs_on_signal();
   CLI::App app{"lash: friction and backlash compensation for geared electrical actuators"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("lash ") + lash::version_string);

@@ -19,6 +19,7 @@ nlohmann::json routh_json(const analysis::Polynomial& P, const analysis::Stabili
   if (a.routh) {
     const analysis::RouthResult& r = *a.routh;
     j["analysed_coefficients"] = r.analysed.descending();
+    j["scaling"] = {{"coefficient_exponent", r.coefficient_exponent}, {"variable_exponent", r.variable_exponent}};
     j["shifts"] = r.shifts;
     json rows = json::array();
     for (const auto& row : r.table) {
@@ -39,6 +40,7 @@ nlohmann::json routh_json(const analysis::Polynomial& P, const analysis::Stabili
     j["imaginary_roots"] = complex_list_json(r.imaginary_roots);
   } else {
     j["analysed_coefficients"] = json::array();
+    j["scaling"] = {{"coefficient_exponent", 0}, {"variable_exponent", 0}};
     j["shifts"] = json::array();
     j["table"] = json::array();
     j["events"] = json::array();
@@ -63,8 +65,13 @@ void print_routh(std::ostream& os, const analysis::Polynomial& P, const analysis
        << a.zero_roots << "\n";
   if (a.routh) {
     const analysis::RouthResult& r = *a.routh;
+    if (r.coefficient_exponent != 0 || r.variable_exponent != 0)
+      os << indent << "scaled (coefficients span too many decades for the array of P itself): array of Q(s) = 2^"
+         << r.coefficient_exponent << " P(2^" << r.variable_exponent << " s), p = 2^" << r.variable_exponent
+         << " s; same root counts; entry j of row s^m = 2^(" << r.coefficient_exponent << " + " << r.variable_exponent
+         << " (m - 2j)) x entry of P's array\n";
     if (!r.shifts.empty()) {
-      os << indent << "zero first-column element: array of P(p)";
+      os << indent << "zero first-column element: array of " << (r.coefficient_exponent != 0 || r.variable_exponent != 0 ? "Q(s)" : "P(p)");
       for (double s : r.shifts) os << " (p + " << fmt_g(s) << ")";
       os << " = " << r.analysed.to_string() << "\n";
     }

@@ -184,6 +184,34 @@ bool root_less(const std::complex<double>& a, const std::complex<double>& b) {
 
 }  // namespace
 
+PowerOfTwoScaling balancing_scaling(const Polynomial& P) noexcept {
+  const int n = P.degree();
+  PowerOfTwoScaling s;
+  if (n < 1 || P.leading() == 0.0 || P.coeff(0) == 0.0) return s;
+  const int d = std::ilogb(P.coeff(0)) - std::ilogb(P.leading());
+  s.variable_exponent = static_cast<int>(std::lround(static_cast<double>(d) / n));
+  int top = std::numeric_limits<int>::min();
+  for (int j = 0; j <= n; ++j)
+    if (P.coeff(j) != 0.0) top = std::max(top, std::ilogb(P.coeff(j)) + s.variable_exponent * j);
+  s.coefficient_exponent = -(top + 1);
+  return s;
+}
+
+Polynomial scaled(const Polynomial& P, const PowerOfTwoScaling& s) {
+  Eigen::VectorXd c(P.degree() + 1);
+  // One ldexp with the total exponent: exact whenever the result is a normal double.
+  for (int j = 0; j <= P.degree(); ++j) c[j] = std::ldexp(P.coeff(j), s.coefficient_exponent + s.variable_exponent * j);
+  return Polynomial(std::move(c));
+}
+
+bool needs_scaling(const Polynomial& P) noexcept {
+  for (int k = 0; k <= P.degree(); ++k) {
+    const double c = std::fabs(P.coeff(k));
+    if (c != 0.0 && (c > 0x1p256 || c < 0x1p-256)) return true;
+  }
+  return false;
+}
+
 std::vector<std::complex<double>> Polynomial::roots() const {
   if (!all_finite()) throw std::invalid_argument("Polynomial::roots: non-finite coefficient");
   if (degree() < 1) throw std::invalid_argument("Polynomial::roots: degree must be >= 1");
@@ -191,7 +219,14 @@ std::vector<std::complex<double>> Polynomial::roots() const {
   std::vector<std::complex<double>> out;
   const int nz = zero_root_multiplicity();
   for (int i = 0; i < nz; ++i) out.emplace_back(0.0, 0.0);
-  const Polynomial q = divide_by_p_power(nz);
+  Polynomial q = divide_by_p_power(nz);
+  // Extreme coefficients: the roots of the balanced q(2^k s), times 2^k (exact powers of 2).
+  double root_scale = 1.0;
+  if (needs_scaling(q)) {
+    const PowerOfTwoScaling sc = balancing_scaling(q);
+    q = scaled(q, sc);
+    root_scale = std::ldexp(1.0, sc.variable_exponent);
+  }
   const int n = q.degree();
   if (n >= 1) {
     const double lead = q.leading();
@@ -206,16 +241,12 @@ std::vector<std::complex<double>> Polynomial::roots() const {
     for (Eigen::Index i = 0; i < ev.size(); ++i) {
       const std::complex<double> z = ev[i];
       if (z.imag() == 0.0) {
-        out.emplace_back(newton_polish<double>(q, dq, z.real()), 0.0);
+        out.emplace_back(root_scale * newton_polish<double>(q, dq, z.real()), 0.0);
       } else if (z.imag() > 0.0) {
-        const std::complex<double> zp = newton_polish<std::complex<double>>(q, dq, z);
-        if (zp.imag() > 0.0) {
-          out.push_back(zp);
-          out.push_back(std::conj(zp));
-        } else {  // polishing crossed the real axis: keep the solver's pair
-          out.push_back(z);
-          out.push_back(std::conj(z));
-        }
+        std::complex<double> zp = newton_polish<std::complex<double>>(q, dq, z);
+        if (!(zp.imag() > 0.0)) zp = z;  // polishing crossed the real axis: keep the solver's pair
+        out.push_back(root_scale * zp);
+        out.push_back(std::conj(root_scale * zp));
       }
     }
   }

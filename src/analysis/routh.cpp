@@ -130,6 +130,14 @@ Attempt run(const Polynomial& Q, bool allow_restart, const RouthOptions& opt) {
   return a;
 }
 
+/// True when an entry or bound of the array is not finite (an overflow in the recursion).
+bool overflowed(const Attempt& a) {
+  for (const auto& row : a.table)
+    for (double x : row.entries)
+      if (!std::isfinite(x)) return true;
+  return false;
+}
+
 int sign_changes_from(const std::vector<RouthRow>& t, std::size_t from) {
   int s = 0;
   for (std::size_t i = from; i + 1 < t.size(); ++i)
@@ -143,19 +151,31 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
   validate_for_routh(P);
   RouthResult r;
   r.input = P;
-  Polynomial Q = P;
   std::vector<RouthEvent> restart_events;
   Attempt a;
-  for (std::size_t s = 0;; ++s) {
-    const bool allow = s < opt.shifts.size();
-    a = run(Q, allow, opt);
-    if (!a.restart) break;
-    const double shift = opt.shifts[s];
-    RouthEvent ev = a.events.back();
-    ev.value = shift;
-    restart_events.push_back(ev);
-    r.shifts.push_back(shift);
-    Q = Q * Polynomial::linear(1.0, shift);
+  Polynomial Q;
+  // Unscaled first (the usual case: the array is in the units of P); scaled when the coefficients'
+  // range or an overflow in the array asks for it.
+  for (bool use_scaling : {false, true}) {
+    PowerOfTwoScaling sc;
+    if (use_scaling) sc = balancing_scaling(P);
+    Q = use_scaling ? scaled(P, sc) : P;
+    restart_events.clear();
+    r.shifts.clear();
+    for (std::size_t s = 0;; ++s) {
+      const bool allow = s < opt.shifts.size();
+      a = run(Q, allow, opt);
+      if (!a.restart) break;
+      const double shift = opt.shifts[s];
+      RouthEvent ev = a.events.back();
+      ev.value = shift;
+      restart_events.push_back(ev);
+      r.shifts.push_back(shift);
+      Q = Q * Polynomial::linear(1.0, shift);
+    }
+    r.coefficient_exponent = sc.coefficient_exponent;
+    r.variable_exponent = sc.variable_exponent;
+    if (use_scaling || (!needs_scaling(P) && !overflowed(a))) break;
   }
   r.analysed = Q;
   r.table = std::move(a.table);
@@ -178,21 +198,27 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
       std::sort(ar.begin(), ar.end(), [](const auto& x, const auto& y) {
         return std::fabs(x.real()) / std::max(std::abs(x), 1e-300) < std::fabs(y.real()) / std::max(std::abs(y), 1e-300);
       });
-      // A's coefficients come from the array (with its rounding); polish each root on P itself.
-      const Polynomial dP = P.derivative();
+      // A's coefficients come from the array (with its rounding); polish each root on the input
+      // polynomial in the table's variable s (the scaled one, so P(z) cannot overflow), then report
+      // it in p = 2^k s.
+      const Polynomial Ps =
+          (r.coefficient_exponent == 0 && r.variable_exponent == 0)
+              ? P
+              : scaled(P, {r.coefficient_exponent, r.variable_exponent});
+      const Polynomial dP = Ps.derivative();
       for (int k = 0; k < r.imag && k < static_cast<int>(ar.size()); ++k) {
         std::complex<double> z(0.0, ar[static_cast<std::size_t>(k)].imag());
-        double best = std::abs(P(z));
+        double best = std::abs(Ps(z));
         for (int it = 0; it < 8 && best > 0.0; ++it) {
           const std::complex<double> d = dP(z);
           if (std::abs(d) == 0.0) break;
-          const std::complex<double> zn(0.0, (z - P(z) / d).imag());
-          const double v = std::abs(P(zn));
+          const std::complex<double> zn(0.0, (z - Ps(z) / d).imag());
+          const double v = std::abs(Ps(zn));
           if (!(v < best)) break;
           z = zn;
           best = v;
         }
-        r.imaginary_roots.push_back(z);
+        r.imaginary_roots.push_back(std::ldexp(1.0, r.variable_exponent) * z);
       }
       std::sort(r.imaginary_roots.begin(), r.imaginary_roots.end(),
                 [](const auto& x, const auto& y) { return x.imag() < y.imag(); });

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "lash/io/interrupt.hpp"
 #include "lash/model/transmission.hpp"
 
 namespace lash::io {
@@ -45,6 +46,20 @@ void write_temporary(const fs::path& tmp, std::string_view content) {
   }
 }
 
+/// A path recorded for removal on SIGINT/SIGTERM/SIGHUP while this object lives (lash/io/interrupt.hpp).
+class Tracked {
+ public:
+  Tracked(const fs::path& p, TrackedKind kind) : handle_(track_output(p, kind)) {}
+  Tracked(Tracked&& o) noexcept : handle_(o.handle_) { o.handle_ = -1; }
+  Tracked(const Tracked&) = delete;
+  Tracked& operator=(const Tracked&) = delete;
+  Tracked& operator=(Tracked&&) = delete;
+  ~Tracked() { untrack_output(handle_); }
+
+ private:
+  int handle_;
+};
+
 fs::path temporary_of(const fs::path& path) {
   return path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
 }
@@ -63,13 +78,16 @@ void rename_into_place(const fs::path& tmp, const fs::path& path) {
 
 void write_file_atomic(const fs::path& path, std::string_view content) {
   const fs::path tmp = temporary_of(path);
+  const Tracked tracked(tmp, TrackedKind::temporary_file);  // recorded before it exists
   write_temporary(tmp, content);
   rename_into_place(tmp, path);
 }
 
 void write_files_atomic(const std::vector<FileContent>& files) {
   std::vector<fs::path> staged;
+  std::vector<Tracked> tracked;
   staged.reserve(files.size());
+  tracked.reserve(files.size());
   auto discard = [&staged](std::size_t from) {
     for (std::size_t i = from; i < staged.size(); ++i) {
       std::error_code ec;
@@ -79,6 +97,7 @@ void write_files_atomic(const std::vector<FileContent>& files) {
   try {
     for (const auto& f : files) {
       const fs::path tmp = temporary_of(f.path);
+      tracked.emplace_back(tmp, TrackedKind::temporary_file);
       write_temporary(tmp, f.content);
       staged.push_back(tmp);
     }
@@ -103,11 +122,20 @@ void prepare_output_dir(const fs::path& dir, const std::string& what) {
   if (exists && !fs::is_directory(dir, ec))
     throw OutputError(what, "is not a directory", dir.string());
   if (!exists) {
+    // The folders this call creates, outermost first, are recorded for removal (while empty) when
+    // the run is interrupted (lash/io/interrupt.hpp).
+    std::vector<fs::path> created;
+    for (fs::path p = fs::absolute(dir, ec); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+      created.insert(created.begin(), p);
+      if (p == p.parent_path()) break;
+    }
     fs::create_directories(dir, ec);
     if (ec) throw OutputError(what, "cannot create directory", dir.string() + ": " + ec.message());
+    for (const auto& p : created) track_output(p, TrackedKind::created_directory);
   }
   // Probe: can a file be created (and renamed) in it?
   const fs::path probe = dir / (".lash-probe." + std::to_string(static_cast<long>(::getpid())));
+  const Tracked tracked(probe, TrackedKind::temporary_file);
   std::FILE* f = std::fopen(probe.c_str(), "wb");
   if (!f) {
     const int err = errno;

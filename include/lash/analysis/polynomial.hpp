@@ -72,7 +72,8 @@ class Polynomial {
   friend Polynomial operator*(double s, Polynomial a) { return a *= s; }
 
   /// All n = degree() roots (leading coefficient must be non-zero and all coefficients finite),
-  /// sorted by real part, then imaginary part.
+  /// sorted by real part, then imaginary part. Coefficients outside [2^-256, 2^256] (needs_scaling):
+  /// the roots of the balanced polynomial (balancing_scaling) times 2^k, so 1e-300 ... 1e300 work.
   std::vector<std::complex<double>> roots() const;
 
   /// Human-readable form, highest power first, e.g. "7.29e-03 p^6 + ... + 6.4". `digits` significant.
@@ -81,6 +82,22 @@ class Polynomial {
  private:
   Eigen::VectorXd c_;
 };
+
+/// An exact power-of-2 scaling of a polynomial: Q(s) = 2^e P(2^k s), so that p = 2^k s. The roots of Q
+/// are those of P divided by 2^k (same half-plane: 2^k > 0); Q's coefficient j is 2^(e + k j) c_j.
+struct PowerOfTwoScaling {
+  int coefficient_exponent = 0;  ///< e
+  int variable_exponent = 0;     ///< k
+};
+/// The scaling that balances P: k makes |c_0| and |c_n| 2^(k n) of one magnitude, e brings the largest
+/// coefficient of Q into [0.5, 1). (0, 0) when c_0 or c_n is 0 or the degree is 0.
+PowerOfTwoScaling balancing_scaling(const Polynomial& P) noexcept;
+/// 2^e P(2^k s), computed with ldexp: exact while a coefficient stays a normal double (one that falls
+/// below the smallest double becomes 0).
+Polynomial scaled(const Polynomial& P, const PowerOfTwoScaling& s);
+/// True when a coefficient's magnitude is outside [2^-256, 2^256]: products of two coefficients could
+/// then overflow or underflow, and roots() and routh() work on the balanced polynomial instead.
+bool needs_scaling(const Polynomial& P) noexcept;
 
 /// Largest real part of a set of roots (-inf for an empty set).
 double max_real_part(const std::vector<std::complex<double>>& roots) noexcept;

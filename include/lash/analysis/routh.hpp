@@ -23,6 +23,15 @@
 //     right-half-plane roots s_A, so A has deg(A) - 2 s_A roots on the imaginary axis. A second zero
 //     row whose auxiliary polynomial again has imaginary roots means repeated imaginary-axis roots.
 //
+// Scaling: when a coefficient lies outside [2^-256, 2^256] in magnitude, or the array of P itself
+// meets an overflow (an entry or its bound not finite), the array is built for the scaled polynomial
+// Q(s) = 2^e P(2^k s) instead (RouthResult::coefficient_exponent e, variable_exponent k; the scaling of
+// lash/analysis/polynomial.hpp, balancing_scaling): k makes c_0 and c_n of one magnitude, e brings the
+// largest coefficient near 1. Multiplying by powers of 2 is
+// exact, and s = p / 2^k (2^k > 0) keeps every root in its half-plane, so counts and verdict are those
+// of P. Entry j of row s^m of Q's array is 2^(e + k (m - 2j)) times the entry of P's array; roots and
+// shifts in s are 2^-k times those in p. imaginary_roots are reported in p (original units).
+//
 // Counts: rhp = sign changes in the whole first column; imag = deg(A_1) - 2 s_A1 (0 without a zero
 // row); lhp = n - rhp - imag. Verdict: stable (all roots in Re p < 0), marginal (no rhp root and only
 // simple imaginary-axis roots), unstable (an rhp root or a repeated imaginary-axis root).
@@ -73,12 +82,15 @@ struct RouthOptions {
 
 struct RouthResult {
   Polynomial input;                  ///< the polynomial given
-  Polynomial analysed;               ///< input * prod (p + a) over `shifts`: the polynomial of `table`
+  /// 2^e input(2^k s) * prod (s + a) over `shifts`: the polynomial of `table` (e = k = 0 unless scaled)
+  Polynomial analysed;
+  int coefficient_exponent = 0;      ///< e of the scaling (see the header comment)
+  int variable_exponent = 0;         ///< k of the scaling: the table's variable is s = p / 2^k
   std::vector<double> shifts;        ///< the a values multiplied in (empty in the regular case)
   std::vector<RouthRow> table;       ///< rows p^N ... p^0 of `analysed` (N = analysed.degree())
   std::vector<RouthEvent> events;
   std::vector<Polynomial> auxiliary; ///< auxiliary polynomial of each zero row, in order
-  std::vector<std::complex<double>> imaginary_roots;  ///< the imag roots of the first auxiliary polynomial
+  std::vector<std::complex<double>> imaginary_roots;  ///< the imag roots of the first auxiliary polynomial, in p
   int sign_changes = 0;              ///< in the first column of `table`
   int rhp = 0, imag = 0, lhp = 0;    ///< root counts of `input`
   bool repeated_imaginary = false;
