@@ -8,12 +8,14 @@
 // coefficient, a non-finite or unparsable coefficient).
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "lash/analysis/routh.hpp"
+#include "lash/io/error.hpp"
 #include "lash/io/polynomial_args.hpp"
 #include "routh_report.hpp"
 
@@ -26,7 +28,12 @@ struct RouthOptions {
 
 int run_routh(const RouthOptions& o) {
   const auto P = lash::io::parse_polynomial(o.coefficients);  // ConfigError (exit status 2) naming the argument
-  const auto a = lash::analysis::assess_stability(P);
+  lash::analysis::StabilityAssessment a;
+  try {
+    a = lash::analysis::assess_stability(P);
+  } catch (const std::invalid_argument& e) {  // coefficients beyond what double can analyse
+    throw lash::io::ConfigError("coefficients", e.what(), "got " + P.to_string("p", 3));
+  }
   if (o.json) {
     nlohmann::json out = {{"schema", "lash.routh/1"}};
     out.update(lash::cli::routh_json(P, a));

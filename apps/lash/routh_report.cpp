@@ -2,6 +2,7 @@
 #include "routh_report.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "format.hpp"
 
@@ -49,11 +50,17 @@ nlohmann::json routh_json(const analysis::Polynomial& P, const analysis::Stabili
     j["repeated_imaginary"] = false;
     j["imaginary_roots"] = json::array();
   }
-  const auto roots = P.roots();
-  const auto ec = analysis::count_roots(roots, 1e-9);
-  j["roots"] = complex_list_json(roots);
-  j["eigen_counts"] = {{"rhp", ec.rhp}, {"imag", ec.imag}, {"lhp", ec.lhp}};
-  j["max_real_part"] = number_or_null(analysis::max_real_part(roots));
+  try {
+    const auto roots = P.roots();
+    const auto ec = analysis::count_roots(roots, 1e-9);
+    j["roots"] = complex_list_json(roots);
+    j["eigen_counts"] = {{"rhp", ec.rhp}, {"imag", ec.imag}, {"lhp", ec.lhp}};
+    j["max_real_part"] = number_or_null(analysis::max_real_part(roots));
+  } catch (const std::range_error&) {  // roots outside the range of double: no cross-check
+    j["roots"] = nullptr;
+    j["eigen_counts"] = nullptr;
+    j["max_real_part"] = nullptr;
+  }
   return j;
 }
 
@@ -75,10 +82,11 @@ void print_routh(std::ostream& os, const analysis::Polynomial& P, const analysis
       for (double s : r.shifts) os << " (p + " << fmt_g(s) << ")";
       os << " = " << r.analysed.to_string() << "\n";
     }
+    const bool scaled = r.coefficient_exponent != 0 || r.variable_exponent != 0;
     os << indent << "Routh array:\n";
     for (const auto& row : r.table) {
       char head[32];
-      std::snprintf(head, sizeof head, "  p^%-2d |", row.power);
+      std::snprintf(head, sizeof head, "  %s^%-2d |", scaled ? "s" : "p", row.power);
       os << indent << head;
       for (double x : row.entries) {
         char b[32];
@@ -102,9 +110,13 @@ void print_routh(std::ostream& os, const analysis::Polynomial& P, const analysis
   os << indent << "roots: " << a.rhp << " in Re p > 0, " << a.imag << " on the imaginary axis, " << a.lhp
      << " in Re p < 0\n";
   os << indent << "verdict: " << analysis::to_string(a.verdict) << "\n";
-  const auto roots = P.roots();
-  os << indent << "roots (companion-matrix eigenvalues):\n";
-  for (const auto& z : roots) os << indent << "  " << fmt_complex(z, 8) << "\n";
+  try {
+    const auto roots = P.roots();
+    os << indent << "roots (companion-matrix eigenvalues):\n";
+    for (const auto& z : roots) os << indent << "  " << fmt_complex(z, 8) << "\n";
+  } catch (const std::range_error&) {
+    os << indent << "roots (companion-matrix eigenvalues): outside the range of double, not computed\n";
+  }
 }
 
 }  // namespace lash::cli

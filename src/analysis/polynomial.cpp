@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace lash::analysis {
 
@@ -188,12 +190,39 @@ PowerOfTwoScaling balancing_scaling(const Polynomial& P) noexcept {
   const int n = P.degree();
   PowerOfTwoScaling s;
   if (n < 1 || P.leading() == 0.0 || P.coeff(0) == 0.0) return s;
-  const int d = std::ilogb(P.coeff(0)) - std::ilogb(P.leading());
-  s.variable_exponent = static_cast<int>(std::lround(static_cast<double>(d) / n));
-  int top = std::numeric_limits<int>::min();
+  // Binary exponents L_j of the non-zero coefficients; Q's are L_j + k j + e. The spread
+  // max_j (L_j + k j) - min_j (L_j + k j) is convex and piecewise linear in k, with its minimum at a
+  // breakpoint k = (L_i - L_j) / (j - i): try every pair (rounded both ways) and k = 0.
+  std::vector<std::pair<int, int>> L;  // (j, L_j)
   for (int j = 0; j <= n; ++j)
-    if (P.coeff(j) != 0.0) top = std::max(top, std::ilogb(P.coeff(j)) + s.variable_exponent * j);
-  s.coefficient_exponent = -(top + 1);
+    if (P.coeff(j) != 0.0) L.emplace_back(j, std::ilogb(P.coeff(j)));
+  auto range = [&L](long k, long& lo, long& hi) {
+    lo = std::numeric_limits<long>::max();
+    hi = std::numeric_limits<long>::min();
+    for (const auto& [j, l] : L) {
+      const long v = l + k * j;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  long best_k = 0, lo = 0, hi = 0;
+  range(0, lo, hi);
+  long best = hi - lo;
+  for (std::size_t a = 0; a < L.size(); ++a)
+    for (std::size_t b = a + 1; b < L.size(); ++b) {
+      const double kk = static_cast<double>(L[a].second - L[b].second) / (L[b].first - L[a].first);
+      for (long k : {static_cast<long>(std::floor(kk)), static_cast<long>(std::ceil(kk))}) {
+        range(k, lo, hi);
+        if (hi - lo < best || (hi - lo == best && std::labs(k) < std::labs(best_k))) {
+          best = hi - lo;
+          best_k = k;
+        }
+      }
+    }
+  range(best_k, lo, hi);
+  s.variable_exponent = static_cast<int>(best_k);
+  // e centres the magnitudes on 1: Q's coefficients lie in [2^-(spread/2 + 1), 2^(spread/2 + 1)].
+  s.coefficient_exponent = static_cast<int>(-(lo + hi) / 2);
   return s;
 }
 
@@ -233,9 +262,16 @@ std::vector<std::complex<double>> Polynomial::roots() const {
     Eigen::MatrixXd comp = Eigen::MatrixXd::Zero(n, n);
     for (int k = 0; k < n; ++k) comp(0, k) = -q.coeff(n - 1 - k) / lead;
     for (int k = 1; k < n; ++k) comp(k, k - 1) = 1.0;
+    for (int k = 0; k < n; ++k)
+      if (!std::isfinite(comp(0, k)))
+        throw std::range_error(
+            "Polynomial::roots: the roots lie outside the range of double (coefficients span too many decades)");
     balance(comp);
     Eigen::EigenSolver<Eigen::MatrixXd> es(comp, /*computeEigenvectors=*/false);
-    if (es.info() != Eigen::Success) throw std::runtime_error("Polynomial::roots: eigenvalue solver failed");
+    // The QR iteration fails to converge only on companion matrices whose entries span far too many
+    // decades (e.g. 12 p^8 + 1e307 p^7 + ... + 99): the roots cannot be computed in double.
+    if (es.info() != Eigen::Success)
+      throw std::range_error("Polynomial::roots: the eigenvalue iteration did not converge (coefficients span too many decades)");
     const Polynomial dq = q.derivative();
     const auto& ev = es.eigenvalues();
     for (Eigen::Index i = 0; i < ev.size(); ++i) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "lash/core/schema.hpp"
 
@@ -54,9 +55,22 @@ struct Attempt {
   std::vector<Polynomial> auxiliary;
   std::vector<int> aux_row;  // index (into table) of each auxiliary polynomial's row
   bool restart = false;
+  bool out_of_range = false;  // an entry or its rounding bound left the normal range of double
 };
 
 int row_length(int power) { return power / 2 + 1; }
+
+/// Finite, and zero or at least the smallest normal number in magnitude.
+bool normal_or_zero(double x) { return x == 0.0 || std::isnormal(x); }
+
+/// x y / z computed on the mantissas (frexp) with the exponents added apart, so that it overflows or
+/// underflows only when the result itself does.
+double mul_div(double x, double y, double z) {
+  if (x == 0.0 || y == 0.0) return 0.0;
+  int ex = 0, ey = 0, ez = 0;
+  const double mx = std::frexp(x, &ex), my = std::frexp(y, &ey), mz = std::frexp(z, &ez);
+  return std::ldexp(mx * my / mz, ex + ey - ez);
+}
 
 // One pass over the array of Q. Returns restart = true when a zero first element is met before any
 // zero row and `allow_restart` is set (the caller then multiplies by the next (p + a)).
@@ -74,6 +88,7 @@ Attempt run(const Polynomial& Q, bool allow_restart, const RouthOptions& opt) {
     E[1][k] = kUnit * std::fabs(R[1][k]);
   }
   a.table[0] = {n, std::vector<double>(R[0].begin(), R[0].begin() + row_length(n)), RouthRowOrigin::coefficients, false};
+  for (int k = 0; k < w; ++k) a.out_of_range = a.out_of_range || !normal_or_zero(E[0][k]) || !normal_or_zero(E[1][k]);
 
   for (int i = 1; i <= n; ++i) {
     const int m = n - i;  // power of row i
@@ -83,10 +98,12 @@ Attempt run(const Polynomial& Q, bool allow_restart, const RouthOptions& opt) {
       const double A = R[i - 1][0], B = R[i - 2][0];
       for (int k = 0; k < len; ++k) {
         const double C = R[i - 1][k + 1], D = R[i - 2][k + 1];
-        const double q = B * C / A;
+        // x y / z without an intermediate overflow or underflow (the result alone decides).
+        const double q = mul_div(B, C, A);
         R[i][k] = D - q;
-        E[i][k] = 2.0 * kUnit * (std::fabs(D) + std::fabs(q)) + E[i - 2][k + 1] + std::fabs(C / A) * E[i - 2][0] +
-                  std::fabs(B / A) * E[i - 1][k + 1] + std::fabs(q / A) * E[i - 1][0];
+        E[i][k] = 2.0 * kUnit * (std::fabs(D) + std::fabs(q)) + E[i - 2][k + 1] +
+                  std::fabs(mul_div(C, E[i - 2][0], A)) + std::fabs(mul_div(B, E[i - 1][k + 1], A)) +
+                  std::fabs(mul_div(q, E[i - 1][0], A));
       }
     }
     auto negligible = [&](int k) { return std::fabs(R[i][k]) <= opt.zero_tolerance * E[i][k]; };
@@ -125,17 +142,11 @@ Attempt run(const Polynomial& Q, bool allow_restart, const RouthOptions& opt) {
         a.events.push_back({RouthEventKind::zero_first_element_epsilon, m, eps});
       }
     }
+    for (int k = 0; k < len; ++k)
+      a.out_of_range = a.out_of_range || !normal_or_zero(R[i][k]) || !normal_or_zero(E[i][k]);
     a.table[i] = {m, std::vector<double>(R[i].begin(), R[i].begin() + len), origin, eps_used};
   }
   return a;
-}
-
-/// True when an entry or bound of the array is not finite (an overflow in the recursion).
-bool overflowed(const Attempt& a) {
-  for (const auto& row : a.table)
-    for (double x : row.entries)
-      if (!std::isfinite(x)) return true;
-  return false;
 }
 
 int sign_changes_from(const std::vector<RouthRow>& t, std::size_t from) {
@@ -154,8 +165,8 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
   std::vector<RouthEvent> restart_events;
   Attempt a;
   Polynomial Q;
-  // Unscaled first (the usual case: the array is in the units of P); scaled when the coefficients'
-  // range or an overflow in the array asks for it.
+  // Unscaled first (the usual case: the array is in the units of P); scaled only when that array or
+  // its rounding bounds leave the normal range of double.
   for (bool use_scaling : {false, true}) {
     PowerOfTwoScaling sc;
     if (use_scaling) sc = balancing_scaling(P);
@@ -175,7 +186,12 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
     }
     r.coefficient_exponent = sc.coefficient_exponent;
     r.variable_exponent = sc.variable_exponent;
-    if (use_scaling || (!needs_scaling(P) && !overflowed(a))) break;
+    if (!use_scaling && !a.out_of_range) break;
+    if (use_scaling && a.out_of_range)
+      throw std::invalid_argument(
+          "the coefficients span too many decades: the Routh array leaves the range of double even after "
+          "scaling (2^" + std::to_string(sc.coefficient_exponent) + " P(2^" + std::to_string(sc.variable_exponent) +
+          " s))");
   }
   r.analysed = Q;
   r.table = std::move(a.table);

@@ -32,6 +32,20 @@ expect_json "marginal" "d['verdict'] == 'marginal' and d['counts'] == {'rhp': 0,
 expect_json "aux polynomial" "d['auxiliary_polynomials'] == [[1.0, 0.0, 4.0, 0.0, 3.0]]"
 expect_json "imaginary roots" "sorted(round(abs(r['im']), 9) for r in d['imaginary_roots']) == [1.0, 1.0, 1.732050808, 1.732050808]"
 
+# huge and tiny coefficients: the array of a scaled polynomial (no inf, the zero row found), verdicts
+# of the roots, reported in original units
+expect_lash "1e308 x (p+1)(p^2+1)" 0 routh 1e308 1e308 1e308 1e308 --json
+expect_json "1e308: marginal, zero row" "d['verdict'] == 'marginal' and d['counts'] == {'rhp': 0, 'imag': 2, 'lhp': 1} and d['events'][0]['kind'] == 'zero_row'"
+expect_json "1e308: scaled, all finite" "d['scaling']['coefficient_exponent'] == -1023 and all(abs(x) < 1e300 for r in d['table'] for x in r['entries'])"
+expect_json "1e308: roots +-i" "sorted(round(r['im'], 9) for r in d['imaginary_roots']) == [-1.0, 1.0]"
+expect_lash "1e308 text" 0 routh 1e308 1e308 1e308 1e308
+if grep -qi "inf" "$TMP/stdout"; then bad "1e308 text: inf printed"; else ok "1e308 text: no inf"; fi
+expect_output "1e308 text verdict" "verdict: marginal" "zero row"
+expect_lash "1e-300 x (p+1)(p^2+1)" 0 routh 1e-300 1e-300 1e-300 1e-300 --json
+expect_json "1e-300: marginal" "d['verdict'] == 'marginal' and d['counts']['imag'] == 2"
+expect_lash "roots beyond double (fuzz finding)" 0 routh 11e-300 1e200 1 --json
+expect_json "roots beyond double: stable, roots not computed" "d['verdict'] == 'stable' and d['roots'] is None"
+
 # negative numbers as coefficients, text output
 expect_lash "negative coefficients" 0 routh 1 -3 2
 expect_output "text verdict" "verdict: unstable"

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <complex>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "lash/analysis/polynomial.hpp"
@@ -127,10 +128,28 @@ TEST(PropertyRouth, ScalingIsExactAndOnlyWhenNeeded) {
   const auto Qs = lash::analysis::scaled(Q, s);
   for (int k = 0; k <= 3; ++k) {
     EXPECT_EQ(std::ldexp(Qs.coeff(k), -(s.coefficient_exponent + s.variable_exponent * k)), Q.coeff(k)) << k;
-    EXPECT_LE(std::fabs(Qs.coeff(k)), 1.0) << k;
-    EXPECT_GT(std::fabs(Qs.coeff(k)), 1e-3) << k;
+    EXPECT_LE(std::fabs(Qs.coeff(k)), 8.0) << k;  // magnitudes centred on 1 (their spread is ~2 octaves)
+    EXPECT_GE(std::fabs(Qs.coeff(k)), 0.125) << k;
   }
   EXPECT_EQ(lash::analysis::routh(Q).verdict, lash::analysis::Verdict::stable);
+}
+
+// Found by fuzzing (tests/fuzz/regressions/routh_args/): 1.1e-299 p^2 + 1e200 p + 1. The roots, -1e-200
+// and about -9e498, do not fit in a double, but the array does: stable, and roots() says it cannot.
+TEST(PropertyRouth, RootsOutsideTheRangeOfDoubleStillGetTheirVerdict) {
+  const auto P = Polynomial::from_descending({1.1e-299, 1e200, 1.0});
+  const auto a = lash::analysis::assess_stability(P);
+  EXPECT_EQ(a.verdict, lash::analysis::Verdict::stable);
+  EXPECT_EQ(a.rhp, 0);
+  EXPECT_EQ(a.imag, 0);
+  ASSERT_TRUE(a.routh.has_value());
+  for (const auto& row : a.routh->table)
+    for (double x : row.entries) EXPECT_TRUE(std::isfinite(x) && x > 0.0);
+  EXPECT_THROW(P.roots(), std::range_error);
+  // Also found by fuzzing: a companion matrix on which the eigenvalue iteration does not converge.
+  const auto Q = Polynomial::from_descending({12, 0.1e308, 2, 0.1e308, 1e301, 0, 1e301, 0, 99});
+  EXPECT_THROW(Q.roots(), std::range_error);
+  EXPECT_EQ(lash::analysis::assess_stability(Q).verdict, lash::analysis::Verdict::unstable);
 }
 
 }  // namespace

@@ -74,6 +74,9 @@ class Polynomial {
   /// All n = degree() roots (leading coefficient must be non-zero and all coefficients finite),
   /// sorted by real part, then imaginary part. Coefficients outside [2^-256, 2^256] (needs_scaling):
   /// the roots of the balanced polynomial (balancing_scaling) times 2^k, so 1e-300 ... 1e300 work.
+  /// Roots that cannot be computed in double: std::range_error, when the coefficient ratios still
+  /// overflow after balancing (1e-299 p^2 + 1e200 p + 1, whose roots are -1e-200 and -9e498) or the
+  /// eigenvalue iteration does not converge (12 p^8 + 1e307 p^7 + 2 p^6 + 1e307 p^5 + ... + 99).
   std::vector<std::complex<double>> roots() const;
 
   /// Human-readable form, highest power first, e.g. "7.29e-03 p^6 + ... + 6.4". `digits` significant.
@@ -89,8 +92,8 @@ struct PowerOfTwoScaling {
   int coefficient_exponent = 0;  ///< e
   int variable_exponent = 0;     ///< k
 };
-/// The scaling that balances P: k makes |c_0| and |c_n| 2^(k n) of one magnitude, e brings the largest
-/// coefficient of Q into [0.5, 1). (0, 0) when c_0 or c_n is 0 or the degree is 0.
+/// The scaling that balances P: k minimises the spread of Q's binary exponents (max - min over the
+/// non-zero coefficients), e centres them on 1. (0, 0) when c_0 or c_n is 0 or the degree is 0.
 PowerOfTwoScaling balancing_scaling(const Polynomial& P) noexcept;
 /// 2^e P(2^k s), computed with ldexp: exact while a coefficient stays a normal double (one that falls
 /// below the smallest double becomes 0).

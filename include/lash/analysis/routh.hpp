@@ -23,11 +23,14 @@
 //     right-half-plane roots s_A, so A has deg(A) - 2 s_A roots on the imaginary axis. A second zero
 //     row whose auxiliary polynomial again has imaginary roots means repeated imaginary-axis roots.
 //
-// Scaling: when a coefficient lies outside [2^-256, 2^256] in magnitude, or the array of P itself
-// meets an overflow (an entry or its bound not finite), the array is built for the scaled polynomial
+// Scaling: when the array of P itself leaves the normal range of double (an entry or its rounding
+// bound not finite, or non-zero below the smallest normal number: digits lost, a false zero could
+// follow), the array is built for the scaled polynomial
 // Q(s) = 2^e P(2^k s) instead (RouthResult::coefficient_exponent e, variable_exponent k; the scaling of
-// lash/analysis/polynomial.hpp, balancing_scaling): k makes c_0 and c_n of one magnitude, e brings the
-// largest coefficient near 1. Multiplying by powers of 2 is
+// lash/analysis/polynomial.hpp, balancing_scaling): k makes the spread of the coefficients' magnitudes
+// smallest, e centres them on 1. Each product r(i-2,0) r(i-1,k+1) / r(i-1,0) is formed on the
+// mantissas, so it overflows or underflows only when its result does. Should the scaled array still
+// leave the range, routh() throws std::invalid_argument ("the coefficients span too many decades"). Multiplying by powers of 2 is
 // exact, and s = p / 2^k (2^k > 0) keeps every root in its half-plane, so counts and verdict are those
 // of P. Entry j of row s^m of Q's array is 2^(e + k (m - 2j)) times the entry of P's array; roots and
 // shifts in s are 2^-k times those in p. imaginary_roots are reported in p (original units).
