@@ -209,8 +209,17 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
       if (r.auxiliary[t].degree() - 2 * st > 0) r.repeated_imaginary = true;
     }
     // The imaginary-axis roots themselves: the `imag` roots of A_1 closest to the axis, put on it.
+    // A's roots may not be computable in double (Polynomial::roots throws std::range_error): then the
+    // counts stand and imaginary_roots stays empty.
+    std::vector<std::complex<double>> ar;
     if (r.imag > 0) {
-      std::vector<std::complex<double>> ar = r.auxiliary[0].roots();
+      try {
+        ar = r.auxiliary[0].roots();
+      } catch (const std::range_error&) {
+        ar.clear();
+      }
+    }
+    if (r.imag > 0 && !ar.empty()) {
       std::sort(ar.begin(), ar.end(), [](const auto& x, const auto& y) {
         return std::fabs(x.real()) / std::max(std::abs(x), 1e-300) < std::fabs(y.real()) / std::max(std::abs(y), 1e-300);
       });

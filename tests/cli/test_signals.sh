@@ -96,11 +96,15 @@ done
 
 # A signal the caller ignores (nohup) stays ignored: the run completes.
 O="$TMP/ignored"
-( trap '' INT; exec "$LASH" simulate "$EXP" --out "$O" --set simulation.duration=0.5 ) >"$TMP/stdout" 2>&1 &
+( trap '' INT; exec "$LASH" simulate "$EXP" --out "$O" --set simulation.duration=20 ) >"$TMP/stdout" 2>&1 &
 pid=$!
+sleep 1  # the subshell has set the trap and exec'd lash
+alive=0
+kill -0 "$pid" 2>/dev/null && alive=1
 kill -INT "$pid" 2>/dev/null
 wait "$pid"
 RC=$?
-if [ "$RC" -eq 0 ]; then ok "ignored SIGINT: completes"; else bad "ignored SIGINT: exit $RC"; fi
+if [ "$RC" -eq 0 ]; then ok "ignored SIGINT: completes (running when signalled: $alive)"; else bad "ignored SIGINT: exit $RC"; fi
+expect_true "ignored SIGINT: results written" test -s "$O/metrics.json"
 
 finish

@@ -93,7 +93,9 @@ struct RouthResult {
   std::vector<RouthRow> table;       ///< rows p^N ... p^0 of `analysed` (N = analysed.degree())
   std::vector<RouthEvent> events;
   std::vector<Polynomial> auxiliary; ///< auxiliary polynomial of each zero row, in order
-  std::vector<std::complex<double>> imaginary_roots;  ///< the imag roots of the first auxiliary polynomial, in p
+  /// The imag roots of the first auxiliary polynomial, in p; empty when they cannot be computed in
+  /// double (Polynomial::roots: std::range_error), the counts still hold.
+  std::vector<std::complex<double>> imaginary_roots;
   int sign_changes = 0;              ///< in the first column of `table`
   int rhp = 0, imag = 0, lhp = 0;    ///< root counts of `input`
   bool repeated_imaginary = false;
