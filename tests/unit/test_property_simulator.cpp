@@ -1,6 +1,7 @@
-// Property test of the simulator and its outputs: seeded random valid parameter sets and gains (every
-// plant and controller number of the scenario schema drawn log-uniformly within x1/4 ... x4 of the
-// paper experiment's value, the controller mode drawn among its names), each run through the same
+// Property test of the simulator and its outputs: 1200 seeded random valid parameter sets and gains
+// (1 to 6 plant and controller numbers of the scenario schema drawn log-uniformly within x1/16 ... x16
+// of the paper experiment's value, the controller mode drawn among its names, the velocity bound of the
+// divergence test in 1 ... 1e6 rad/s; 0.05 s of the experiment, both runs), each run through the same
 // path as `lash simulate` (lash::io::run_scenario_file). For every run:
 //   * the status is completed (t_end = duration) or diverged, and a diverged run names the state
 //     and stops at a time in (0, duration];
@@ -45,23 +46,19 @@ struct Knob {
   double nominal;
 };
 
-/// The plant and controller numbers of the schema with a finite, non-zero default.
+/// The plant and controller numbers of the schema with a finite, non-zero value in `base`.
 std::vector<Knob> knobs(const lash::io::ScenarioFile& base) {
   std::vector<Knob> out;
-  const std::string toml = lash::io::scenario_to_toml(base.scenario);
+  const nlohmann::json j = lash::io::scenario_to_json(base.scenario);
   for (const auto& k : lash::io::key_table()) {
     if (k.type != "number") continue;
     if (k.key.rfind("plant.", 0) != 0 && k.key.rfind("controller.", 0) != 0) continue;
-    // The value of this key in the base scenario, from its TOML (every key explicit there).
-    const auto dot = k.key.rfind('.');
-    const std::string table = "[" + k.key.substr(0, dot) + "]";
-    const std::string name = k.key.substr(dot + 1);
-    const auto t = toml.find("\n" + table + "\n");
-    if (t == std::string::npos) continue;
-    const auto line = toml.find("\n" + name + " = ", t + table.size());
-    const auto next_table = toml.find("\n[", t + table.size() + 1);
-    if (line == std::string::npos || (next_table != std::string::npos && line > next_table)) continue;
-    const double v = std::strtod(toml.c_str() + line + name.size() + 4, nullptr);
+    std::string ptr = "/" + k.key;
+    for (char& ch : ptr)
+      if (ch == '.') ch = '/';
+    const nlohmann::json::json_pointer jp(ptr);
+    if (!j.contains(jp) || !j.at(jp).is_number()) continue;
+    const double v = j.at(jp).get<double>();
     if (std::isfinite(v) && v != 0.0) out.push_back({k.key, v});
   }
   return out;
@@ -70,7 +67,7 @@ std::vector<Knob> knobs(const lash::io::ScenarioFile& base) {
 TEST(PropertySimulator, RandomValidParametersCompleteOrReportDivergenceAndWriteNoNaN) {
   const fs::path exp = fs::path(LASH_SCENARIO_DIR) / "paper-experiment.toml";
   const std::string text = read_text(exp);
-  const std::vector<lash::io::Override> shorten = {{"simulation.duration", "0.1"}};
+  const std::vector<lash::io::Override> shorten = {{"simulation.duration", "0.05"}};
   const auto base = lash::io::parse_scenario_file(text, exp.string(), {}, shorten);
   const auto ks = knobs(base);
   ASSERT_GT(ks.size(), 20u) << "the schema walk found too few numbers";
@@ -80,8 +77,8 @@ TEST(PropertySimulator, RandomValidParametersCompleteOrReportDivergenceAndWriteN
   fs::remove_all(out);
 
   std::mt19937_64 rng(4242);
-  std::uniform_real_distribution<double> log_factor(std::log(0.25), std::log(4.0));
-  constexpr int kCases = 2000;
+  std::uniform_real_distribution<double> log_factor(std::log(1.0 / 16), std::log(16.0));
+  constexpr int kCases = 1200;
   int accepted = 0, rejected = 0, completed = 0, diverged = 0, written = 0;
   for (int c = 0; accepted < kCases && c < 20 * kCases; ++c) {
     std::vector<lash::io::Override> ov = shorten;
@@ -93,6 +90,11 @@ TEST(PropertySimulator, RandomValidParametersCompleteOrReportDivergenceAndWriteN
       ov.push_back({k.key, buf});
     }
     ov.push_back({"controller.mode", modes[rng() % 3]});
+    // The divergence bound on the velocities, 1 ... 1e6 rad/s: low bounds make runs diverge (by
+    // definition), so that path is exercised too.
+    char vmax[32];
+    std::snprintf(vmax, sizeof vmax, "%.6g", std::pow(10.0, 6.0 * std::uniform_real_distribution<double>(0, 1)(rng)));
+    ov.push_back({"simulation.max_velocity", vmax});
     lash::io::ScenarioFile file;
     try {
       file = lash::io::parse_scenario_file(text, exp.string(), {}, ov);
@@ -145,7 +147,7 @@ TEST(PropertySimulator, RandomValidParametersCompleteOrReportDivergenceAndWriteN
   }
   fs::remove_all(out);
   EXPECT_EQ(accepted, kCases) << rejected << " rejected";
-  EXPECT_GT(written, 100);
+  EXPECT_GT(written, 150);
   // Both outcomes occur: the draws reach unstable gains as well as stable ones.
   EXPECT_GT(completed, kCases / 4);
   EXPECT_GT(diverged, 0);
