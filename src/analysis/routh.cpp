@@ -249,6 +249,12 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
                 [](const auto& x, const auto& y) { return x.imag() < y.imag(); });
     }
   }
+  // Counts that exceed the degree mean the array has lost all its digits (coefficients such as
+  // 8 p^10 + 3.3e31 p^8 + ... + 1e308, found by fuzzing): refuse, never a verdict from noise.
+  if (r.rhp + r.imag > P.degree())
+    throw std::invalid_argument(
+        "the Routh array lost its precision (root counts exceed the degree): the coefficients span too many "
+        "decades for double");
   r.lhp = P.degree() - r.rhp - r.imag;
   r.verdict = classify(r.rhp > 0 || r.repeated_imaginary, r.imag);
   return r;

@@ -30,7 +30,8 @@
 // lash/analysis/polynomial.hpp, balancing_scaling): k makes the spread of the coefficients' magnitudes
 // smallest, e centres them on 1. Each product r(i-2,0) r(i-1,k+1) / r(i-1,0) is formed on the
 // mantissas, so it overflows or underflows only when its result does. Should the scaled array still
-// leave the range, routh() throws std::invalid_argument ("the coefficients span too many decades"). Multiplying by powers of 2 is
+// leave the range, routh() throws std::invalid_argument ("the coefficients span too many decades"); so it
+// does when the counts come out inconsistent (more roots than the degree: the array lost its digits). Multiplying by powers of 2 is
 // exact, and s = p / 2^k (2^k > 0) keeps every root in its half-plane, so counts and verdict are those
 // of P. Entry j of row s^m of Q's array is 2^(e + k (m - 2j)) times the entry of P's array; roots and
 // shifts in s are 2^-k times those in p. imaginary_roots are reported in p (original units).
