@@ -12,7 +12,8 @@
 // --sampled: the sampled-data loop as RealtimeCompensator runs it (stability_sampled.cpp,
 // lash/analysis/sampled_loop.hpp), schema "lash.stability.sampled/1".
 // JSON schema "lash.stability/1": docs/stability.md.
-// Exit status: 0 analysed (whatever the verdict), 1 the PNG could not be made (CSV written), 2 bad input.
+// Exit status: 0 analysed (whatever the verdict), 1 the PNG could not be made (CSV written), 2 bad input,
+// 3 --out or the map CSV cannot be written.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -387,6 +388,6 @@ lash::cli::Command lash::cli::add_stability(CLI::App& root) {
   opts->sampled.add_to(*sub);
   sub->footer(
       "Parameters: KP1 KD1 KP2 KD2 k1 k0 k2 k3 j Gk0 G Js Jm K N0 fm lambda v_s (j sets lambda = j v_s; Gk0 sets k0 = Gk0/G).\n"
-      "Exit status: 0 analysed (any verdict), 1 PNG not made (CSV written), 2 bad input.");
+      "Exit status: 0 analysed (any verdict), 1 PNG not made (CSV written), 2 bad input, 3 output failure.");
   return make_command(sub, opts, &run_stability);
 }

@@ -2,6 +2,7 @@
 #include "routh_report.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "format.hpp"
 
@@ -19,6 +20,7 @@ nlohmann::json routh_json(const analysis::Polynomial& P, const analysis::Stabili
   if (a.routh) {
     const analysis::RouthResult& r = *a.routh;
     j["analysed_coefficients"] = r.analysed.descending();
+    j["scaling"] = {{"coefficient_exponent", r.coefficient_exponent}, {"variable_exponent", r.variable_exponent}};
     j["shifts"] = r.shifts;
     json rows = json::array();
     for (const auto& row : r.table) {
@@ -39,6 +41,7 @@ nlohmann::json routh_json(const analysis::Polynomial& P, const analysis::Stabili
     j["imaginary_roots"] = complex_list_json(r.imaginary_roots);
   } else {
     j["analysed_coefficients"] = json::array();
+    j["scaling"] = {{"coefficient_exponent", 0}, {"variable_exponent", 0}};
     j["shifts"] = json::array();
     j["table"] = json::array();
     j["events"] = json::array();
@@ -47,11 +50,17 @@ nlohmann::json routh_json(const analysis::Polynomial& P, const analysis::Stabili
     j["repeated_imaginary"] = false;
     j["imaginary_roots"] = json::array();
   }
-  const auto roots = P.roots();
-  const auto ec = analysis::count_roots(roots, 1e-9);
-  j["roots"] = complex_list_json(roots);
-  j["eigen_counts"] = {{"rhp", ec.rhp}, {"imag", ec.imag}, {"lhp", ec.lhp}};
-  j["max_real_part"] = number_or_null(analysis::max_real_part(roots));
+  try {
+    const auto roots = P.roots();
+    const auto ec = analysis::count_roots(roots, 1e-9);
+    j["roots"] = complex_list_json(roots);
+    j["eigen_counts"] = {{"rhp", ec.rhp}, {"imag", ec.imag}, {"lhp", ec.lhp}};
+    j["max_real_part"] = number_or_null(analysis::max_real_part(roots));
+  } catch (const std::range_error&) {  // roots outside the range of double: no cross-check
+    j["roots"] = nullptr;
+    j["eigen_counts"] = nullptr;
+    j["max_real_part"] = nullptr;
+  }
   return j;
 }
 
@@ -63,15 +72,21 @@ void print_routh(std::ostream& os, const analysis::Polynomial& P, const analysis
        << a.zero_roots << "\n";
   if (a.routh) {
     const analysis::RouthResult& r = *a.routh;
+    if (r.coefficient_exponent != 0 || r.variable_exponent != 0)
+      os << indent << "scaled (coefficients span too many decades for the array of P itself): array of Q(s) = 2^"
+         << r.coefficient_exponent << " P(2^" << r.variable_exponent << " s), p = 2^" << r.variable_exponent
+         << " s; same root counts; entry j of row s^m = 2^(" << r.coefficient_exponent << " + " << r.variable_exponent
+         << " (m - 2j)) x entry of P's array\n";
     if (!r.shifts.empty()) {
-      os << indent << "zero first-column element: array of P(p)";
+      os << indent << "zero first-column element: array of " << (r.coefficient_exponent != 0 || r.variable_exponent != 0 ? "Q(s)" : "P(p)");
       for (double s : r.shifts) os << " (p + " << fmt_g(s) << ")";
       os << " = " << r.analysed.to_string() << "\n";
     }
+    const bool scaled = r.coefficient_exponent != 0 || r.variable_exponent != 0;
     os << indent << "Routh array:\n";
     for (const auto& row : r.table) {
       char head[32];
-      std::snprintf(head, sizeof head, "  p^%-2d |", row.power);
+      std::snprintf(head, sizeof head, "  %s^%-2d |", scaled ? "s" : "p", row.power);
       os << indent << head;
       for (double x : row.entries) {
         char b[32];
@@ -95,9 +110,13 @@ void print_routh(std::ostream& os, const analysis::Polynomial& P, const analysis
   os << indent << "roots: " << a.rhp << " in Re p > 0, " << a.imag << " on the imaginary axis, " << a.lhp
      << " in Re p < 0\n";
   os << indent << "verdict: " << analysis::to_string(a.verdict) << "\n";
-  const auto roots = P.roots();
-  os << indent << "roots (companion-matrix eigenvalues):\n";
-  for (const auto& z : roots) os << indent << "  " << fmt_complex(z, 8) << "\n";
+  try {
+    const auto roots = P.roots();
+    os << indent << "roots (companion-matrix eigenvalues):\n";
+    for (const auto& z : roots) os << indent << "  " << fmt_complex(z, 8) << "\n";
+  } catch (const std::range_error&) {
+    os << indent << "roots (companion-matrix eigenvalues): outside the range of double, not computed\n";
+  }
 }
 
 }  // namespace lash::cli

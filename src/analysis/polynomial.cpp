@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace lash::analysis {
 
@@ -184,6 +186,61 @@ bool root_less(const std::complex<double>& a, const std::complex<double>& b) {
 
 }  // namespace
 
+PowerOfTwoScaling balancing_scaling(const Polynomial& P) noexcept {
+  const int n = P.degree();
+  PowerOfTwoScaling s;
+  if (n < 1 || P.leading() == 0.0 || P.coeff(0) == 0.0) return s;
+  // Binary exponents L_j of the non-zero coefficients; Q's are L_j + k j + e. The spread
+  // max_j (L_j + k j) - min_j (L_j + k j) is convex and piecewise linear in k, with its minimum at a
+  // breakpoint k = (L_i - L_j) / (j - i): try every pair (rounded both ways) and k = 0.
+  std::vector<std::pair<int, int>> L;  // (j, L_j)
+  for (int j = 0; j <= n; ++j)
+    if (P.coeff(j) != 0.0) L.emplace_back(j, std::ilogb(P.coeff(j)));
+  auto range = [&L](long k, long& lo, long& hi) {
+    lo = std::numeric_limits<long>::max();
+    hi = std::numeric_limits<long>::min();
+    for (const auto& [j, l] : L) {
+      const long v = l + k * j;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  long best_k = 0, lo = 0, hi = 0;
+  range(0, lo, hi);
+  long best = hi - lo;
+  for (std::size_t a = 0; a < L.size(); ++a)
+    for (std::size_t b = a + 1; b < L.size(); ++b) {
+      const double kk = static_cast<double>(L[a].second - L[b].second) / (L[b].first - L[a].first);
+      for (long k : {static_cast<long>(std::floor(kk)), static_cast<long>(std::ceil(kk))}) {
+        range(k, lo, hi);
+        if (hi - lo < best || (hi - lo == best && std::labs(k) < std::labs(best_k))) {
+          best = hi - lo;
+          best_k = k;
+        }
+      }
+    }
+  range(best_k, lo, hi);
+  s.variable_exponent = static_cast<int>(best_k);
+  // e centres the magnitudes on 1: Q's coefficients lie in [2^-(spread/2 + 1), 2^(spread/2 + 1)].
+  s.coefficient_exponent = static_cast<int>(-(lo + hi) / 2);
+  return s;
+}
+
+Polynomial scaled(const Polynomial& P, const PowerOfTwoScaling& s) {
+  Eigen::VectorXd c(P.degree() + 1);
+  // One ldexp with the total exponent: exact whenever the result is a normal double.
+  for (int j = 0; j <= P.degree(); ++j) c[j] = std::ldexp(P.coeff(j), s.coefficient_exponent + s.variable_exponent * j);
+  return Polynomial(std::move(c));
+}
+
+bool needs_scaling(const Polynomial& P) noexcept {
+  for (int k = 0; k <= P.degree(); ++k) {
+    const double c = std::fabs(P.coeff(k));
+    if (c != 0.0 && (c > 0x1p256 || c < 0x1p-256)) return true;
+  }
+  return false;
+}
+
 std::vector<std::complex<double>> Polynomial::roots() const {
   if (!all_finite()) throw std::invalid_argument("Polynomial::roots: non-finite coefficient");
   if (degree() < 1) throw std::invalid_argument("Polynomial::roots: degree must be >= 1");
@@ -191,31 +248,41 @@ std::vector<std::complex<double>> Polynomial::roots() const {
   std::vector<std::complex<double>> out;
   const int nz = zero_root_multiplicity();
   for (int i = 0; i < nz; ++i) out.emplace_back(0.0, 0.0);
-  const Polynomial q = divide_by_p_power(nz);
+  Polynomial q = divide_by_p_power(nz);
+  // Extreme coefficients: the roots of the balanced q(2^k s), times 2^k (exact powers of 2).
+  double root_scale = 1.0;
+  if (needs_scaling(q)) {
+    const PowerOfTwoScaling sc = balancing_scaling(q);
+    q = scaled(q, sc);
+    root_scale = std::ldexp(1.0, sc.variable_exponent);
+  }
   const int n = q.degree();
   if (n >= 1) {
     const double lead = q.leading();
     Eigen::MatrixXd comp = Eigen::MatrixXd::Zero(n, n);
     for (int k = 0; k < n; ++k) comp(0, k) = -q.coeff(n - 1 - k) / lead;
     for (int k = 1; k < n; ++k) comp(k, k - 1) = 1.0;
+    for (int k = 0; k < n; ++k)
+      if (!std::isfinite(comp(0, k)))
+        throw std::range_error(
+            "Polynomial::roots: the roots lie outside the range of double (coefficients span too many decades)");
     balance(comp);
     Eigen::EigenSolver<Eigen::MatrixXd> es(comp, /*computeEigenvectors=*/false);
-    if (es.info() != Eigen::Success) throw std::runtime_error("Polynomial::roots: eigenvalue solver failed");
+    // The QR iteration fails to converge only on companion matrices whose entries span far too many
+    // decades (e.g. 12 p^8 + 1e307 p^7 + ... + 99): the roots cannot be computed in double.
+    if (es.info() != Eigen::Success)
+      throw std::range_error("Polynomial::roots: the eigenvalue iteration did not converge (coefficients span too many decades)");
     const Polynomial dq = q.derivative();
     const auto& ev = es.eigenvalues();
     for (Eigen::Index i = 0; i < ev.size(); ++i) {
       const std::complex<double> z = ev[i];
       if (z.imag() == 0.0) {
-        out.emplace_back(newton_polish<double>(q, dq, z.real()), 0.0);
+        out.emplace_back(root_scale * newton_polish<double>(q, dq, z.real()), 0.0);
       } else if (z.imag() > 0.0) {
-        const std::complex<double> zp = newton_polish<std::complex<double>>(q, dq, z);
-        if (zp.imag() > 0.0) {
-          out.push_back(zp);
-          out.push_back(std::conj(zp));
-        } else {  // polishing crossed the real axis: keep the solver's pair
-          out.push_back(z);
-          out.push_back(std::conj(z));
-        }
+        std::complex<double> zp = newton_polish<std::complex<double>>(q, dq, z);
+        if (!(zp.imag() > 0.0)) zp = z;  // polishing crossed the real axis: keep the solver's pair
+        out.push_back(root_scale * zp);
+        out.push_back(std::conj(root_scale * zp));
       }
     }
   }

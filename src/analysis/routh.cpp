@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "lash/core/schema.hpp"
 
@@ -54,9 +55,22 @@ struct Attempt {
   std::vector<Polynomial> auxiliary;
   std::vector<int> aux_row;  // index (into table) of each auxiliary polynomial's row
   bool restart = false;
+  bool out_of_range = false;  // an entry or its rounding bound left the normal range of double
 };
 
 int row_length(int power) { return power / 2 + 1; }
+
+/// Finite, and zero or at least the smallest normal number in magnitude.
+bool normal_or_zero(double x) { return x == 0.0 || std::isnormal(x); }
+
+/// x y / z computed on the mantissas (frexp) with the exponents added apart, so that it overflows or
+/// underflows only when the result itself does.
+double mul_div(double x, double y, double z) {
+  if (x == 0.0 || y == 0.0) return 0.0;
+  int ex = 0, ey = 0, ez = 0;
+  const double mx = std::frexp(x, &ex), my = std::frexp(y, &ey), mz = std::frexp(z, &ez);
+  return std::ldexp(mx * my / mz, ex + ey - ez);
+}
 
 // One pass over the array of Q. Returns restart = true when a zero first element is met before any
 // zero row and `allow_restart` is set (the caller then multiplies by the next (p + a)).
@@ -74,6 +88,7 @@ Attempt run(const Polynomial& Q, bool allow_restart, const RouthOptions& opt) {
     E[1][k] = kUnit * std::fabs(R[1][k]);
   }
   a.table[0] = {n, std::vector<double>(R[0].begin(), R[0].begin() + row_length(n)), RouthRowOrigin::coefficients, false};
+  for (int k = 0; k < w; ++k) a.out_of_range = a.out_of_range || !normal_or_zero(E[0][k]) || !normal_or_zero(E[1][k]);
 
   for (int i = 1; i <= n; ++i) {
     const int m = n - i;  // power of row i
@@ -83,10 +98,12 @@ Attempt run(const Polynomial& Q, bool allow_restart, const RouthOptions& opt) {
       const double A = R[i - 1][0], B = R[i - 2][0];
       for (int k = 0; k < len; ++k) {
         const double C = R[i - 1][k + 1], D = R[i - 2][k + 1];
-        const double q = B * C / A;
+        // x y / z without an intermediate overflow or underflow (the result alone decides).
+        const double q = mul_div(B, C, A);
         R[i][k] = D - q;
-        E[i][k] = 2.0 * kUnit * (std::fabs(D) + std::fabs(q)) + E[i - 2][k + 1] + std::fabs(C / A) * E[i - 2][0] +
-                  std::fabs(B / A) * E[i - 1][k + 1] + std::fabs(q / A) * E[i - 1][0];
+        E[i][k] = 2.0 * kUnit * (std::fabs(D) + std::fabs(q)) + E[i - 2][k + 1] +
+                  std::fabs(mul_div(C, E[i - 2][0], A)) + std::fabs(mul_div(B, E[i - 1][k + 1], A)) +
+                  std::fabs(mul_div(q, E[i - 1][0], A));
       }
     }
     auto negligible = [&](int k) { return std::fabs(R[i][k]) <= opt.zero_tolerance * E[i][k]; };
@@ -125,6 +142,8 @@ Attempt run(const Polynomial& Q, bool allow_restart, const RouthOptions& opt) {
         a.events.push_back({RouthEventKind::zero_first_element_epsilon, m, eps});
       }
     }
+    for (int k = 0; k < len; ++k)
+      a.out_of_range = a.out_of_range || !normal_or_zero(R[i][k]) || !normal_or_zero(E[i][k]);
     a.table[i] = {m, std::vector<double>(R[i].begin(), R[i].begin() + len), origin, eps_used};
   }
   return a;
@@ -143,19 +162,36 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
   validate_for_routh(P);
   RouthResult r;
   r.input = P;
-  Polynomial Q = P;
   std::vector<RouthEvent> restart_events;
   Attempt a;
-  for (std::size_t s = 0;; ++s) {
-    const bool allow = s < opt.shifts.size();
-    a = run(Q, allow, opt);
-    if (!a.restart) break;
-    const double shift = opt.shifts[s];
-    RouthEvent ev = a.events.back();
-    ev.value = shift;
-    restart_events.push_back(ev);
-    r.shifts.push_back(shift);
-    Q = Q * Polynomial::linear(1.0, shift);
+  Polynomial Q;
+  // Unscaled first (the usual case: the array is in the units of P); scaled only when that array or
+  // its rounding bounds leave the normal range of double.
+  for (bool use_scaling : {false, true}) {
+    PowerOfTwoScaling sc;
+    if (use_scaling) sc = balancing_scaling(P);
+    Q = use_scaling ? scaled(P, sc) : P;
+    restart_events.clear();
+    r.shifts.clear();
+    for (std::size_t s = 0;; ++s) {
+      const bool allow = s < opt.shifts.size();
+      a = run(Q, allow, opt);
+      if (!a.restart) break;
+      const double shift = opt.shifts[s];
+      RouthEvent ev = a.events.back();
+      ev.value = shift;
+      restart_events.push_back(ev);
+      r.shifts.push_back(shift);
+      Q = Q * Polynomial::linear(1.0, shift);
+    }
+    r.coefficient_exponent = sc.coefficient_exponent;
+    r.variable_exponent = sc.variable_exponent;
+    if (!use_scaling && !a.out_of_range) break;
+    if (use_scaling && a.out_of_range)
+      throw std::invalid_argument(
+          "the coefficients span too many decades: the Routh array leaves the range of double even after "
+          "scaling (2^" + std::to_string(sc.coefficient_exponent) + " P(2^" + std::to_string(sc.variable_exponent) +
+          " s))");
   }
   r.analysed = Q;
   r.table = std::move(a.table);
@@ -173,31 +209,52 @@ RouthResult routh(const Polynomial& P, const RouthOptions& opt) {
       if (r.auxiliary[t].degree() - 2 * st > 0) r.repeated_imaginary = true;
     }
     // The imaginary-axis roots themselves: the `imag` roots of A_1 closest to the axis, put on it.
+    // A's roots may not be computable in double (Polynomial::roots throws std::range_error): then the
+    // counts stand and imaginary_roots stays empty.
+    std::vector<std::complex<double>> ar;
     if (r.imag > 0) {
-      std::vector<std::complex<double>> ar = r.auxiliary[0].roots();
+      try {
+        ar = r.auxiliary[0].roots();
+      } catch (const std::range_error&) {
+        ar.clear();
+      }
+    }
+    if (r.imag > 0 && !ar.empty()) {
       std::sort(ar.begin(), ar.end(), [](const auto& x, const auto& y) {
         return std::fabs(x.real()) / std::max(std::abs(x), 1e-300) < std::fabs(y.real()) / std::max(std::abs(y), 1e-300);
       });
-      // A's coefficients come from the array (with its rounding); polish each root on P itself.
-      const Polynomial dP = P.derivative();
+      // A's coefficients come from the array (with its rounding); polish each root on the input
+      // polynomial in the table's variable s (the scaled one, so P(z) cannot overflow), then report
+      // it in p = 2^k s.
+      const Polynomial Ps =
+          (r.coefficient_exponent == 0 && r.variable_exponent == 0)
+              ? P
+              : scaled(P, {r.coefficient_exponent, r.variable_exponent});
+      const Polynomial dP = Ps.derivative();
       for (int k = 0; k < r.imag && k < static_cast<int>(ar.size()); ++k) {
         std::complex<double> z(0.0, ar[static_cast<std::size_t>(k)].imag());
-        double best = std::abs(P(z));
+        double best = std::abs(Ps(z));
         for (int it = 0; it < 8 && best > 0.0; ++it) {
           const std::complex<double> d = dP(z);
           if (std::abs(d) == 0.0) break;
-          const std::complex<double> zn(0.0, (z - P(z) / d).imag());
-          const double v = std::abs(P(zn));
+          const std::complex<double> zn(0.0, (z - Ps(z) / d).imag());
+          const double v = std::abs(Ps(zn));
           if (!(v < best)) break;
           z = zn;
           best = v;
         }
-        r.imaginary_roots.push_back(z);
+        r.imaginary_roots.push_back(std::ldexp(1.0, r.variable_exponent) * z);
       }
       std::sort(r.imaginary_roots.begin(), r.imaginary_roots.end(),
                 [](const auto& x, const auto& y) { return x.imag() < y.imag(); });
     }
   }
+  // Counts that exceed the degree mean the array has lost all its digits (coefficients such as
+  // 8 p^10 + 3.3e31 p^8 + ... + 1e308, found by fuzzing): refuse, never a verdict from noise.
+  if (r.rhp + r.imag > P.degree())
+    throw std::invalid_argument(
+        "the Routh array lost its precision (root counts exceed the degree): the coefficients span too many "
+        "decades for double");
   r.lhp = P.degree() - r.rhp - r.imag;
   r.verdict = classify(r.rhp > 0 || r.repeated_imaginary, r.imag);
   return r;

@@ -23,6 +23,19 @@
 //     right-half-plane roots s_A, so A has deg(A) - 2 s_A roots on the imaginary axis. A second zero
 //     row whose auxiliary polynomial again has imaginary roots means repeated imaginary-axis roots.
 //
+// Scaling: when the array of P itself leaves the normal range of double (an entry or its rounding
+// bound not finite, or non-zero below the smallest normal number: digits lost, a false zero could
+// follow), the array is built for the scaled polynomial
+// Q(s) = 2^e P(2^k s) instead (RouthResult::coefficient_exponent e, variable_exponent k; the scaling of
+// lash/analysis/polynomial.hpp, balancing_scaling): k makes the spread of the coefficients' magnitudes
+// smallest, e centres them on 1. Each product r(i-2,0) r(i-1,k+1) / r(i-1,0) is formed on the
+// mantissas, so it overflows or underflows only when its result does. Should the scaled array still
+// leave the range, routh() throws std::invalid_argument ("the coefficients span too many decades"); so it
+// does when the counts come out inconsistent (more roots than the degree: the array lost its digits). Multiplying by powers of 2 is
+// exact, and s = p / 2^k (2^k > 0) keeps every root in its half-plane, so counts and verdict are those
+// of P. Entry j of row s^m of Q's array is 2^(e + k (m - 2j)) times the entry of P's array; roots and
+// shifts in s are 2^-k times those in p. imaginary_roots are reported in p (original units).
+//
 // Counts: rhp = sign changes in the whole first column; imag = deg(A_1) - 2 s_A1 (0 without a zero
 // row); lhp = n - rhp - imag. Verdict: stable (all roots in Re p < 0), marginal (no rhp root and only
 // simple imaginary-axis roots), unstable (an rhp root or a repeated imaginary-axis root).
@@ -73,12 +86,17 @@ struct RouthOptions {
 
 struct RouthResult {
   Polynomial input;                  ///< the polynomial given
-  Polynomial analysed;               ///< input * prod (p + a) over `shifts`: the polynomial of `table`
+  /// 2^e input(2^k s) * prod (s + a) over `shifts`: the polynomial of `table` (e = k = 0 unless scaled)
+  Polynomial analysed;
+  int coefficient_exponent = 0;      ///< e of the scaling (see the header comment)
+  int variable_exponent = 0;         ///< k of the scaling: the table's variable is s = p / 2^k
   std::vector<double> shifts;        ///< the a values multiplied in (empty in the regular case)
   std::vector<RouthRow> table;       ///< rows p^N ... p^0 of `analysed` (N = analysed.degree())
   std::vector<RouthEvent> events;
   std::vector<Polynomial> auxiliary; ///< auxiliary polynomial of each zero row, in order
-  std::vector<std::complex<double>> imaginary_roots;  ///< the imag roots of the first auxiliary polynomial
+  /// The imag roots of the first auxiliary polynomial, in p; empty when they cannot be computed in
+  /// double (Polynomial::roots: std::range_error), the counts still hold.
+  std::vector<std::complex<double>> imaginary_roots;
   int sign_changes = 0;              ///< in the first column of `table`
   int rhp = 0, imag = 0, lhp = 0;    ///< root counts of `input`
   bool repeated_imaginary = false;
