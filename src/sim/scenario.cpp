@@ -82,6 +82,10 @@ ParamError Scenario::validate() const noexcept {
     ParamError out(bandwidth, e.reason, e.value);
     return out.prepend(schema::key_of(*this, sensors));
   }
+  if (const char* rest = after_prefix(e.field, schema::key_of(rp, rp.standstill))) {
+    ParamError out(rest, e.reason, e.value, e.value_name);
+    return out.prepend(schema::key_of(sensors, sensors.standstill)).prepend(schema::key_of(*this, sensors));
+  }
   char reason[ParamError::kMessageSize];
   std::snprintf(reason, sizeof reason, "gives the realtime compensator a %s that is %s", e.field, e.reason);
   ParamError out(schema::key_of(simulation, simulation.sample_rate), reason, e.value);

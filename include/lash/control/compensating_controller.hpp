@@ -154,7 +154,7 @@ class CompensatingController {
     x[ControllerIndex::accel] = in.dtheta_s;
     ControllerOutput<T> o;
     x[ControllerIndex::z_f] = T(0);
-    compute_zd(sw_, x, in, ref, nonlinear_terms(sw_, x, in).th, o);
+    compute_zd(sw_, x, ref, nonlinear_terms(sw_, x, in), o);
     x[ControllerIndex::z_f] = o.z_d;
     return x;
   }
@@ -162,11 +162,13 @@ class CompensatingController {
   /// The two transcendental terms of the law, the longest dependency chains of an evaluation:
   ///   th  = tanh(c_hat dtheta / 2), dtheta = theta_e - N0 theta_s     (35; also the regressor of (38))
   ///   sgn = sgn_eps(theta_s')                                (11)
-  /// Both are 0 when the observers are off. They depend only on xc[j0_hat] and the input, so a
+  /// and v_f = theta_s', the velocity of F_hat = G mu_hat + a2 v_f. A sampled caller may replace sgn
+  /// and v_f near standstill (lash/realtime/standstill.hpp). sgn and th are 0 when the observers are off. They depend only on xc[j0_hat] and the input, so a
   /// sampled caller can start them before its other bookkeeping (RealtimeCompensator::step does).
   struct Nonlinear {
     T th = T(0);
     T sgn = T(0);
+    T v_f = T(0);
   };
   LASH_CC_FORCE_INLINE Nonlinear nonlinear_terms(const State& x, const ControllerInput<T>& in) const noexcept {
     return nonlinear_terms(sw_, x, in);
@@ -175,6 +177,7 @@ class CompensatingController {
   LASH_CC_FORCE_INLINE Nonlinear nonlinear_terms(const S& sw, const State& x, const ControllerInput<T>& in) const
       noexcept {
     Nonlinear n;
+    n.v_f = in.dtheta_s;
     if (sw.observers) {
       // c_hat / 2 (exact: halving) is the factor of dtheta in (35).
       n.th = fast_tanh(half_c_hat(sw, x[ControllerIndex::j0_hat]) * (in.theta_e - p_.model.N0 * in.theta_s));
@@ -190,7 +193,8 @@ class CompensatingController {
     evaluate(sw_, x, in, ref, nonlinear_terms(sw_, x, in), out, dx);
   }
 
-  /// The same with the transcendental terms given. Precondition: nl == nonlinear_terms(x, in).
+  /// The same with the transcendental terms given: nl == nonlinear_terms(x, in), or with sgn and v_f
+  /// replaced by a standstill rule (lash/realtime/standstill.hpp).
   LASH_CC_FORCE_INLINE void evaluate(const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref,
                                      const Nonlinear& nl, ControllerOutput<T>& out, State& dx) const noexcept {
     evaluate(sw_, x, in, ref, nl, out, dx);
@@ -213,7 +217,7 @@ class CompensatingController {
     out.dde_s = out.ddtheta_s - ref.ddtheta_sd;
 
     // Observers and z_d (27).
-    compute_zd(sw, x, in, ref, nl.th, out);
+    compute_zd(sw, x, ref, nl, out);
 
     // z_d derivative filter.
     if (sw.pure_pd) {
@@ -296,17 +300,18 @@ class CompensatingController {
   T mu_c() const noexcept { return mu_c_; }
 
  private:
-  /// F_hat, w_hat (35) and z_d (27) into `out`, with th = tanh(c_hat dtheta / 2) (nonlinear_terms()).
+  /// F_hat, w_hat (35) and z_d (27) into `out`, with nl.th = tanh(c_hat dtheta / 2) and the friction
+  /// velocity nl.v_f (nonlinear_terms()).
   template <typename S>
-  void compute_zd(const S& sw, const State& x, const ControllerInput<T>& in, const ReferenceSample<T>& ref, T th,
+  void compute_zd(const S& sw, const State& x, const ReferenceSample<T>& ref, const Nonlinear& nl,
                   ControllerOutput<T>& out) const noexcept {
     const NominalModel<T>& m = p_.model;
     out.mu_hat = x[ControllerIndex::mu_hat];
     out.j0_hat = x[ControllerIndex::j0_hat];
     out.c_hat = sw.c_online ? c_hat(out.j0_hat) : c_const_;
     if (sw.observers) {
-      out.F_hat = m.G * out.mu_hat + m.a2 * in.dtheta_s;
-      out.w_hat = neg_4K_ * out.j0_hat * th;  // sigmoid_disturbing_torque (lash/model/transmission.hpp)
+      out.F_hat = m.G * out.mu_hat + m.a2 * nl.v_f;
+      out.w_hat = neg_4K_ * out.j0_hat * nl.th;  // sigmoid_disturbing_torque (lash/model/transmission.hpp)
     } else {
       out.F_hat = T(0);
       out.w_hat = T(0);

@@ -16,6 +16,8 @@ struct Diagnostics {
   T dtheta_s = T(0);           ///< load velocity the law used [rad/s]
   T ddtheta_s = T(0);          ///< load acceleration supplied to the law (oracle input) [rad/s^2]
   T dtheta_e_est = T(0), dtheta_s_est = T(0);  ///< filter estimates (even when measured ones are used)
+  T v_f = T(0);                ///< load velocity of the friction estimate F_hat (standstill rule) [rad/s]
+  T friction_sign = T(0);      ///< sign s the friction observer (11) used (standstill rule) [-]
   std::uint16_t faults = 0;    ///< fault:: bits
   bool mu_frozen = false;      ///< mu_hat not integrated this sample (saturation, load loss, fault)
   bool j0_frozen = false;

@@ -64,6 +64,7 @@
 #include "lash/realtime/command.hpp"
 #include "lash/realtime/measurement.hpp"
 #include "lash/realtime/params.hpp"
+#include "lash/realtime/standstill.hpp"
 #include "lash/realtime/status.hpp"
 #include "lash/realtime/zoh.hpp"
 
@@ -109,7 +110,10 @@ class RealtimeCompensator {
     motor_.configure(p.motor_filter, p.sample_period, p.max_jump_e);
     load_.configure(p.load_filter, p.sample_period, p.max_jump_s);
     zoh_second_order(p.law.filters.omega_f, p.law.filters.zeta, p.sample_period, Phi_, Gamma_);
+    const T eps = p.law.friction_observer.eps;
+    standstill_.configure(p.standstill, p.sample_period, p.load_filter.bandwidth, eps > T(0) ? T(1) / eps : T(0));
     default_profile_ = law_.template has_switches<DefaultSampledSwitches>() &&
+                       p.standstill.mode == StandstillMode::paper &&
                        p.velocity == SignalSource::estimated && p.acceleration == SignalSource::estimated &&
                        motor_.tracking() && load_.tracking();
     configured_ = true;
@@ -157,6 +161,8 @@ class RealtimeCompensator {
   bool initialised() const noexcept { return initialised_; }
   const Params& params() const noexcept { return p_; }
   const Law& law() const noexcept { return law_; }
+  /// The standstill rule of the friction sign (configured band, latched sign).
+  const StandstillLogic<T>& standstill() const noexcept { return standstill_; }
   /// Controller state [mu_hat, j0_hat, z_f, dz_f, accel] (ControllerIndex order).
   const State& state() const noexcept { return x_; }
   /// Last torque actually commanded (what `hold` repeats).
@@ -171,17 +177,18 @@ class RealtimeCompensator {
   struct DefaultProfile {
     DefaultSampledSwitches law{};
     static constexpr bool measured_velocity = false, measured_acceleration = false, tracking_known = true;
+    static constexpr bool standstill_paper = true;
   };
   struct GenericProfile {
     const LawSwitches& law;
-    bool measured_velocity, measured_acceleration;
+    bool measured_velocity, measured_acceleration, standstill_paper;
     static constexpr bool tracking_known = false;
   };
   /// step() for a configuration outside DefaultProfile. Out of line: one copy of the generic code.
   LASH_RT_NOINLINE void step_generic(const Measurement<T>& m, const ReferenceSample<T>& ref,
                                      Command<T>& LASH_RT_RESTRICT c) noexcept {
     step_as(GenericProfile{law_.switches(), p_.velocity == SignalSource::measured,
-                           p_.acceleration == SignalSource::measured},
+                           p_.acceleration == SignalSource::measured, standstill_.mode() == StandstillMode::paper},
             m, ref, c);
   }
 
@@ -211,6 +218,8 @@ class RealtimeCompensator {
       if (std::isfinite(m.ddtheta_s)) in.ddtheta_s = m.ddtheta_s; else accel_nonfinite = true;
     }
     typename Law::Nonlinear nl = law_.nonlinear_terms(pf.law, x_, in);
+    typename StandstillLogic<T>::State ss_next{};
+    if (!pf.standstill_paper) ss_next = standstill_rule(in, ref, nl);
 
     // A non-finite reference is not tested here: it makes U non-finite, and the test below sends it
     // to nonfinite(), which reports invalid_reference; the fault paths before that test it first.
@@ -240,6 +249,7 @@ class RealtimeCompensator {
         return;
       }
       dead_reckon(in, nl);
+      if (!pf.standstill_paper) (void)standstill_rule(in, ref, nl);
       vnf_s = false;  // the load's measured velocity is not used while its encoder is lost
       accel_nonfinite = false;
       freeze_obs = true;
@@ -301,6 +311,7 @@ class RealtimeCompensator {
     x_[I::accel] = flush_subnormal(acc);
     motor_.commit(mn, m.theta_e);
     if (LASH_RT_LIKELY(s_ok)) load_.commit(ln, m.theta_s); else load_.skip();
+    if (!pf.standstill_paper && s_ok) standstill_.commit(ss_next);
     U_last_ = U;
     hold_count_ = 0;
     ++sample_;
@@ -309,7 +320,18 @@ class RealtimeCompensator {
     c.saturated = sat != 0;
     c.status = !s_ok ? CompensatorStatus::load_encoder_lost
                      : (sat != 0 ? CompensatorStatus::saturated : CompensatorStatus::ok);
-    fill(c.diag, in, faults, mu_frozen, j0_frozen);
+    fill(c.diag, in, nl, faults, mu_frozen, j0_frozen);
+  }
+
+  /// Replace the friction sign and velocity of `nl` by the standstill rule (observers on only; off,
+  /// the law reads neither); returns the rule's next state for the commit.
+  typename StandstillLogic<T>::State standstill_rule(const ControllerInput<T>& in, const ReferenceSample<T>& ref,
+                                                     typename Law::Nonlinear& nl) const noexcept {
+    const typename StandstillLogic<T>::Out o =
+        standstill_.evaluate(in.dtheta_s, in.theta_s, ref.dtheta_sd, in.theta_s - ref.theta_sd);
+    if (p_.law.mode == ControllerMode::compensated) nl.sgn = o.sgn;
+    nl.v_f = o.v_f;
+    return o.next;
   }
 
   /// 0 when the reading is usable, else the one fault bit saying why.
@@ -352,9 +374,11 @@ class RealtimeCompensator {
   LASH_RT_COLD inline void safe(Command<T>& c, CompensatorStatus st, std::uint16_t faults, SafeCommand sc) noexcept;
 
   /// Everything in the diagnostics but `law` (which evaluate() wrote in place).
-  void fill(Diagnostics<T>& d, const ControllerInput<T>& in, std::uint16_t faults, bool mu_frozen,
-            bool j0_frozen) const noexcept {
+  void fill(Diagnostics<T>& d, const ControllerInput<T>& in, const typename Law::Nonlinear& nl, std::uint16_t faults,
+            bool mu_frozen, bool j0_frozen) const noexcept {
     d.theta_s = in.theta_s;
+    d.v_f = nl.v_f;
+    d.friction_sign = nl.sgn;
     d.dtheta_e = in.dtheta_e;
     d.dtheta_s = in.dtheta_s;
     d.ddtheta_s = in.ddtheta_s;
@@ -372,6 +396,7 @@ class RealtimeCompensator {
   std::array<T, 4> Phi_{};
   std::array<T, 2> Gamma_{};
   State x_{};
+  StandstillLogic<T> standstill_{};
   ControllerInput<T> in_reset_{};
   T U_last_ = T(0);
   std::uint32_t hold_count_ = 0;

@@ -25,6 +25,7 @@ inline CompensatorStatus RealtimeCompensator<T>::reset(const Measurement<T>& m,
   const T vs = (m.has_dtheta_s && std::isfinite(m.dtheta_s)) ? m.dtheta_s : T(0);
   motor_.reset(m.theta_e, ve);
   load_.reset(m.theta_s, vs);
+  standstill_.reset(m.theta_s);
   ControllerInput<T> in;
   in.theta_e = m.theta_e;
   in.dtheta_e = ve;

@@ -10,6 +10,7 @@
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 #include "lash/realtime/encoder_velocity_estimator.hpp"
+#include "lash/realtime/standstill.hpp"
 
 namespace lash {
 
@@ -39,6 +40,7 @@ struct RealtimeParams {
   SafeCommand on_invalid = SafeCommand::hold;
   std::uint32_t max_hold_samples = 100;                 ///< hold at most this many samples, then zero
   LoadLossPolicy on_load_lost = LoadLossPolicy::dead_reckoning;
+  StandstillParams<T> standstill{};  ///< friction sign near standstill (default: the paper's form)
 
   /// Field ranges (the law and both filters included), then the rules that tie them to the
   /// sample period: each filter stable at Ts, and the explicit Euler steps of the law stable.
@@ -83,6 +85,7 @@ void describe(V& v, RealtimeParams<T>& p) {
   v.integer({"max_hold_samples", "", "hold at most this many samples, then zero"}, p.max_hold_samples);
   v.enumeration({"on_load_lost", "", "policy while the load encoder is unusable"}, p.on_load_lost,
                 kLoadLossPolicyNames);
+  v.table({"standstill", "friction sign and velocity near standstill (docs/standstill.md)"}, p.standstill);
 }
 
 /// The result of RealtimeCompensator::configure(): the first invalid field with its full key path.

@@ -59,6 +59,39 @@ inline ParamError EncoderParams::validate() const noexcept {
   return {};
 }
 
+/// [sensors.standstill]: the compensator's friction sign near standstill (lash/realtime/standstill.hpp,
+/// docs/standstill.md). mode = auto picks kAutoStandstillMode for positions-only sensors with a
+/// quantising load encoder, and the paper's form otherwise (ideal sensors: exact velocities).
+enum class StandstillChoice : std::uint8_t { automatic = 0, paper = 1, dead_band = 2, reference = 3, hysteresis = 4 };
+constexpr schema::EnumName<StandstillChoice> kStandstillChoiceNames[] = {{"auto", StandstillChoice::automatic},
+                                                                         {"paper", StandstillChoice::paper},
+                                                                         {"dead_band", StandstillChoice::dead_band},
+                                                                         {"reference", StandstillChoice::reference},
+                                                                         {"hysteresis", StandstillChoice::hysteresis}};
+/// What auto chooses with encoders (docs/standstill.md: the comparison).
+inline constexpr StandstillMode kAutoStandstillMode = StandstillMode::reference;
+
+struct SensorStandstill {
+  StandstillChoice mode = StandstillChoice::automatic;
+  double velocity_band = 0.0;          ///< [rad/s]; 0 = band_factor x the load velocity resolution
+  double band_factor = 1.0;            ///< [-]
+  double position_hysteresis = 2.0;    ///< [load counts]; 0 = off
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
+};
+
+template <class V>
+void describe(V& v, SensorStandstill& s) {
+  v.enumeration({"mode", "", "auto, paper, dead_band, reference or hysteresis (docs/standstill.md)"}, s.mode,
+                kStandstillChoiceNames);
+  v.number({"velocity_band", "rad/s", "standstill band v_b", schema::nonnegative(),
+            "0 = band_factor x load quantum x min(sample rate, load_filter_bandwidth)"},
+           s.velocity_band);
+  v.number({"band_factor", "", "v_b in units of the load velocity resolution", schema::positive()}, s.band_factor);
+  v.number({"position_hysteresis", "counts", "load travel that flips a latched sign", schema::nonnegative(),
+            "0 = off"},
+           s.position_hysteresis);
+}
+
 struct SensorParams {
   EncoderParams motor{};   ///< encoder on theta_e (reducer input / motor shaft)
   EncoderParams load{};    ///< encoder on theta_s (load)
@@ -69,6 +102,7 @@ struct SensorParams {
   // RealtimeCompensator estimator settings used by the simulator (lash/realtime/compensator.hpp).
   double motor_filter_bandwidth = 300.0;  ///< tracking-loop bandwidth on theta_e [rad/s]
   double load_filter_bandwidth = 300.0;   ///< tracking-loop bandwidth on theta_s [rad/s]
+  SensorStandstill standstill{};          ///< friction sign near standstill
 
   /// The compensator reads encoder positions only (non-ideal encoder, delay, or realtime = true);
   /// otherwise the sensors are ideal: exact positions, velocities and load acceleration.
@@ -77,6 +111,28 @@ struct SensorParams {
   bool active() const noexcept { return positions_only() || std::isfinite(torque_limit); }
   /// Field ranges (describe() below).
   ParamError validate() const noexcept;
+
+  /// The compensator's standstill rule: [sensors.standstill] with auto resolved and the load
+  /// quantum from load.counts_per_rev. Auto: kAutoStandstillMode when positions_only() and the load
+  /// encoder quantises (its count sets the band), else the paper's form.
+  StandstillParams<double> standstill_params() const noexcept {
+    StandstillParams<double> p;
+    p.velocity_band = standstill.velocity_band;
+    p.band_factor = standstill.band_factor;
+    p.load_quantum = load.quantum();
+    p.position_hysteresis = p.load_quantum > 0.0 ? standstill.position_hysteresis : 0.0;
+    switch (standstill.mode) {
+      case StandstillChoice::automatic:
+        p.mode = positions_only() && (p.load_quantum > 0.0 || p.velocity_band > 0.0) ? kAutoStandstillMode
+                                                                                     : StandstillMode::paper;
+        break;
+      case StandstillChoice::paper: p.mode = StandstillMode::paper; break;
+      case StandstillChoice::dead_band: p.mode = StandstillMode::dead_band; break;
+      case StandstillChoice::reference: p.mode = StandstillMode::reference; break;
+      case StandstillChoice::hysteresis: p.mode = StandstillMode::hysteresis; break;
+    }
+    return p;
+  }
 
   /// The compensator parameters the simulator uses with law `law` at sample period Ts.
   /// Positions only: velocities and acceleration estimated. Ideal sensors: velocities measured, the
@@ -90,6 +146,7 @@ struct SensorParams {
     p.motor_filter.bandwidth = motor_filter_bandwidth;
     p.load_filter.bandwidth = load_filter_bandwidth;
     p.U_max = torque_limit;
+    p.standstill = standstill_params();
     if (positions_only()) {
       p.velocity = SignalSource::estimated;
       p.acceleration = SignalSource::estimated;
@@ -120,6 +177,7 @@ void describe(V& v, SensorParams& s) {
            s.motor_filter_bandwidth);
   v.number({"load_filter_bandwidth", "rad/s", "compensator tracking-loop bandwidth on theta_s", schema::positive()},
            s.load_filter_bandwidth);
+  v.table({"standstill", "friction sign near standstill (docs/standstill.md)"}, s.standstill);
 }
 
 inline ParamError SensorParams::validate() const noexcept { return schema::check_fields(*this); }
