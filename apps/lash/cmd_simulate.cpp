@@ -1,16 +1,21 @@
-// lash simulate FILE.toml --out DIR [--preset NAME] [--set key.path=value]...
+// lash simulate FILE.toml --out DIR [--preset NAME] [--set key.path=value]... [--no-figures]
 //
 // Runs the scenario's runs (baseline and compensated unless [runs] says otherwise) and writes
 //   DIR/<scenario name>/{baseline,compensated}.csv, DIR/<scenario name>/run.json, DIR/metrics.json
-// (metrics.json keeps the other scenarios already in it). Every input is validated and DIR checked
-// for writability before anything runs; files are written atomically once every run has finished.
-// Exit status: 0 done (a diverged run is an outcome, reported, not an error); 2 bad input.
+// (metrics.json keeps the other scenarios already in it), and, unless --no-figures, the overview
+// figure DIR/<scenario name>/figures/overview.png (python/lash_simulate_figures.py: positions, error,
+// torque, mu_hat and j0_hat, the runs overlaid). Every input is validated, DIR checked for writability
+// and the figure script and its interpreter found before anything runs; files are written atomically
+// once every run has finished.
+// Exit status: 0 done (a diverged run is an outcome, reported, not an error); 1 the figure script
+// failed (the data files are complete); 2 bad input, or figures requested but python3/matplotlib missing.
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "external_script.hpp"
 #include "lash/io/run_output.hpp"
 #include "lash/io/scenario.hpp"
 #include "run_report.hpp"
@@ -23,11 +28,14 @@ struct SimulateOptions {
   std::string out;
   lash::cli::ScenarioOverrides overrides;
   bool serial = false;
+  bool no_figures = false;
 };
 
 int run_simulate(const SimulateOptions& o) {
   const lash::io::ScenarioFile file = o.overrides.load(o.file);
 
+  std::optional<std::filesystem::path> script;
+  if (!o.no_figures) script = lash::cli::require_figure_script("lash_simulate_figures.py");
   lash::io::prepare_outputs(o.out, {file});
   const lash::io::ScenarioOutcome outcome = lash::io::run_scenario_file(file, !o.serial);
   lash::io::write_outputs(o.out, {outcome}, nullptr, /*merge_metrics=*/true);
@@ -36,7 +44,10 @@ int run_simulate(const SimulateOptions& o) {
   std::cout << "wrote " << (std::filesystem::path(o.out) / file.scenario.name).string() << "/{";
   for (std::size_t i = 0; i < outcome.runs.size(); ++i) std::cout << (i ? "," : "") << outcome.runs[i].name << ".csv";
   std::cout << ",run.json} and " << (std::filesystem::path(o.out) / "metrics.json").string() << "\n";
-  return 0;
+  if (!script) return 0;
+  const auto figs = std::filesystem::path(o.out) / file.scenario.name / "figures";
+  return lash::cli::draw_figures(*script, {"--run-dir", o.out, "--scenario", file.scenario.name, "--out", figs.string()},
+                                 figs);
 }
 
 }  // namespace
@@ -49,8 +60,11 @@ lash::cli::Command lash::cli::add_simulate(CLI::App& root) {
   opts->overrides.add_to(*sub, "paper_literal | paper_corrected | physical (overrides the file's preset)",
                          "override one key: --set plant.backlash.j0=0.2 (repeatable)");
   sub->add_flag("--serial", opts->serial, "run the runs one after the other (default: concurrently)");
+  sub->add_flag("--no-figures", opts->no_figures, "write the data only (no python needed)");
   sub->footer(
-      "Writes OUT/<name>/{baseline,compensated}.csv, OUT/<name>/run.json and OUT/metrics.json.\n"
-      "Exit status: 0 done (diverged runs are reported, not errors), 2 bad input or unwritable --out.");
+      "Writes OUT/<name>/{baseline,compensated}.csv, OUT/<name>/run.json, OUT/metrics.json and\n"
+      "OUT/<name>/figures/overview.png (unless --no-figures).\n"
+      "Exit status: 0 done (diverged runs are reported, not errors), 1 figure script failed,\n"
+      "2 bad input, unwritable --out, or python3 + matplotlib missing without --no-figures.");
   return make_command(sub, opts, &run_simulate);
 }

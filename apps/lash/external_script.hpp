@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "lash/io/output.hpp"
@@ -64,6 +66,22 @@ inline std::filesystem::path require_figure_script(const std::string& name) {
                      "apt-get install python3-matplotlib python3-numpy) or pass --no-figures to get the data and "
                      "the table only (nothing was run or written)");
   return *script;
+}
+
+/// Runs `script` with the interpreter and `args` (each quoted), printing the command and where the
+/// figures went; returns 0, or 1 after an error message when the script failed (data files complete).
+inline int draw_figures(const std::filesystem::path& script, const std::vector<std::string>& args,
+                        const std::filesystem::path& figures) {
+  std::string cmd = shell_quote(python_exe()) + " " + shell_quote(script.string());
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  std::cout << "drawing figures: " << cmd << std::endl;
+  const int st = run_shell(cmd);
+  if (st != 0) {
+    std::cerr << "lash: error: the figure script failed (exit status " << st << "); the data files are complete\n";
+    return 1;
+  }
+  std::cout << "figures in " << figures.string() << "\n";
+  return 0;
 }
 
 }  // namespace lash::cli

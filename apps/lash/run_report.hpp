@@ -30,6 +30,8 @@ inline void print_run_summary(std::ostream& os, const io::ScenarioOutcome& s) {
       if (m.hysteresis_width) os << "  hysteresis width " << fmt_value(m.hysteresis_width) << " rad";
       if (m.hysteresis_width_desired) os << " (theta_sd loop " << fmt_value(m.hysteresis_width_desired) << " rad)";
       os << "  TV(U) " << fmt_value(m.u_tv_per_s) << " N m/s";
+      os << "  window: TV(U) " << fmt_value(m.u_tv_per_s_window) << " N m/s, U std " << fmt_value(m.u_std_window)
+         << " p-p " << fmt_value(m.u_p2p_window) << " N m";
       os << "  (window " << fmt_value(m.window_start, "%.3g") << "-" << fmt_value(m.window_end, "%.3g") << " s)";
     } else {
       os << "  (no samples recorded)";

@@ -426,7 +426,7 @@ result.U [N m], ...; result["U"] is the same. data is the whole (rows, columns) 
   res.def_property_readonly("scenario", [](const PyResult& r) { return r.scenario; }, "The scenario that was run.");
   res.def_property_readonly("metrics", [](const PyResult& r) { return r.metrics; }, R"doc(
 The run's entry of metrics.json as ``lash simulate`` writes it (docs/signals.md): static_error [rad],
-max_abs_e_s [rad], rms_e_s [rad], hysteresis_width [rad], hysteresis_area [rad^2], u_tv_per_s [N m/s],
+max_abs_e_s [rad], rms_e_s [rad], hysteresis_width [rad], hysteresis_area [rad^2], u_tv_per_s, u_tv_per_s_window [N m/s], u_std_window, u_p2p_window [N m],
 max_abs_U [N m], ..., with status, steps, rows, controller_mode, behaviour, envelope_growth; metrics that
 do not apply are None.)doc");
   res.def_property_readonly("info", [](const PyResult& r) { return r.info; }, R"doc(

@@ -193,6 +193,8 @@ nlohmann::json metrics_to_json(const sim::Metrics& m) {
   j["hysteresis_width_desired"] = opt(m.hysteresis_width_desired);
   j["u_tv_per_s"] = num(m.u_tv_per_s);
   j["u_tv_per_s_window"] = num(m.u_tv_per_s_window);
+  j["u_std_window"] = num(m.u_std_window);
+  j["u_p2p_window"] = num(m.u_p2p_window);
   j["max_abs_U"] = num(m.max_abs_U);
   j["final_e_s"] = num(m.final_e_s);
   j["final_j0_hat"] = num(m.final_j0_hat);

@@ -24,6 +24,9 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
   double sum_sq = 0.0, sum_abs = 0.0, tv = 0.0, tv_w = 0.0;
   double ymin = INFINITY, ymax = -INFINITY, area = 0.0, area_d = 0.0;
   std::size_t n = 0;
+  double u_sum = 0.0, u_min = INFINITY, u_max = -INFINITY;
+  const double U_ref = traj.at(traj.size() - 1, Column::U);  // shift: the variance without cancellation
+  double u_sq = 0.0;
   const double N0 = sc.plant.N0;
   for (std::size_t i = 0; i < traj.size(); ++i) {
     const double t = traj.at(i, Column::t);
@@ -35,6 +38,10 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
       if (traj.at(i - 1, Column::t) >= m.window_start) tv_w += dU;
     }
     if (t < m.window_start) continue;
+    u_sum += U - U_ref;
+    u_sq += (U - U_ref) * (U - U_ref);
+    u_min = std::min(u_min, U);
+    u_max = std::max(u_max, U);
     const double e = traj.at(i, Column::e_s);
     m.max_abs_e_s = std::max(m.max_abs_e_s, std::fabs(e));
     sum_sq += e * e;
@@ -52,6 +59,11 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
     }
   }
   m.rms_e_s = n ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0;
+  if (n) {
+    const double mean = u_sum / static_cast<double>(n);
+    m.u_std_window = std::sqrt(std::max(0.0, u_sq / static_cast<double>(n) - mean * mean));
+    m.u_p2p_window = u_max - u_min;
+  }
   const double dur = t_end - t_begin;
   m.u_tv_per_s = dur > 0 ? tv / dur : 0.0;
   const double wdur = m.window_end - m.window_start;

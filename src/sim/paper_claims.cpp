@@ -102,7 +102,8 @@ bool measure(ClaimResult& c, const Pair& p, Get get) {
 
 }  // namespace
 
-std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking) {
+std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking,
+                                               const ScenarioRuns* encoder_regulation) {
   std::vector<ClaimResult> out;
   const Pair reg = pair_of(regulation), trk = pair_of(tracking);
 
@@ -158,6 +159,27 @@ std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, c
         std::snprintf(buf, sizeof buf, "whole run: baseline %.4g, compensated %.4g N m/s (start-up transient; no sensor noise in the ideal simulation)", *wb, *wc);
         c.note += std::string(c.note.empty() ? "" : "; ") + buf;
       }
+    }
+    out.push_back(std::move(c));
+  }
+  if (encoder_regulation != nullptr) {
+    const Pair enc = pair_of(*encoder_regulation);
+    ClaimResult c;
+    namespace k = paper::claims;
+    c.name = fmt("U std at rest, encoder bench, final %g s [N m]", k::steady_window);
+    c.paper = "control signal clearer after (Fig. 14)";
+    c.criterion = fmt("paper-experiment-encoders: compensated <= %g x baseline", k::ripple_ratio_max);
+    c.passed = measure(c, enc, [](const Metrics& m) { return std::optional<double>(m.u_std_window); }) &&
+               *c.compensated <= k::ripple_ratio_max * *c.baseline;
+    const auto pb = value(enc.b, [](const Metrics& m) { return std::optional<double>(m.u_p2p_window); });
+    const auto pc = value(enc.c, [](const Metrics& m) { return std::optional<double>(m.u_p2p_window); });
+    const auto tb = value(enc.b, [](const Metrics& m) { return std::optional<double>(m.u_tv_per_s_window); });
+    const auto tc = value(enc.c, [](const Metrics& m) { return std::optional<double>(m.u_tv_per_s_window); });
+    if (pb && pc && tb && tc) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "peak-to-peak: baseline %.4g, compensated %.4g N m; TV(U): baseline %.4g, compensated %.4g N m/s",
+                    *pb, *pc, *tb, *tc);
+      c.note += std::string(c.note.empty() ? "" : "; ") + buf;
     }
     out.push_back(std::move(c));
   }

@@ -72,6 +72,7 @@ inline constexpr double static_error_after_max = 0.05;  ///< compensated static 
 inline constexpr double tracking_ratio_max = 0.7;       ///< compensated max |e_s| < this x baseline (Figs 6-7)
 inline constexpr double growing_oscillation = 1.05;     ///< envelope growth above this is a growing oscillation
 inline constexpr double steady_window = 2.0;            ///< final window of the steady-state metrics [s] (Fig. 14)
+inline constexpr double ripple_ratio_max = 3.0;         ///< encoder bench: compensated U std <= this x baseline (Fig. 14)
 }  // namespace claims
 
 }  // namespace lash::paper

@@ -12,7 +12,9 @@
 //   excitation (identification trajectory), window = the whole run: max_abs_e_s, rms_e_s; no
 //     static_error (there is no final set point) and no hysteresis (there is no period).
 //   all: u_tv_per_s = sum |U_{k+1} - U_k| / duration over the whole run [N m/s] (total variation per
-//         second, at the recording rate), and the same over the window; max |U|; final e_s.
+//         second, at the recording rate), and the same over the window; the torque ripple over the
+//         window, u_std_window = standard deviation of U and u_p2p_window = max U - min U [N m];
+//         max |U|; final e_s.
 // Metrics that do not apply are empty optionals (JSON null), never NaN.
 #include <optional>
 #include <string>
@@ -33,6 +35,8 @@ struct Metrics {
   std::optional<double> hysteresis_width_desired;  ///< tracking only, loop (theta_sd, theta_s) [rad]
   double u_tv_per_s = 0.0;                 ///< whole run [N m/s]
   double u_tv_per_s_window = 0.0;          ///< window [N m/s]
+  double u_std_window = 0.0;               ///< standard deviation of U over the window [N m]
+  double u_p2p_window = 0.0;               ///< max U - min U over the window [N m]
   double max_abs_U = 0.0;                  ///< [N m]
   double final_e_s = 0.0;                  ///< [rad]
   double final_j0_hat = 0.0;               ///< [rad]

@@ -15,6 +15,10 @@
 //   U total variation per second over the final 2 s (paper-experiment, Fig. 14): the control signal is
 //       "clearer" at steady state (the paper means bench noise; the whole-run value is given in the note).
 //       pass: compensated < baseline
+//   torque ripple at rest on the encoder bench (paper-experiment-encoders, Fig. 14), when those runs are
+//       given: there the bench noise exists, so the claim is measurable.
+//       pass: compensated U std over the final 2 s <= 3 x baseline (ripple_ratio_max); the note gives
+//       both runs' peak-to-peak and TV(U) over the window
 //   closed-loop stability (docs/model.md §5.5): every run completes and its error envelope does not grow
 //       (envelope_growth <= 1.05); a larger growth is reported as "growing oscillation".
 // A claim involving a run that diverged or shows a growing oscillation fails, and its note says
@@ -67,7 +71,9 @@ struct ClaimResult {
   std::string note;        ///< e.g. "compensated: growing oscillation (x3.1)"
 };
 
-/// Check every claim. `regulation` is the paper-experiment pair, `tracking` the paper-simulation pair.
-std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking);
+/// Check every claim. `regulation` is the paper-experiment pair, `tracking` the paper-simulation pair;
+/// `encoder_regulation`, when given, the paper-experiment-encoders pair (adds the ripple claim).
+std::vector<ClaimResult> evaluate_paper_claims(const ScenarioRuns& regulation, const ScenarioRuns& tracking,
+                                               const ScenarioRuns* encoder_regulation = nullptr);
 
 }  // namespace lash::sim
