@@ -18,6 +18,7 @@ namespace {
 
 using lash::StandstillMode;
 using Logic = lash::StandstillLogic<double>;
+using lash::test_support::CountingScope;
 
 static_assert(noexcept(std::declval<const Logic&>().evaluate(0.0, 0.0, 0.0, 0.0)));
 static_assert(noexcept(std::declval<Logic&>().commit(std::declval<const Logic::State&>())));
@@ -117,7 +118,7 @@ TEST(Standstill, HysteresisLatchesTheLastMotion) {
     l.commit(o.next);
     if (o.sgn == -1.0) flipped_at = k;
   }
-  EXPECT_NEAR(th, -2 * kQ, 1e-3 * kQ) << flipped_at;  // anchor at -1 count + 2 counts of play
+  EXPECT_NEAR(th, -3 * kQ, 1e-3 * kQ) << flipped_at;  // anchor at 0: more than 2 counts back
   EXPECT_GE(flipped_at, 0);
 }
 
@@ -225,7 +226,9 @@ TEST(StandstillCompensator, DiagnosticsCarryTheSignAndVelocity) {
     const bool still = std::fabs(vs) <= c.standstill().band();
     EXPECT_EQ(cmd.diag.v_f, still ? 0.0 : vs) << k;
     EXPECT_TRUE(cmd.diag.friction_sign == 1.0 || cmd.diag.friction_sign == -1.0 || cmd.diag.friction_sign == 0.0);
-    if (!still) EXPECT_EQ(cmd.diag.friction_sign, vs > 0 ? 1.0 : -1.0) << k;
+    if (!still) {
+      EXPECT_EQ(cmd.diag.friction_sign, vs > 0 ? 1.0 : -1.0) << k;
+    }
     EXPECT_EQ(cmd.diag.friction_sign, c.standstill().state().sigma);
     last_sign = cmd.diag.friction_sign;
   }
