@@ -69,6 +69,8 @@ constexpr DiagField kDiagFields[] = {
     {"ddtheta_s", &Diag::ddtheta_s, "load acceleration supplied to the law [rad/s^2]"},
     {"dtheta_e_est", &Diag::dtheta_e_est, "motor velocity estimate [rad/s]"},
     {"dtheta_s_est", &Diag::dtheta_s_est, "load velocity estimate [rad/s]"},
+    {"v_f", &Diag::v_f, "load velocity of the friction estimate F_hat (standstill rule) [rad/s]"},
+    {"friction_sign", &Diag::friction_sign, "sign the friction observer (11) used (standstill rule)"},
 };
 
 /// A compensator used from Python. `busy` turns a second thread's concurrent call into an exception
