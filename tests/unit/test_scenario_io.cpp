@@ -80,6 +80,8 @@ lash::sim::Scenario every_field_changed() {
   se.motor.counts_per_rev = 4096; se.motor.noise_std = 1e-4; se.load.counts_per_rev = 65536;
   se.load.noise_std = 2e-5; se.delay_samples = 2; se.seed = 7; se.torque_limit = 90; se.realtime = true;
   se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
+  se.standstill.mode = lash::sim::StandstillChoice::hysteresis; se.standstill.velocity_band = 0.02;
+  se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
   return s;
 }
 
