@@ -164,7 +164,9 @@ lash::ControllerParams<T> experiment_law() {
 // Tacho = true: the velocities come with the measurement (SignalSource::measured, a tachometer or
 // the simulator's oracle): a configuration outside the default one, so step() runs its generic copy
 // (configuration switches read at run time).
-template <typename T, bool OutParam, bool Tacho = false>
+// Mode: the standstill rule (lash/realtime/standstill.hpp); any mode but paper runs the generic copy
+// plus the rule (16384-count load encoder, 2 counts of hysteresis).
+template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
@@ -181,6 +183,11 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   p.law = experiment_law<T>();
   p.sample_period = T(1e-3);
   if (Tacho) p.velocity = lash::SignalSource::measured;
+  p.standstill.mode = Mode;
+  if (Mode != lash::StandstillMode::paper) {
+    p.standstill.load_quantum = T(2.0 * 3.14159265358979323846 / 16384.0);
+    p.standstill.position_hysteresis = T(2);
+  }
   lash::RealtimeCompensator<T> comp;
   if (!comp.configure(p).ok()) {
     st.SkipWithError("configure failed");
@@ -243,7 +250,8 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   if (block_allocs) st.counters["allocs_per_call"] = -1.0;  // flags any allocation in the blocks
   st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, " +
               (Tacho ? "measured velocities (generic configuration)" : "encoder positions only") +
-              (OutParam ? ", into a reused Command" : ", Command returned by value"));
+              (OutParam ? ", into a reused Command" : ", Command returned by value") +
+              (Mode == lash::StandstillMode::paper ? "" : ", standstill mode (generic configuration)"));
 }
 #endif
 
@@ -345,5 +353,14 @@ BENCHMARK(BM_RealtimeCompensator_step<double, false>)
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_RealtimeCompensator_step<double, true, true>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/measured-velocities")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::dead_band>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/standstill-dead_band")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::reference>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/standstill-reference")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::hysteresis>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/standstill-hysteresis")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif

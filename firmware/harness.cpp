@@ -7,12 +7,14 @@
 //   * on the host (tests/firmware.cmake: lash_fw_harness_host), output via fputs;
 //   * on Cortex-M4F (arm-none-eabi-g++, -DLASH_FW_SEMIHOSTING, startup_cortex_m.cpp, mps2_an386.ld),
 //     output and exit through ARM semihosting, run under qemu-system-arm -M mps2-an386.
-// Both print the same two lines; tests/firmware.cmake compares the checksums.
+// Both print the same three lines; tests/firmware.cmake compares the checksums.
 //
 // Bench: the paper's experiment (docs/model.md §7.2, lash::paper::experiment: K = 2 N m/rad, j0 = 0.48 rad,
 // gains KP1 = 1, KD1 = 0.01, KP2 = 10, KD2 = 5, k2 = 0.02), regulation from theta_s = -pi/2 to 0, controller at 2 kHz from encoder
 // positions only (tracking loops 1000 / 300 rad/s), |U| <= 100 N m; the plant is integrated by explicit
-// Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s.
+// Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s. Then the same regulation,
+// 2000 samples each, with the standstill modes dead_band, reference and hysteresis (2 counts) on
+// 16384-count encoders (positions rounded to whole counts); their checksums are summed.
 //
 // RLS: 3000 samples of y = a0 sign(v) + a2 v + offset + noise (a0 = 8, a2 = 16, offset = 0.7; per
 // direction a0_neg = 5, a2_neg = 12, no offset) at velocities and noise drawn from a 32-bit LCG (no libm
@@ -194,14 +196,26 @@ RlsRun run_rls(lash::RlsRegressor regressor) {
   return run;
 }
 
-}  // namespace
+/// One regulation run of the bench (see the header comment): `samples` controller periods with the
+/// standstill parameters `st`; with `quantum` > 0 both encoders read whole counts of `quantum` [rad].
+/// The default run steps through lash_fw_step (its size and cost are read from it); the standstill
+/// runs call step() directly, so the cost test counts the default configuration only.
+struct RegulationRun {
+  float checksum = 0.0f;
+  float theta_s = 0.0f;
+  float j0_hat = 0.0f;
+  int n_ok = 0, n_sat = 0, n_other = 0;
+  bool configured = false;
+};
 
-extern "C" int lash_fw_main() {
+float quantize(float x, float q) {
+  if (!(q > 0.0f)) return x;
+  const float c = x / q;
+  return q * static_cast<float>(static_cast<std::int32_t>(c + (c >= 0.0f ? 0.5f : -0.5f)));
+}
+
+RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quantum, int samples, bool via_fw_step) {
   using T = float;
-#ifndef LASH_FW_SAMPLES
-#define LASH_FW_SAMPLES 4000
-#endif
-  constexpr int kSamples = LASH_FW_SAMPLES;
   constexpr int kSub = 5;
   constexpr T kTs = T(5e-4);
   constexpr T kDt = kTs / T(kSub);
@@ -214,38 +228,56 @@ extern "C" int lash_fw_main() {
   p.motor_filter.bandwidth = T(1000);
   p.load_filter.bandwidth = T(300);
   p.U_max = T(100);
+  p.standstill = st;
 
   static lash::RealtimeCompensator<T> comp;  // static: no large stack frame on small targets
+  RegulationRun run;
   const lash::ConfigureResult cr = comp.configure(p);
   if (!cr.ok()) {
     out("lash-fw: configure failed: ");
     out(cr.error.field);
     out("\n");
-    return 1;
+    return run;
   }
+  run.configured = true;
 
   lash::Plant<T>::State x{};
   x[lash::PlantIndex::theta_s] = T(lash::paper::experiment::theta_s0);
   x[lash::PlantIndex::theta_e] = pp.N0 * x[lash::PlantIndex::theta_s];
   const lash::ReferenceSample<T> ref{};  // theta_s^d = 0 (regulation)
   lash::Command<T> cmd;
-  T checksum = T(0);
-  int n_ok = 0, n_sat = 0, n_other = 0;
-  for (int k = 0; k < kSamples; ++k) {
+  for (int k = 0; k < samples; ++k) {
     lash::Measurement<T> m;
-    m.theta_e = x[lash::PlantIndex::theta_e];
-    m.theta_s = x[lash::PlantIndex::theta_s];
-    lash_fw_step(comp, m, ref, cmd);
-    if (cmd.status == lash::CompensatorStatus::ok) ++n_ok;
-    else if (cmd.status == lash::CompensatorStatus::saturated) ++n_sat;
-    else ++n_other;
-    checksum += cmd.U;
+    m.theta_e = quantize(x[lash::PlantIndex::theta_e], quantum);
+    m.theta_s = quantize(x[lash::PlantIndex::theta_s], quantum);
+    if (via_fw_step) lash_fw_step(comp, m, ref, cmd);
+    else comp.step(m, ref, cmd);
+    if (cmd.status == lash::CompensatorStatus::ok) ++run.n_ok;
+    else if (cmd.status == lash::CompensatorStatus::saturated) ++run.n_sat;
+    else ++run.n_other;
+    run.checksum += cmd.U;
     for (int s = 0; s < kSub; ++s) {
       lash::Plant<T>::State dx{};
       plant.derivatives(x, cmd.U, dx);
       for (std::size_t i = 0; i < x.size(); ++i) x[i] += kDt * dx[i];
     }
   }
+  run.theta_s = x[lash::PlantIndex::theta_s];
+  run.j0_hat = comp.state()[lash::ControllerIndex::j0_hat];
+  return run;
+}
+
+}  // namespace
+
+extern "C" int lash_fw_main() {
+#ifndef LASH_FW_SAMPLES
+#define LASH_FW_SAMPLES 4000
+#endif
+  constexpr int kSamples = LASH_FW_SAMPLES;
+  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true);
+  if (!reg.configured) return 1;
+  const float checksum = reg.checksum;
+  const int n_ok = reg.n_ok, n_sat = reg.n_sat, n_other = reg.n_other;
 
   Line l;
   l.put("lash-fw steps=");
@@ -255,9 +287,9 @@ extern "C" int lash_fw_main() {
   l.put(" bits=");
   l.put_hex(bits(checksum));
   l.put(" theta_s=");
-  l.put_fixed(x[lash::PlantIndex::theta_s]);
+  l.put_fixed(reg.theta_s);
   l.put(" j0_hat=");
-  l.put_fixed(comp.state()[lash::ControllerIndex::j0_hat]);
+  l.put_fixed(reg.j0_hat);
   l.put(" ok=");
   l.put_int(n_ok);
   l.put(" saturated=");
@@ -266,7 +298,35 @@ extern "C" int lash_fw_main() {
   l.put_int(n_other);
   l.put("\n");
   out(l.buf);
-  const bool finite = checksum == checksum && x[lash::PlantIndex::theta_s] == x[lash::PlantIndex::theta_s];
+  const bool finite = checksum == checksum && reg.theta_s == reg.theta_s;
+
+  // The standstill modes (lash/realtime/standstill.hpp) on 16384-count encoders, 2000 samples each.
+  const float q = 6.2831853f / 16384.0f;
+  const lash::StandstillMode modes[] = {lash::StandstillMode::dead_band, lash::StandstillMode::reference,
+                                        lash::StandstillMode::hysteresis};
+  float standstill_sum = 0.0f;
+  int standstill_other = 0;
+  bool standstill_finite = true;
+  for (const lash::StandstillMode mode : modes) {
+    lash::StandstillParams<float> st;
+    st.mode = mode;
+    st.load_quantum = q;
+    st.position_hysteresis = 2.0f;
+    const RegulationRun r = run_regulation(st, q, 2000, false);
+    if (!r.configured) return 1;
+    standstill_sum += r.checksum;
+    standstill_other += r.n_other;
+    standstill_finite = standstill_finite && r.checksum == r.checksum && r.theta_s == r.theta_s;
+  }
+  Line st;
+  st.put("lash-fw-standstill modes=3 standstill_sum=");
+  st.put_fixed(standstill_sum);
+  st.put(" standstill_hex=");
+  st.put_hex(bits(standstill_sum));
+  st.put(" other=");
+  st.put_int(standstill_other);
+  st.put("\n");
+  out(st.buf);
 
   const RlsRun sym = run_rls(lash::RlsRegressor::symmetric);
   const RlsRun dir = run_rls(lash::RlsRegressor::per_direction);
@@ -302,7 +362,9 @@ extern "C" int lash_fw_main() {
   r.put_int(sym.converged && dir.converged ? 1 : 0);
   r.put("\n");
   out(r.buf);
-  return (finite && n_other == 0 && sym.converged && dir.converged) ? 0 : 1;
+  return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged)
+             ? 0
+             : 1;
 }
 
 // The start-up code of the target calls lash_fw_main(); on the host main() does. Under -ffreestanding

@@ -127,6 +127,19 @@ qemu)
     exit 1
   fi
   echo "MATCH: RLS estimates bit-identical on Cortex-M4F (qemu) and host (theta_hex $trls)"
+  # The standstill modes: the same libm calls as the default run, so the same tolerance.
+  ts=$(get standstill_hex "$target") hs=$(get standstill_hex "$hostline")
+  if [[ -n "$ts" && "$ts" == "$hs" ]]; then
+    echo "MATCH: standstill-mode checksum bit-identical on Cortex-M4F (qemu) and host ($ts)"
+  else
+    tsum=$(get standstill_sum "$target") hsum=$(get standstill_sum "$hostline")
+    if [[ -n "$tsum" ]] && awk -v a="$tsum" -v b="$hsum" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
+      echo "MATCH: standstill-mode checksum within 1e-4 relative (target $tsum, host $hsum; bits $ts vs $hs)"
+    else
+      echo "FAIL: standstill-mode checksums differ (target $tsum $ts, host $hsum $hs)"
+      exit 1
+    fi
+  fi
   tb=$(get bits "$target") hb=$(get bits "$hostline")
   if [[ -n "$tb" && "$tb" == "$hb" ]]; then
     echo "MATCH: float checksum bit-identical on Cortex-M4F (qemu) and host ($tb)"
