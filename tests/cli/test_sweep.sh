@@ -6,14 +6,14 @@
 . "$(dirname "$0")/lib.sh"
 
 # A small sweep of the paper experiment: 2 s runs, so that 160 samples take a few seconds.
-make_sweep() {  # make_sweep FILE SAMPLES [SEED]
+make_sweep() {  # make_sweep FILE SAMPLES [SEED] [DURATION]
   cat > "$1" <<TOML
 base = "$SRC/scenarios/paper-experiment.toml"
 samples = $2
 seed = ${3:-11}
 sampling = "latin"
 [set]
-"simulation.duration" = 2.0
+"simulation.duration" = ${4:-2.0}
 "simulation.integrator" = "auto"
 "simulation.decimation" = 100
 [parameters."plant.backlash.j0"]
@@ -60,7 +60,9 @@ else
 fi
 
 # ------------------------------------------------------------------ SIGKILL mid-run, then resume
-make_sweep "$TMP/long.toml" 400
+# The paper's 20 s experiment (about 1 ms of integration per run) and 3000 samples, so that the run
+# lasts seconds and several of its commits (one every 0.5 s) happen before the kill on any machine.
+make_sweep "$TMP/long.toml" 3000 11 20.0
 K="$TMP/killed"
 "$LASH" sweep "$TMP/long.toml" --out "$K" --threads 2 --no-figures >"$TMP/k.out" 2>"$TMP/k.err" &
 pid=$!
@@ -75,10 +77,10 @@ done
 kill -9 "$pid" 2>/dev/null
 wait "$pid" 2>/dev/null
 n_killed=$("$PY" -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from samples').fetchone()[0])" "$K/sweep.db")
-if [ "$n_killed" -gt 0 ] && [ "$n_killed" -lt 400 ]; then ok "killed mid-run with $n_killed of 400 samples stored"
-else bad "kill -9 did not interrupt the run mid-way ($n_killed of 400 stored)"; fi
+if [ "$n_killed" -gt 0 ] && [ "$n_killed" -lt 3000 ]; then ok "killed mid-run with $n_killed of 3000 samples stored"
+else bad "kill -9 did not interrupt the run mid-way ($n_killed of 3000 stored)"; fi
 expect_lash "resume after SIGKILL" 0 sweep "$TMP/long.toml" --out "$K" --threads 2 --no-figures
-expect_stderr "resume message" "resuming" "of 400 samples stored"
+expect_stderr "resume message" "resuming" "of 3000 samples stored"
 expect_lash "uninterrupted long run" 0 sweep "$TMP/long.toml" --out "$TMP/long-ref" --threads 1 --no-figures
 expect_lash "export resumed" 0 sweep --export csv --out "$K"
 cp "$TMP/stdout" "$TMP/resumed.csv"
@@ -87,9 +89,9 @@ cmp -s "$TMP/stdout" "$TMP/resumed.csv" && ok "killed + resumed == uninterrupted
   || bad "resumed table differs: $(diff "$TMP/stdout" "$TMP/resumed.csv" | head -5)"
 rows=$(($(wc -l < "$TMP/resumed.csv") - 1))
 uniq_rows=$(tail -n +2 "$TMP/resumed.csv" | cut -d, -f1 | sort -u | wc -l)
-[ "$rows" -eq 400 ] && [ "$uniq_rows" -eq 400 ] && ok "400 rows, 400 distinct indices" || bad "$rows rows, $uniq_rows distinct"
+[ "$rows" -eq 3000 ] && [ "$uniq_rows" -eq 3000 ] && ok "3000 rows, 3000 distinct indices" || bad "$rows rows, $uniq_rows distinct"
 expect_lash "running a complete sweep again does nothing" 0 sweep "$TMP/long.toml" --out "$K" --no-figures
-expect_output "complete sweep" "400 of 400 samples"
+expect_output "complete sweep" "3000 of 3000 samples"
 
 # ------------------------------------------------------------------ another sweep into the same database: exit 2
 make_sweep "$TMP/other.toml" 160 12
