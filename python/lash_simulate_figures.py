@@ -18,6 +18,8 @@ import csv
 import os
 import sys
 
+from lash_plotting import save_as
+
 RUNS = (("baseline", "#d62728", "baseline"), ("compensated", "#1f77b4", "compensated"))
 COLUMNS = ("t", "theta_sd", "theta_s", "e_s", "U", "mu_hat", "j0_hat")
 
@@ -86,10 +88,7 @@ def main(argv=None):
             x.legend(loc="best", fontsize=8)
     fig.suptitle(a.scenario)
     fig.tight_layout()
-    tmp = os.path.join(out, ".overview.png.tmp")
-    fig.savefig(tmp, dpi=a.dpi, format="png")
-    os.replace(tmp, os.path.join(out, "overview.png"))
-    print(os.path.join(out, "overview.png"))
+    print(save_as(fig, os.path.join(out, "overview.png"), a.dpi))
     return 0
 
 

@@ -17,6 +17,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lash_plotting import save_as  # noqa: E402
 from lash_simulate_figures import read_columns  # noqa: E402
 
 MODES = (("paper", "#ff7f0e"), ("dead_band", "#9467bd"), ("hysteresis", "#2ca02c"), ("reference", "#1f77b4"))
@@ -64,10 +65,7 @@ def main(argv=None):
         x.grid(True, alpha=0.3)
         x.legend(loc="best", fontsize=7)
     fig.tight_layout()
-    tmp = os.path.join(out, ".standstill.png.tmp")
-    fig.savefig(tmp, dpi=a.dpi, format="png")
-    os.replace(tmp, os.path.join(out, "standstill.png"))
-    print(os.path.join(out, "standstill.png"))
+    print(save_as(fig, os.path.join(out, "standstill.png"), a.dpi))
     return 0
 
 
