@@ -26,6 +26,21 @@ inline std::atomic<long long> g_allocations{0};
 inline void note_allocation() noexcept { g_allocations.fetch_add(1, std::memory_order_relaxed); }
 }  // namespace detail
 
+/// Whether malloc / calloc / realloc are counted: not under AddressSanitizer, whose own interceptors
+/// take precedence over the definitions below (operator new, replaced by a definition, is counted in
+/// every build; the Release build counts both).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kCountsMalloc = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kCountsMalloc = false;
+#else
+inline constexpr bool kCountsMalloc = true;
+#endif
+#else
+inline constexpr bool kCountsMalloc = true;
+#endif
+
 /// Heap allocations (operator new of any form, malloc, calloc, realloc) since the program started.
 inline long long allocations() noexcept { return detail::g_allocations.load(std::memory_order_relaxed); }
 

@@ -732,7 +732,7 @@ TYPED_TEST(RealtimeTyped, NoAllocationInConfigureResetStep) {
     delete v;
     void* q = std::malloc(16);
     std::free(q);
-    EXPECT_GE(scope.count(), 3);
+    EXPECT_GE(scope.count(), lash::test_support::kCountsMalloc ? 3 : 2);
   }
 }
 
