@@ -93,6 +93,26 @@ uniq_rows=$(tail -n +2 "$TMP/resumed.csv" | cut -d, -f1 | sort -u | wc -l)
 expect_lash "running a complete sweep again does nothing" 0 sweep "$TMP/long.toml" --out "$K" --no-figures
 expect_output "complete sweep" "3000 of 3000 samples"
 
+# ------------------------------------------------------------------ SIGTERM mid-run: exit 143, resumable, same table
+# (SIGINT is not sent: a background job of a non-interactive shell starts with SIGINT ignored.)
+T="$TMP/terminated"
+"$LASH" sweep "$TMP/long.toml" --out "$T" --threads 2 --no-figures >"$TMP/t.out" 2>"$TMP/t.err" &
+pid=$!
+for _ in $(seq 1 300); do
+  n=$("$PY" -c "import sqlite3,sys
+try: print(sqlite3.connect('file:' + sys.argv[1] + '?mode=ro', uri=True).execute('select count(*) from samples').fetchone()[0])
+except Exception: print(0)" "$T/sweep.db" 2>/dev/null)
+  [ "${n:-0}" -ge 40 ] && break
+  sleep 0.1
+done
+kill -TERM "$pid" 2>/dev/null
+wait "$pid"; rc=$?
+[ "$rc" -eq 143 ] && ok "SIGTERM mid-run exits 143" || bad "SIGTERM mid-run: exit $rc, expected 143"
+expect_lash "resume after SIGTERM" 0 sweep "$TMP/long.toml" --out "$T" --threads 1 --no-figures
+expect_lash "export after SIGTERM + resume" 0 sweep --export csv --out "$T"
+cmp -s "$TMP/stdout" "$TMP/resumed.csv" && ok "terminated + resumed == uninterrupted" \
+  || bad "table after SIGTERM differs: $(diff "$TMP/stdout" "$TMP/resumed.csv" | head -5)"
+
 # ------------------------------------------------------------------ another sweep into the same database: exit 2
 make_sweep "$TMP/other.toml" 160 12
 expect_lash "different sweep, same db" 2 sweep "$TMP/other.toml" --out "$TMP/ref1" --no-figures
