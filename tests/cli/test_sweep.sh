@@ -59,6 +59,17 @@ else
   ok "figures skipped: $PY cannot import numpy and matplotlib"
 fi
 
+wait_for_samples() {  # wait_for_samples DB N: until DB holds N committed samples (at most 30 s)
+  local n
+  for _ in $(seq 1 300); do
+    n=$("$PY" -c "import sqlite3,sys
+try: print(sqlite3.connect('file:' + sys.argv[1] + '?mode=ro', uri=True).execute('select count(*) from samples').fetchone()[0])
+except Exception: print(0)" "$1" 2>/dev/null)
+    [ "${n:-0}" -ge "$2" ] && return 0
+    sleep 0.1
+  done
+}
+
 # ------------------------------------------------------------------ SIGKILL mid-run, then resume
 # The paper's 20 s experiment (about 1 ms of integration per run) and 3000 samples, so that the run
 # lasts seconds and several of its commits (one every 0.5 s) happen before the kill on any machine.
@@ -67,13 +78,7 @@ K="$TMP/killed"
 "$LASH" sweep "$TMP/long.toml" --out "$K" --threads 2 --no-figures >"$TMP/k.out" 2>"$TMP/k.err" &
 pid=$!
 # wait until some samples are committed, then kill -9 (at an arbitrary point of the run)
-for _ in $(seq 1 300); do
-  n=$("$PY" -c "import sqlite3,sys
-try: print(sqlite3.connect('file:' + sys.argv[1] + '?mode=ro', uri=True).execute('select count(*) from samples').fetchone()[0])
-except Exception: print(0)" "$K/sweep.db" 2>/dev/null)
-  [ "${n:-0}" -ge 40 ] && break
-  sleep 0.1
-done
+wait_for_samples "$K/sweep.db" 40
 kill -9 "$pid" 2>/dev/null
 wait "$pid" 2>/dev/null
 n_killed=$("$PY" -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('select count(*) from samples').fetchone()[0])" "$K/sweep.db")
@@ -98,13 +103,7 @@ expect_output "complete sweep" "3000 of 3000 samples"
 T="$TMP/terminated"
 "$LASH" sweep "$TMP/long.toml" --out "$T" --threads 2 --no-figures >"$TMP/t.out" 2>"$TMP/t.err" &
 pid=$!
-for _ in $(seq 1 300); do
-  n=$("$PY" -c "import sqlite3,sys
-try: print(sqlite3.connect('file:' + sys.argv[1] + '?mode=ro', uri=True).execute('select count(*) from samples').fetchone()[0])
-except Exception: print(0)" "$T/sweep.db" 2>/dev/null)
-  [ "${n:-0}" -ge 40 ] && break
-  sleep 0.1
-done
+wait_for_samples "$T/sweep.db" 40
 kill -TERM "$pid" 2>/dev/null
 wait "$pid"; rc=$?
 [ "$rc" -eq 143 ] && ok "SIGTERM mid-run exits 143" || bad "SIGTERM mid-run: exit $rc, expected 143"
