@@ -3,6 +3,6 @@
 #   core  lash::core  C++17, standard library only; also the configured lash/version.hpp
 #   lash  lash::lash  simulation, analysis, identification and the generic integrators (Eigen, Boost)
 #   io    lash::io    scenario files and outputs (toml++, nlohmann-json), sweeps and their database (SQLite)
-set(LASH_LAYER_core_DIRS core model control realtime)
+set(LASH_LAYER_core_DIRS core model control compensators realtime)
 set(LASH_LAYER_lash_DIRS integrators sim analysis identify tune)
 set(LASH_LAYER_io_DIRS io sweep)

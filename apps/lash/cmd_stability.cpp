@@ -130,6 +130,15 @@ Setup build_setup(const StabilityOptions& o) {
   }
   if (!o.file.empty()) {
     const io::ScenarioFile f = o.overrides.load(o.file);
+    const CompensationParams<double>& alt = f.scenario.compensation;
+    if (alt.alternative())
+      throw io::ConfigError(alt.friction != FrictionCompensation::observer ? "compensation.friction" : "compensation.backlash",
+                            "the stability analysis covers the paper's observers only; compare alternatives in the "
+                            "time domain (lash simulate, lash compare)",
+                            std::string("got ") +
+                                (alt.friction != FrictionCompensation::observer
+                                     ? schema::name_of(kFrictionCompensationNames, alt.friction)
+                                     : schema::name_of(kBacklashCompensationNames, alt.backlash)));
     s.params = f.scenario.controller;
     s.plant = f.scenario.plant;
     s.sensors = f.scenario.sensors;

@@ -273,7 +273,7 @@ Params scenario_params(const PyScenario& s, const std::string& mode_arg, py::han
   }
   ControllerParams<double> law = sc.controller;
   law.mode = mode == "compensated" ? ControllerMode::compensated : s.file.runs.baseline_mode;
-  return sc.sensors.compensator(law, Ts);
+  return sc.realtime_params(law, Ts);
 }
 
 }  // namespace

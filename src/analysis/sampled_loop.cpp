@@ -159,6 +159,9 @@ SampledLoop sampled_loop(const PlantParams<double>& pp, const RealtimeParams<dou
     cr.error.format(msg, sizeof msg, "controller");
     throw std::invalid_argument(msg);
   }
+  if (rt.compensation.alternative() && rt.law.mode == ControllerMode::compensated)
+    throw std::invalid_argument(
+        "compensation: the sampled-loop analysis covers the paper's observers only (friction and backlash = observer)");
   if (opt.delay < 0 || opt.delay > 1000) throw std::invalid_argument("delay: must be in [0, 1000] samples (got " + std::to_string(opt.delay) + ")");
   if (std::isfinite(opt.velocity) && !(opt.velocity > 0))
     throw std::invalid_argument("velocity: must be > 0 (got " + std::to_string(opt.velocity) + ")");

@@ -65,6 +65,15 @@ ParamError Scenario::validate() const noexcept {
                            schema::name_of(kIntegratorNames, simulation.integrator))
           .prepend(simulation_key);
   }
+  if (compensation.alternative() && !(simulation.sample_rate > 0.0)) {
+    constexpr const char* reason = "needs a sampled controller (simulation.sample_rate > 0): the alternatives are sampled components";
+    ParamError e = compensation.friction != FrictionCompensation::observer
+                       ? schema::error(compensation, compensation.friction, reason, schema::enum_value(compensation.friction),
+                                       schema::name_of(kFrictionCompensationNames, compensation.friction))
+                       : schema::error(compensation, compensation.backlash, reason, schema::enum_value(compensation.backlash),
+                                       schema::name_of(kBacklashCompensationNames, compensation.backlash));
+    return e.prepend(schema::key_of(*this, compensation));
+  }
   if (!(simulation.sample_rate > 0.0)) return {};
 
   // Every sampled run is the RealtimeCompensator the simulator will configure, with the sample
@@ -72,7 +81,7 @@ ParamError Scenario::validate() const noexcept {
   // scenario key that sets the offending value (the law is the controller table, the filter
   // bandwidths are sensors keys, the rest follows from the sample period).
   const double Ts = simulation.dt * simulation.steps_per_sample();
-  const RealtimeParams<double> rp = sensors.compensator(controller, Ts);
+  const RealtimeParams<double> rp = realtime_params(Ts);
   ParamError e = rp.validate();
   if (e.ok()) return {};
   if (const char* rest = after_prefix(e.field, schema::key_of(rp, rp.law))) {
@@ -87,6 +96,10 @@ ParamError Scenario::validate() const noexcept {
   if (bandwidth != nullptr) {
     ParamError out(bandwidth, e.reason, e.value);
     return out.prepend(schema::key_of(*this, sensors));
+  }
+  if (const char* rest = after_prefix(e.field, schema::key_of(rp, rp.compensation))) {
+    ParamError out(rest, e.reason, e.value, e.value_name);
+    return out.prepend(schema::key_of(*this, compensation));
   }
   if (const char* rest = after_prefix(e.field, schema::key_of(rp, rp.standstill))) {
     ParamError out(rest, e.reason, e.value, e.value_name);

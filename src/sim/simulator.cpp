@@ -190,7 +190,7 @@ SimulationResult run_sampled(const Scenario& sc, int stages) {
   const double Ts = sp.dt * per_sample;
 
   RealtimeCompensator<double> rt;
-  (void)rt.configure(sc.sensors.compensator(sc.controller, Ts));  // Scenario::validate() checked it
+  (void)rt.configure(sc.realtime_params(Ts));  // Scenario::validate() checked it
   const bool positions_only = sc.sensors.positions_only();
   SensorModel sensors(sc.sensors);
 

@@ -214,6 +214,10 @@ Evaluation evaluate(const sim::Scenario& sc, const GainSet& g, const TuneOptions
 
 TuneResult tune(const sim::Scenario& sc, const TuneOptions& o) {
   if (const std::string err = o.validate(); !err.empty()) throw std::invalid_argument(err);
+  if (sc.compensation.alternative())
+    throw std::invalid_argument(
+        "compensation: lash tune tunes the paper's law (friction and backlash = observer); its sampled-data "
+        "constraint does not model the alternatives");
   TuneResult R;
   R.rate = sampled_rate(sc, o);
   const double est_bw = std::min(sc.sensors.motor_filter_bandwidth, sc.sensors.load_filter_bandwidth);

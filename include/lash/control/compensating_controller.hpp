@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 
+#include "lash/compensators/compensation.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
 #include "lash/core/fast_tanh.hpp"
@@ -81,6 +82,16 @@ struct LawSwitches {
   bool variant_a = true;     ///< backlash_observer.variant == A
   bool regressor = false;    ///< backlash_observer.regressor
   bool projection = false;   ///< backlash_observer.projection
+  // An alternative compensator (lash/compensators/) fills Nonlinear::ext; all three need `observers`.
+  bool friction_external = false;  ///< F_hat = ext.F_hat instead of the friction observer (11)
+  bool backlash_external = false;  ///< w_hat = ext.w_hat instead of (35)
+  bool extra_terms = false;        ///< ext's offsets of theta_eref and ext.U_add are applied
+};
+
+/// Which estimates of the law an alternative compensator supplies (RealtimeCompensator sets them).
+struct ExternalSlots {
+  bool friction = false;  ///< F_hat
+  bool backlash = false;  ///< w_hat
 };
 
 /// The same switches fixed at compile time, for the default configuration of a sampled loop
@@ -90,7 +101,8 @@ struct LawSwitches {
 /// arithmetic is the same expressions in the same order, so the results are bit-identical.
 struct DefaultSampledSwitches {
   static constexpr bool observers = true, pure_pd = false, accel_filter = true, sign_smooth = true,
-                        c_online = false, variant_a = true, regressor = false, projection = false;
+                        c_online = false, variant_a = true, regressor = false, projection = false,
+                        friction_external = false, backlash_external = false, extra_terms = false;
 };
 
 template <typename T>
@@ -101,7 +113,10 @@ class CompensatingController {
 
   CompensatingController() : CompensatingController(Params{}) {}
   /// Precondition: p.validate().ok() (callers validate first; lash/io/error.hpp reports bad input).
-  explicit CompensatingController(const Params& p) noexcept : p_(p) {
+  explicit CompensatingController(const Params& p) noexcept : CompensatingController(p, ExternalSlots{}) {}
+  /// The law with the estimates `slots` taken from an alternative compensator (Nonlinear::ext); they
+  /// and the extra terms act only in the compensated mode (the other modes have no estimates).
+  CompensatingController(const Params& p, ExternalSlots slots) noexcept : p_(p) {
     j_ = p.friction_pole();
     mu_c_ = p.mu_c();
     c_fixed_ = T(1) / (T(2) * p.backlash_observer.j0_hat0);
@@ -115,6 +130,9 @@ class CompensatingController {
     sw_.variant_a = p.backlash_observer.variant == J0ObserverVariant::A;
     sw_.regressor = p.backlash_observer.regressor;
     sw_.projection = p.backlash_observer.projection;
+    sw_.friction_external = sw_.observers && slots.friction;
+    sw_.backlash_external = sw_.observers && slots.backlash;
+    sw_.extra_terms = sw_.observers && (slots.friction || slots.backlash);
     const NominalModel<T>& m = p.model;
     inv_K_ = T(1) / m.K;
     Jm_K_ = m.Jm / m.K;
@@ -141,12 +159,16 @@ class CompensatingController {
   bool has_switches() const noexcept {
     return sw_.observers == S::observers && sw_.pure_pd == S::pure_pd && sw_.accel_filter == S::accel_filter &&
            sw_.sign_smooth == S::sign_smooth && sw_.c_online == S::c_online && sw_.variant_a == S::variant_a &&
-           sw_.regressor == S::regressor && sw_.projection == S::projection;
+           sw_.regressor == S::regressor && sw_.projection == S::projection &&
+           sw_.friction_external == S::friction_external && sw_.backlash_external == S::backlash_external &&
+           sw_.extra_terms == S::extra_terms;
   }
 
   /// Initial controller state for the first input/reference: observers at their initial values,
-  /// the z_d filter at rest on z_d(0), the acceleration filter at the initial velocity.
-  State initial_state(const ControllerInput<T>& in, const ReferenceSample<T>& ref) const noexcept {
+  /// the z_d filter at rest on z_d(0), the acceleration filter at the initial velocity. `ext`: an
+  /// alternative compensator's terms at that sample (the z_d filter starts on the z_d they give).
+  State initial_state(const ControllerInput<T>& in, const ReferenceSample<T>& ref,
+                      const CompensationTerms<T>& ext = {}) const noexcept {
     State x{};
     x[ControllerIndex::mu_hat] = p_.friction_observer.mu_hat0;
     x[ControllerIndex::j0_hat] = p_.backlash_observer.j0_hat0;
@@ -154,7 +176,9 @@ class CompensatingController {
     x[ControllerIndex::accel] = in.dtheta_s;
     ControllerOutput<T> o;
     x[ControllerIndex::z_f] = T(0);
-    compute_zd(sw_, x, ref, nonlinear_terms(sw_, x, in), o);
+    Nonlinear nl = nonlinear_terms(sw_, x, in);
+    nl.ext = ext;
+    compute_zd(sw_, x, ref, nl, o);
     x[ControllerIndex::z_f] = o.z_d;
     return x;
   }
@@ -165,10 +189,12 @@ class CompensatingController {
   /// and v_f = theta_s', the velocity of F_hat = G mu_hat + a2 v_f. A sampled caller may replace sgn
   /// and v_f near standstill (lash/realtime/standstill.hpp). sgn and th are 0 when the observers are off. They depend only on xc[j0_hat] and the input, so a
   /// sampled caller can start them before its other bookkeeping (RealtimeCompensator::step does).
+  /// `ext` is what an alternative compensator contributes (read only with its switches set).
   struct Nonlinear {
     T th = T(0);
     T sgn = T(0);
     T v_f = T(0);
+    CompensationTerms<T> ext{};
   };
   LASH_CC_FORCE_INLINE Nonlinear nonlinear_terms(const State& x, const ControllerInput<T>& in) const noexcept {
     return nonlinear_terms(sw_, x, in);
@@ -180,9 +206,10 @@ class CompensatingController {
     n.v_f = in.dtheta_s;
     if (sw.observers) {
       // c_hat / 2 (exact: halving) is the factor of dtheta in (35).
-      n.th = fast_tanh(half_c_hat(sw, x[ControllerIndex::j0_hat]) * (in.theta_e - p_.model.N0 * in.theta_s));
-      n.sgn = sw.sign_smooth ? fast_tanh(in.dtheta_s * inv_eps_)
-                             : sign(in.dtheta_s);
+      if (!sw.backlash_external)
+        n.th = fast_tanh(half_c_hat(sw, x[ControllerIndex::j0_hat]) * (in.theta_e - p_.model.N0 * in.theta_s));
+      if (!sw.friction_external)
+        n.sgn = sw.sign_smooth ? fast_tanh(in.dtheta_s * inv_eps_) : sign(in.dtheta_s);
     }
     return n;
   }
@@ -234,6 +261,10 @@ class CompensatingController {
     out.dtheta_ed = s_out * (g.KD2 * out.dde_s + g.KP2 * out.de_s);
     out.theta_eref = m.N0 * ref.theta_sd + out.z_f * inv_K_ + out.theta_ed;
     out.dtheta_eref = m.N0 * ref.dtheta_sd + out.dz_f * inv_K_ + out.dtheta_ed;
+    if (sw.extra_terms) {
+      out.theta_eref += nl.ext.theta_e_offset;
+      out.dtheta_eref += nl.ext.dtheta_e_offset;
+    }
     out.z = m.K * (in.theta_e - m.N0 * in.theta_s);
     out.e_z = out.z - out.z_f;
 
@@ -246,13 +277,16 @@ class CompensatingController {
       const T early = ((fm_K_ * out.dz_f + ff_acc_ * ref.ddtheta_sd) + (ff_vel_ * ref.dtheta_sd + pd)) +
                       (out.F_hat * inv_scale_ - g.k1 * out.e_z);
       out.U = early + Jm_K_ * out.ddz_f;
+      if (sw.extra_terms) out.U += nl.ext.U_add;
     }
 
     // State derivatives.
     if (sw.observers) {
       // The sgn_eps term (the late one) is added last.
-      dx[ControllerIndex::mu_hat] = (neg_j_ * out.mu_hat - p_.friction_observer.k0 * out.e_s) + j_mu_c_ * nl.sgn;
-      dx[ControllerIndex::j0_hat] = j0_hat_rate(sw, out, nl.th);
+      dx[ControllerIndex::mu_hat] = sw.friction_external
+                                        ? T(0)
+                                        : (neg_j_ * out.mu_hat - p_.friction_observer.k0 * out.e_s) + j_mu_c_ * nl.sgn;
+      dx[ControllerIndex::j0_hat] = sw.backlash_external ? T(0) : j0_hat_rate(sw, out, nl.th);
     } else {
       dx[ControllerIndex::mu_hat] = T(0);
       dx[ControllerIndex::j0_hat] = T(0);
@@ -310,8 +344,9 @@ class CompensatingController {
     out.j0_hat = x[ControllerIndex::j0_hat];
     out.c_hat = sw.c_online ? c_hat(out.j0_hat) : c_const_;
     if (sw.observers) {
-      out.F_hat = m.G * out.mu_hat + m.a2 * nl.v_f;
-      out.w_hat = neg_4K_ * out.j0_hat * nl.th;  // sigmoid_disturbing_torque (lash/model/transmission.hpp)
+      out.F_hat = sw.friction_external ? nl.ext.F_hat : m.G * out.mu_hat + m.a2 * nl.v_f;
+      // sigmoid_disturbing_torque (lash/model/transmission.hpp)
+      out.w_hat = sw.backlash_external ? nl.ext.w_hat : neg_4K_ * out.j0_hat * nl.th;
     } else {
       out.F_hat = T(0);
       out.w_hat = T(0);

@@ -57,6 +57,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "lash/compensators/alternative_compensation.hpp"
+#include "lash/compensators/compensation.hpp"
 #include "lash/control/compensating_controller.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
@@ -104,15 +106,20 @@ class RealtimeCompensator {
     ConfigureResult r;
     r.error = p.validate();  // key paths from RealtimeParams' schema: "law.gains.KP1", "motor_filter.bandwidth"
     if (!r.error.ok()) return r;
+    r.error = alt_.configure(p.compensation, p.sample_period, p.law.model);
+    if (!r.error.ok()) {
+      r.error.prepend(schema::key_of(p, p.compensation));
+      return r;
+    }
     p_ = p;
     p_.law.accel_source = p.acceleration == SignalSource::measured ? AccelSource::oracle : AccelSource::filter;
-    law_ = Law(p_.law);
+    law_ = Law(p_.law, ExternalSlots{alt_.friction_external(), alt_.backlash_external()});
     motor_.configure(p.motor_filter, p.sample_period, p.max_jump_e);
     load_.configure(p.load_filter, p.sample_period, p.max_jump_s);
     zoh_second_order(p.law.filters.omega_f, p.law.filters.zeta, p.sample_period, Phi_, Gamma_);
     const T eps = p.law.friction_observer.eps;
     standstill_.configure(p.standstill, p.sample_period, p.load_filter.bandwidth, eps > T(0) ? T(1) / eps : T(0));
-    default_profile_ = law_.template has_switches<DefaultSampledSwitches>() &&
+    default_profile_ = law_.template has_switches<DefaultSampledSwitches>() && !alt_.active() &&
                        p.standstill.mode == StandstillMode::paper &&
                        p.velocity == SignalSource::estimated && p.acceleration == SignalSource::estimated &&
                        motor_.tracking() && load_.tracking();
@@ -167,6 +174,8 @@ class RealtimeCompensator {
   const State& state() const noexcept { return x_; }
   /// Last torque actually commanded (what `hold` repeats).
   T last_command() const noexcept { return U_last_; }
+  /// The alternative compensators (params().compensation; inactive with the paper's observers).
+  const AlternativeCompensation<T>& alternative() const noexcept { return alt_; }
   /// The ZOH matrices of the z_d filter, row-major Phi and Gamma (lash/realtime/zoh.hpp).
   const std::array<T, 4>& zd_filter_phi() const noexcept { return Phi_; }
   const std::array<T, 2>& zd_filter_gamma() const noexcept { return Gamma_; }
@@ -262,6 +271,11 @@ class RealtimeCompensator {
                       fault::velocity_nonfinite == 1u << 6 && fault::accel_nonfinite == 1u << 7,
                   "fault bit positions");
 
+    CompensationInputs<T> ci;
+    if (pf.law.extra_terms) {  // an alternative compensator's terms (off in the default configuration)
+      ci = compensation_inputs(in, ref);
+      alt_.terms(ci, nl.ext);
+    }
     ControllerOutput<T>& out = c.diag.law;  // the law's signals go straight into the diagnostics
     State dx;                               // every element written by evaluate()
     law_.evaluate(pf.law, x_, in, ref, nl, out, dx);
@@ -312,6 +326,7 @@ class RealtimeCompensator {
     motor_.commit(mn, m.theta_e);
     if (LASH_RT_LIKELY(s_ok)) load_.commit(ln, m.theta_s); else load_.skip();
     if (!pf.standstill_paper && s_ok) standstill_.commit(ss_next);
+    if (pf.law.extra_terms && s_ok) alt_.update(ci, U);  // frozen while the load encoder is lost
     U_last_ = U;
     hold_count_ = 0;
     ++sample_;
@@ -332,6 +347,28 @@ class RealtimeCompensator {
     if (p_.law.mode == ControllerMode::compensated) nl.sgn = o.sgn;
     nl.v_f = o.v_f;
     return o.next;
+  }
+
+  /// What an alternative compensator reads at this sample (lash/compensators/compensation.hpp).
+  CompensationInputs<T> compensation_inputs(const ControllerInput<T>& in, const ReferenceSample<T>& ref) const
+      noexcept {
+    const NominalModel<T>& m = p_.law.model;
+    CompensationInputs<T> ci;
+    ci.theta_e = in.theta_e;
+    ci.dtheta_e = in.dtheta_e;
+    ci.theta_s = in.theta_s;
+    ci.dtheta_s = in.dtheta_s;
+    ci.ddtheta_s = p_.law.accel_source == AccelSource::filter
+                       ? p_.law.filters.omega_a * (in.dtheta_s - x_[ControllerIndex::accel])
+                       : in.ddtheta_s;
+    ci.e_s = in.theta_s - ref.theta_sd;
+    ci.de_s = in.dtheta_s - ref.dtheta_sd;
+    ci.theta_sd = ref.theta_sd;
+    ci.dtheta_sd = ref.dtheta_sd;
+    ci.ddtheta_sd = ref.ddtheta_sd;
+    ci.z = m.K * (in.theta_e - m.N0 * in.theta_s);
+    ci.U_prev = U_last_;
+    return ci;
   }
 
   /// 0 when the reading is usable, else the one fault bit saying why.
@@ -397,7 +434,9 @@ class RealtimeCompensator {
   std::array<T, 2> Gamma_{};
   State x_{};
   StandstillLogic<T> standstill_{};
+  AlternativeCompensation<T> alt_{};
   ControllerInput<T> in_reset_{};
+  CompensationTerms<T> ext_reset_{};  ///< the alternative's terms at the last reset()
   T U_last_ = T(0);
   std::uint32_t hold_count_ = 0;
   std::uint32_t sample_ = 0;

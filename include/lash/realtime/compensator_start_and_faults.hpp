@@ -32,9 +32,16 @@ inline CompensatorStatus RealtimeCompensator<T>::reset(const Measurement<T>& m,
   in.theta_s = m.theta_s;
   in.dtheta_s = vs;
   in.ddtheta_s = T(0);
-  x_ = law_.initial_state(in, ref);
-  in_reset_ = in;
   U_last_ = T(0);
+  ext_reset_ = CompensationTerms<T>{};
+  if (law_.switches().extra_terms) {
+    x_ = law_.initial_state(in, ref);  // the acceleration filter state the inputs read
+    const CompensationInputs<T> ci = compensation_inputs(in, ref);
+    alt_.reset(ci);
+    alt_.terms(ci, ext_reset_);
+  }
+  x_ = law_.initial_state(in, ref, ext_reset_);
+  in_reset_ = in;
   hold_count_ = 0;
   sample_ = 0;
   initialised_ = true;
@@ -49,9 +56,11 @@ inline CompensatorStatus RealtimeCompensator<T>::reset(const Measurement<T>& m, 
   ControllerOutput<T> o0, o1;
   State dx{};
   State x1 = x_;
-  law_.evaluate(x_, in_reset_, ref, o0, dx);
+  typename Law::Nonlinear nl = law_.nonlinear_terms(x_, in_reset_);
+  nl.ext = ext_reset_;
+  law_.evaluate(x_, in_reset_, ref, nl, o0, dx);
   x1[ControllerIndex::z_f] += T(1);
-  law_.evaluate(x1, in_reset_, ref, o1, dx);
+  law_.evaluate(x1, in_reset_, ref, nl, o1, dx);
   const T slope = o1.U - o0.U;
   if (std::isfinite(slope) && std::fabs(slope) > T(1e-6)) {
     const T U_target = clamp_abs(U_now, p_.U_max);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "lash/compensators/compensation_params.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
@@ -41,6 +42,7 @@ struct RealtimeParams {
   std::uint32_t max_hold_samples = 100;                 ///< hold at most this many samples, then zero
   LoadLossPolicy on_load_lost = LoadLossPolicy::dead_reckoning;
   StandstillParams<T> standstill{};  ///< friction sign near standstill (default: the paper's form)
+  CompensationParams<T> compensation{};  ///< alternative compensators (default: the paper's observers)
 
   /// Field ranges (the law and both filters included), then the rules that tie them to the
   /// sample period: each filter stable at Ts, and the explicit Euler steps of the law stable.
@@ -86,6 +88,7 @@ void describe(V& v, RealtimeParams<T>& p) {
   v.enumeration({"on_load_lost", "", "policy while the load encoder is unusable"}, p.on_load_lost,
                 kLoadLossPolicyNames);
   v.table({"standstill", "friction sign and velocity near standstill (docs/standstill.md)"}, p.standstill);
+  v.table({"compensation", "alternative compensators (docs/compensators.md)"}, p.compensation);
 }
 
 /// The result of RealtimeCompensator::configure(): the first invalid field with its full key path.

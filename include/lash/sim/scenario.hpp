@@ -7,12 +7,14 @@
 #include <optional>
 #include <string>
 
+#include "lash/compensators/compensation_params.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
 #include "lash/core/paper_constants.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 #include "lash/model/plant.hpp"
+#include "lash/realtime/params.hpp"
 #include "lash/sim/sensors.hpp"
 
 namespace lash::sim {
@@ -103,11 +105,22 @@ struct Scenario {
   InitialState initial{};
   SimulationParams simulation{};
   SensorParams sensors{};  ///< encoders, delay, torque limit (defaults: ideal; lash/sim/sensors.hpp)
+  /// Alternative compensators of the sampled controller (default: the paper's observers;
+  /// lash/compensators/compensation_params.hpp, docs/compensators.md).
+  CompensationParams<double> compensation{};
 
   /// The first invalid field with its full key path ("plant.backlash.j0: must be finite and > 0",
   /// value -0.1), then the rules that tie the tables together (sensors need a sampled controller and
   /// a compensator that is stable at its sample period). ok() when the scenario can run.
   ParamError validate() const noexcept;
+  /// The parameters of the RealtimeCompensator that runs this scenario's controller `law` at the
+  /// sample period Ts: the sensors' filters and limits (SensorParams::compensator) and `compensation`.
+  RealtimeParams<double> realtime_params(const ControllerParams<double>& law, double Ts) const noexcept {
+    RealtimeParams<double> p = sensors.compensator(law, Ts);
+    p.compensation = compensation;
+    return p;
+  }
+  RealtimeParams<double> realtime_params(double Ts) const noexcept { return realtime_params(controller, Ts); }
   /// Tracking (sine reference); false for regulation (step) and for an excitation.
   bool is_tracking() const noexcept { return reference.kind == ReferenceKind::sine; }
   /// The plant state at t = 0 from `initial` (theta_e defaults to N0 theta_s: no link deflection).
@@ -135,6 +148,8 @@ void describe(V& v, Scenario& s) {
   v.table({"initial", "initial plant state"}, s.initial);
   v.table({"simulation", "integration settings"}, s.simulation);
   v.table({"sensors", "encoders, delay and torque limit of the sampled bench"}, s.sensors);
+  v.table({"compensation", "alternative compensators of the sampled controller (docs/compensators.md)"},
+          s.compensation);
 }
 
 }  // namespace lash::sim

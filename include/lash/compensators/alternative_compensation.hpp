@@ -1,0 +1,75 @@
+#pragma once
+// AlternativeCompensation<T>: runs the compensation methods chosen in CompensationParams (one for the
+// friction slot, one for the backlash slot) inside RealtimeCompensator (lash/realtime/compensator.hpp).
+// The protocol of every method (lash/compensators/compensation.hpp): configure(params, Ts, nominal
+// model) once, reset(inputs) at the bumpless start, then per sample terms(inputs, out) before the law
+// and update(inputs, U) after it.
+//
+// Real-time: configure() is noexcept and allocation-free (validation included); reset(), terms() and
+// update() are noexcept, allocation-free and O(1). C++17 (firmware-safe core).
+#include "lash/compensators/compensation.hpp"
+#include "lash/compensators/compensation_params.hpp"
+#include "lash/compensators/integral_action.hpp"
+#include "lash/control/controller_params.hpp"
+#include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
+
+namespace lash {
+
+template <typename T>
+class AlternativeCompensation {
+ public:
+  using Params = CompensationParams<T>;
+
+  /// Validate `p` (key paths relative to it: "integral.ki") and configure the chosen methods.
+  ParamError configure(const Params& p, T Ts, const NominalModel<T>& model) noexcept {
+    LASH_RETURN_IF_INVALID(p.validate());
+    p_ = p;
+    ParamError e{};
+    switch (p.friction) {
+      case FrictionCompensation::integral:
+        e = integral_.configure(p.integral, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.integral));
+        break;
+      case FrictionCompensation::observer:
+      case FrictionCompensation::none:
+        break;
+    }
+    switch (p.backlash) {
+      case BacklashCompensation::observer:
+      case BacklashCompensation::none:
+        break;
+    }
+    return {};
+  }
+
+  const Params& params() const noexcept { return p_; }
+  /// The friction slot is not the paper's observer (the law takes F_hat from terms()).
+  bool friction_external() const noexcept { return p_.friction != FrictionCompensation::observer; }
+  /// The backlash slot is not the paper's observer (the law takes w_hat from terms()).
+  bool backlash_external() const noexcept { return p_.backlash != BacklashCompensation::observer; }
+  bool active() const noexcept { return p_.alternative(); }
+
+  void reset(const CompensationInputs<T>& in) noexcept {
+    if (p_.friction == FrictionCompensation::integral) integral_.reset(in);
+  }
+
+  /// This sample's contribution of both methods (fields a method does not set stay 0).
+  void terms(const CompensationInputs<T>& in, CompensationTerms<T>& out) const noexcept {
+    out = CompensationTerms<T>{};
+    if (p_.friction == FrictionCompensation::integral) integral_.terms(in, out);
+  }
+
+  /// Advance both methods over Ts with the command U applied this sample.
+  void update(const CompensationInputs<T>& in, T U) noexcept {
+    if (p_.friction == FrictionCompensation::integral) integral_.update(in, U);
+  }
+
+  const IntegralAction<T>& integral() const noexcept { return integral_; }
+
+ private:
+  Params p_{};
+  IntegralAction<T> integral_{};
+};
+
+}  // namespace lash

@@ -1,0 +1,55 @@
+#pragma once
+// Which compensation the sampled controller runs, and the parameters of every alternative method: the
+// scenario's [compensation] table and RealtimeParams::compensation (docs/compensators.md).
+//
+//   friction = "observer"  the paper's friction observer (11) (default)
+//              "none"      no friction estimate (F_hat = 0)
+//              "integral"  integral action on e_s: the PID cascade (IntegralAction, integral_action.hpp)
+//   backlash = "observer"  the paper's disturbing-torque estimate (35) with the j0_hat observer (38) (default)
+//              "none"      no backlash estimate (w_hat = 0)
+// Each method's parameters are in the table of its name ([compensation.integral]). The alternatives
+// act only when the law runs with its observers (controller.mode = "compensated"); "observer" for
+// both is the paper's law exactly.
+//
+// C++17, plain aggregates (firmware-safe core).
+#include <cstdint>
+
+#include "lash/compensators/integral_action.hpp"
+#include "lash/core/param_error.hpp"
+#include "lash/core/schema.hpp"
+
+namespace lash {
+
+enum class FrictionCompensation : std::uint8_t { observer = 0, none = 1, integral = 2 };
+constexpr schema::EnumName<FrictionCompensation> kFrictionCompensationNames[] = {
+    {"observer", FrictionCompensation::observer},
+    {"none", FrictionCompensation::none},
+    {"integral", FrictionCompensation::integral}};
+
+enum class BacklashCompensation : std::uint8_t { observer = 0, none = 1 };
+constexpr schema::EnumName<BacklashCompensation> kBacklashCompensationNames[] = {
+    {"observer", BacklashCompensation::observer}, {"none", BacklashCompensation::none}};
+
+template <typename T>
+struct CompensationParams {
+  FrictionCompensation friction = FrictionCompensation::observer;
+  BacklashCompensation backlash = BacklashCompensation::observer;
+  IntegralParams<T> integral{};
+
+  /// Something other than the paper's two observers.
+  constexpr bool alternative() const noexcept {
+    return friction != FrictionCompensation::observer || backlash != BacklashCompensation::observer;
+  }
+  ParamError validate() const noexcept { return schema::check_fields(*this); }
+};
+
+template <class V, class T>
+void describe(V& v, CompensationParams<T>& p) {
+  v.enumeration({"friction", "", "friction estimate: observer (the paper's (11)), none, integral"}, p.friction,
+                kFrictionCompensationNames);
+  v.enumeration({"backlash", "", "backlash estimate: observer (the paper's (35), (38)), none"}, p.backlash,
+                kBacklashCompensationNames);
+  v.table({"integral", "integral action on the load error (friction = integral)"}, p.integral);
+}
+
+}  // namespace lash
