@@ -32,6 +32,14 @@ LASH="${1:-}"
 SRC="${2:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}"
 PY="${LASH_TEST_PYTHON:-/usr/bin/python3}"
 
+# "${WITH_SIGINT[@]}" CMD ARG... &: run CMD in the background with SIGINT at its default disposition.
+# A background job of a non-interactive shell (and a script a driver started with SIGINT ignored)
+# runs with SIGINT ignored, and an ignored signal stays ignored across exec; lash honours that (the
+# nohup convention), so a test that sends SIGINT to a background lash starts it through this. An
+# array, not a function: the background job must be this process itself (a function would run in a
+# subshell, which takes the signal instead), and its pid is CMD's after the exec.
+WITH_SIGINT=("$PY" -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], sys.argv[1:])')
+
 TMP="$(mktemp -d "${TMPDIR:-/tmp}/lash_cli_test.XXXXXX")" || { echo "FAIL: mktemp -d"; exit 1; }
 if [ -n "${KEEP_TMP:-}" ]; then echo "keeping $TMP"; else trap 'rm -rf "$TMP"' EXIT; fi
 export MPLCONFIGDIR="$TMP/mplconfig"

@@ -13,7 +13,7 @@ EXP="$SRC/scenarios/paper-experiment.toml"
 interrupt() {
   local name="$1" sig="$2" delay="$3"
   shift 3
-  "$LASH" "$@" >"$TMP/stdout" 2>"$TMP/stderr" &
+  "${WITH_SIGINT[@]}" "$LASH" "$@" >"$TMP/stdout" 2>"$TMP/stderr" &  # lib.sh: SIGINT not inherited as ignored
   local pid=$!
   sleep "$delay"
   ALIVE=0

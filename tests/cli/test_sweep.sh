@@ -98,19 +98,21 @@ uniq_rows=$(tail -n +2 "$TMP/resumed.csv" | cut -d, -f1 | sort -u | wc -l)
 expect_lash "running a complete sweep again does nothing" 0 sweep "$TMP/long.toml" --out "$K" --no-figures
 expect_output "complete sweep" "3000 of 3000 samples"
 
-# ------------------------------------------------------------------ SIGTERM mid-run: exit 143, resumable, same table
-# (SIGINT is not sent: a background job of a non-interactive shell starts with SIGINT ignored.)
-T="$TMP/terminated"
-"$LASH" sweep "$TMP/long.toml" --out "$T" --threads 2 --no-figures >"$TMP/t.out" 2>"$TMP/t.err" &
-pid=$!
-wait_for_samples "$T/sweep.db" 40
-kill -TERM "$pid" 2>/dev/null
-wait "$pid"; rc=$?
-[ "$rc" -eq 143 ] && ok "SIGTERM mid-run exits 143" || bad "SIGTERM mid-run: exit $rc, expected 143"
-expect_lash "resume after SIGTERM" 0 sweep "$TMP/long.toml" --out "$T" --threads 1 --no-figures
-expect_lash "export after SIGTERM + resume" 0 sweep --export csv --out "$T"
-cmp -s "$TMP/stdout" "$TMP/resumed.csv" && ok "terminated + resumed == uninterrupted" \
-  || bad "table after SIGTERM differs: $(diff "$TMP/stdout" "$TMP/resumed.csv" | head -5)"
+# ------------------------------------------------------------------ SIGTERM / SIGINT mid-run: 143 / 130, resumable, same table
+for sig in TERM INT; do
+  want=$((128 + $(kill -l "$sig")))
+  T="$TMP/signalled-$sig"
+  "${WITH_SIGINT[@]}" "$LASH" sweep "$TMP/long.toml" --out "$T" --threads 2 --no-figures >"$TMP/t.out" 2>"$TMP/t.err" &
+  pid=$!
+  wait_for_samples "$T/sweep.db" 40
+  kill "-$sig" "$pid" 2>/dev/null
+  wait "$pid"; rc=$?
+  [ "$rc" -eq "$want" ] && ok "SIG$sig mid-run exits $want" || bad "SIG$sig mid-run: exit $rc, expected $want"
+  expect_lash "resume after SIG$sig" 0 sweep "$TMP/long.toml" --out "$T" --threads 1 --no-figures
+  expect_lash "export after SIG$sig + resume" 0 sweep --export csv --out "$T"
+  cmp -s "$TMP/stdout" "$TMP/resumed.csv" && ok "SIG$sig + resumed == uninterrupted" \
+    || bad "table after SIG$sig differs: $(diff "$TMP/stdout" "$TMP/resumed.csv" | head -5)"
+done
 
 # ------------------------------------------------------------------ another sweep into the same database: exit 2
 make_sweep "$TMP/other.toml" 160 12
