@@ -166,7 +166,12 @@ lash::ControllerParams<T> experiment_law() {
 // (configuration switches read at run time).
 // Mode: the standstill rule (lash/realtime/standstill.hpp); any mode but paper runs the generic copy
 // plus the rule (16384-count load encoder, 2 counts of hysteresis).
-template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper>
+// J0: the backlash estimate (docs/model.md §4.4): paper = (38) as printed; projected = the rate form onto
+// [0.1, 1] rad (scenarios/paper-experiment-bounded.toml); integral = the integral form with the projection
+// and a switching sigma-modification (every bounded option on). Both run the generic copy.
+enum class J0Bench { paper, projected, integral };
+template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper,
+          J0Bench J0 = J0Bench::paper>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
@@ -187,6 +192,18 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   if (Mode != lash::StandstillMode::paper) {
     p.standstill.load_quantum = T(2.0 * 3.14159265358979323846 / 16384.0);
     p.standstill.position_hysteresis = T(2);
+  }
+  if (J0 != J0Bench::paper) {
+    auto& b = p.law.backlash_observer;
+    b.projection = true;
+    b.j0_lower = T(0.1);
+    b.j0_upper = T(1.0);
+    if (J0 == J0Bench::integral) {
+      b.form = lash::J0Form::integral;
+      b.sigma = T(0.5);
+      b.j0_nominal = b.j0_hat0;
+      b.sigma_band = T(0.05);
+    }
   }
   lash::RealtimeCompensator<T> comp;
   if (!comp.configure(p).ok()) {
@@ -251,7 +268,11 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, " +
               (Tacho ? "measured velocities (generic configuration)" : "encoder positions only") +
               (OutParam ? ", into a reused Command" : ", Command returned by value") +
-              (Mode == lash::StandstillMode::paper ? "" : ", standstill mode (generic configuration)"));
+              (Mode == lash::StandstillMode::paper ? "" : ", standstill mode (generic configuration)") +
+              (J0 == J0Bench::paper ? ""
+                                    : (J0 == J0Bench::projected ? ", j0_hat projected (generic configuration)"
+                                                                : ", j0_hat integral form, projected, switching sigma "
+                                                                  "(generic configuration)")));
 }
 #endif
 
@@ -362,5 +383,14 @@ BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode:
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::hysteresis>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/standstill-hysteresis")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::projected>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/j0-projected")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::integral>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/j0-integral-sigma")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<float, true, false, lash::StandstillMode::paper, J0Bench::projected>)
+    ->Name("controller/RealtimeCompensator<float>::step(m,ref,out)/j0-projected")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif

@@ -111,7 +111,9 @@ std::optional<sim::Scenario> identified_scenario(const identify::Identification&
   sc.controller.model.j0 = h / 4.0;
   auto& obs = sc.controller.backlash_observer;
   obs.j0_hat0 = h / 4.0;
-  if (obs.projection && obs.j0_max < obs.j0_hat0) obs.j0_max = 2.0 * obs.j0_hat0;
+  if (obs.projection && obs.j0_upper < obs.j0_hat0) obs.j0_upper = 2.0 * obs.j0_hat0;
+  if (obs.projection && obs.j0_lower > obs.j0_hat0) obs.j0_lower = 0.5 * obs.j0_hat0;
+  obs.j0_nominal = obs.j0_hat0;  // the sigma-modification pulls toward the identified value
   sc.name = scenario_name(source);
   std::string d = "identified two-mass actuator";
   if (!source.empty()) d += " from " + source;

@@ -27,6 +27,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <utility>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -249,13 +250,18 @@ struct Reader {
       // The same name at another level first (plant.KP1 -> controller.gains.KP1), then the closest
       // key of this table (plant.backlash.jo -> plant.backlash.j0).
       std::optional<std::string> hint;
-      for (const auto& p : all_key_paths()) {
-        const auto dot = p.rfind('.');
-        if (p.substr(dot == std::string::npos ? 0 : dot + 1) == k) {
-          hint = p;
-          break;
+      // Keys that were renamed: the new name (the closest spelling would mislead: j0_max -> j0_min).
+      static constexpr std::pair<std::string_view, std::string_view> kRenamed[] = {{"j0_max", "j0_upper"}};
+      for (const auto& [old_key, new_key] : kRenamed)
+        if (k == old_key && std::find(known.begin(), known.end(), new_key) != known.end()) hint = join(prefix, new_key);
+      if (!hint)
+        for (const auto& p : all_key_paths()) {
+          const auto dot = p.rfind('.');
+          if (p.substr(dot == std::string::npos ? 0 : dot + 1) == k) {
+            hint = p;
+            break;
+          }
         }
-      }
       if (!hint)
         if (auto c = closest(k, known)) hint = join(prefix, *c);
       if (hint) reason += " (did you mean " + *hint + "?)";

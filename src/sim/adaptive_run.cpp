@@ -53,6 +53,10 @@ SimulationResult run(const Scenario& sc, const RunHooks& hooks, Stepper& stepper
   };
 
   stepper.initialize(x, 0.0);
+  // The j0_hat projection (docs/model.md §4.4) needs no clip of the stepper's state here: the rate is
+  // zeroed where it would leave [j0_lower, j0_upper], so the state stays within the step tolerance of
+  // the interval, and the law (every stage, every row) reads the clipped estimate
+  // (CompensatingController::j0_estimate). The fixed-step loop clips its state after every step.
   // Analytic Jacobian where it covers the configuration, finite differences otherwise.
   const bool analytic = ClosedLoopJacobian::supported(sys);
   const ClosedLoopJacobian analytic_jac(sys);

@@ -151,7 +151,8 @@ SimulationResult run_continuous(const Scenario& sc, int stages) {
     } else {
       stepper.do_step(sys, x, t, sp.dt);
     }
-    // projected integration: the stages may cross the bound the rate projection enforces
+    // Projected integration (docs/model.md §4.4): the step may end beyond a bound of [j0_lower, j0_upper]
+    // (the rate projection holds only at the stages); the Euclidean projection puts it back.
     x[kPlantStates + ControllerIndex::j0_hat] = ctrl.project_j0(x[kPlantStates + ControllerIndex::j0_hat]);
     res.rhs_evaluations += static_cast<std::size_t>(stages);
     ++res.steps;

@@ -80,6 +80,28 @@ TEST(ClosedLoopJacobian, MatchesCentralDifferencesForEveryOption) {
       {"c_mode oracle", [](auto& s) { s.controller.backlash_observer.c_mode = lash::CMode::oracle; }},
       {"variant B", [](auto& s) { s.controller.backlash_observer.variant = lash::J0ObserverVariant::B; }},
       {"projection", [](auto& s) { s.controller.backlash_observer.projection = true; }},
+      {"projection [0.1, 0.6]", [](auto& s) {
+         auto& b = s.controller.backlash_observer;
+         b.projection = true; b.j0_lower = 0.1; b.j0_upper = 0.6; b.j0_hat0 = 0.2;
+       }},
+      {"sigma-modification", [](auto& s) {
+         auto& b = s.controller.backlash_observer;
+         b.sigma = 3.0; b.j0_nominal = 0.3;
+       }},
+      {"switching sigma", [](auto& s) {
+         auto& b = s.controller.backlash_observer;
+         b.sigma = 3.0; b.j0_nominal = 0.3; b.sigma_band = 0.1;
+       }},
+      {"integral form", [](auto& s) { s.controller.backlash_observer.form = lash::J0Form::integral; }},
+      {"integral form B", [](auto& s) {
+         s.controller.backlash_observer.form = lash::J0Form::integral;
+         s.controller.backlash_observer.variant = lash::J0ObserverVariant::B;
+       }},
+      {"integral, projection, switching sigma", [](auto& s) {
+         auto& b = s.controller.backlash_observer;
+         b.form = lash::J0Form::integral; b.projection = true; b.j0_lower = 0.1; b.j0_upper = 0.6; b.j0_hat0 = 0.2;
+         b.sigma = 3.0; b.j0_nominal = 0.3; b.sigma_band = 0.1; b.k3 = 0.3;
+       }},
       {"printed sign", [](auto& s) { s.controller.outer_loop_sign = 1.0; }},
       {"tustin_excess", [](auto& s) { s.plant.friction.model = lash::FrictionModel::tustin_excess; }},
       {"tustin_gauss", [](auto& s) { s.plant.friction.model = lash::FrictionModel::tustin_gauss; }},

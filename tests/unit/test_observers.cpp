@@ -116,7 +116,7 @@ TEST(Observers, ProjectionKeepsEstimateInBounds) {
   for (const auto& r : free_run.trajectory.rows()) min_free = std::min(min_free, r[static_cast<std::size_t>(Column::j0_hat)]);
   EXPECT_LT(min_free, 0.0);
   sc.controller.backlash_observer.projection = true;
-  sc.controller.backlash_observer.j0_max = 1.0;
+  sc.controller.backlash_observer.j0_upper = 1.0;
   auto proj = lash::sim::simulate(sc);
   ASSERT_TRUE(proj.ok());
   for (const auto& r : proj.trajectory.rows()) {

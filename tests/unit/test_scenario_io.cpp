@@ -62,7 +62,8 @@ lash::sim::Scenario every_field_changed() {
   c.friction_observer.mu_hat0 = 0.1; c.friction_observer.eps = 5e-3;
   auto& b = c.backlash_observer;
   b.variant = lash::J0ObserverVariant::B; b.k2 = 0.03; b.k3 = 0.5; b.j0_hat0 = 0.15; b.c_mode = lash::CMode::oracle;
-  b.j0_min = 2e-3; b.projection = true; b.j0_max = 0.9; b.regressor = true;
+  b.j0_min = 2e-3; b.projection = true; b.j0_lower = 0.01; b.j0_upper = 0.9; b.sigma = 0.5; b.j0_nominal = 0.07; b.sigma_band = 0.02;
+  b.form = lash::J0Form::integral;  // excludes regressor = true (validate()): RoundTripOfEveryKey covers it apart
   c.filters.omega_f = 150; c.filters.zeta = 0.8; c.filters.omega_a = 300;
   auto& r = s.reference;
   r.kind = lash::ReferenceKind::step; r.amplitude = 0.3; r.frequency = 0.2; r.phase = 0.4; r.offset = 0.05; r.t0 = 1.5;
@@ -108,7 +109,16 @@ TEST(ScenarioIo, RoundTripOfEveryKey) {
   // The test really changes every key.
   std::vector<std::string> same;
   unchanged_leaves(original, lash::io::scenario_to_json(lash::sim::Scenario{}), "", same);
-  EXPECT_TRUE(same.empty()) << "unchanged: " << ::testing::PrintToString(same);
+  // The one key that cannot change together with the others: the regressor multiplies the rate of
+  // (38), so it is invalid with form = integral. The rate form with the regressor on round-trips too.
+  EXPECT_EQ(same, std::vector<std::string>{"controller.backlash_observer.regressor"});
+  {
+    auto r = s;
+    r.controller.backlash_observer.form = lash::J0Form::rate;
+    r.controller.backlash_observer.regressor = true;
+    const auto json = lash::io::scenario_to_json(r);
+    EXPECT_EQ(lash::io::scenario_to_json(parse_scenario(lash::io::scenario_to_toml(r), "regressor.toml")), json);
+  }
 
   const std::string text = lash::io::scenario_to_toml(s);
   // Every key path of the format appears in the written file (runs and preset are file-level keys).

@@ -15,8 +15,14 @@
 // Observers: friction (11)  mu_hat' = -j mu_hat + j mu_c sgn_eps(theta_s') - k0 e_s,  F_hat = G mu_hat + a2 theta_s'
 //            backlash (38)  j0_hat' = -k2 e_s - k3 e_s' (A) | -k2 e_s' - k3 e_s (B),
 //                           w_hat = -4 K j0_hat tanh(c_hat dtheta / 2)  (35)
+//            bounded j0_hat (docs/model.md §4.4, BacklashObserverParams): the rate minus the sigma-modification
+//                           sigma_s (j0_hat - j0_nominal); projection onto [j0_lower, j0_upper] (the rate is
+//                           zeroed where it would leave the interval, and callers clip the state after every
+//                           step with project_j0()); form = integral: j0_hat = clamp(I - k_p e_s),
+//                           I' = -k_i e_s - sigma_s (j0_hat - j0_nominal), I itself clipped (anti-wind-up).
 //
-// Controller state xc = [mu_hat, j0_hat, x1 (= z_f), x2 (= z_f'), y (accel filter)].
+// Controller state xc = [mu_hat, j0_hat, x1 (= z_f), x2 (= z_f'), y (accel filter)]; with form = integral
+// the second slot holds I (ControllerOutput::j0_hat is always the estimate the law uses).
 // Units: rad, rad/s, rad/s^2, N m. Immutable: the object holds parameters and derived constants only;
 // evaluate() is a pure, noexcept, allocation-free function of (xc, input, reference). C++17.
 // Numerics: tanh in sgn_eps and in (35) is lash::fast_tanh (lash/core/fast_tanh.hpp, <= 1.52 ulp, a
@@ -24,7 +30,8 @@
 // as z_f * (1/K), with the reciprocals and the other parameter products precomputed by the constructor.
 // The two tanh are nonlinear_terms(), computed once per evaluation (the tanh of (35) is reused by the
 // regressor variant of (38)); a sampled caller may compute them first and pass them in.
-// Configuration switches (mode, accel source, sign smoothing, c_mode, variant, regressor, projection)
+// Configuration switches (mode, accel source, sign smoothing, c_mode, variant, regressor, projection,
+// sigma-modification, form)
 // are a LawSwitches value read at run time, or a compile-time type such as DefaultSampledSwitches that
 // folds them away (same expressions, bit-identical results).
 #include <array>
@@ -81,16 +88,19 @@ struct LawSwitches {
   bool variant_a = true;     ///< backlash_observer.variant == A
   bool regressor = false;    ///< backlash_observer.regressor
   bool projection = false;   ///< backlash_observer.projection
+  bool j0_sigma = false;     ///< backlash_observer.sigma > 0
+  bool j0_integral = false;  ///< backlash_observer.form == integral
 };
 
 /// The same switches fixed at compile time, for the default configuration of a sampled loop
 /// (compensated, acceleration from the law's own filter, smoothed sign, constant c_hat, variant A,
-/// no regressor, no projection). A caller that has checked CompensatingController::has_switches()
+/// no regressor, no projection, rate form without sigma-modification). A caller that has checked CompensatingController::has_switches()
 /// passes it to the template members, and the compiler folds the configuration branches away; the
 /// arithmetic is the same expressions in the same order, so the results are bit-identical.
 struct DefaultSampledSwitches {
   static constexpr bool observers = true, pure_pd = false, accel_filter = true, sign_smooth = true,
-                        c_online = false, variant_a = true, regressor = false, projection = false;
+                        c_online = false, variant_a = true, regressor = false, projection = false,
+                        j0_sigma = false, j0_integral = false;
 };
 
 template <typename T>
@@ -115,6 +125,8 @@ class CompensatingController {
     sw_.variant_a = p.backlash_observer.variant == J0ObserverVariant::A;
     sw_.regressor = p.backlash_observer.regressor;
     sw_.projection = p.backlash_observer.projection;
+    sw_.j0_sigma = p.backlash_observer.sigma > T(0);
+    sw_.j0_integral = p.backlash_observer.form == J0Form::integral;
     const NominalModel<T>& m = p.model;
     inv_K_ = T(1) / m.K;
     Jm_K_ = m.Jm / m.K;
@@ -131,6 +143,14 @@ class CompensatingController {
     c_const_ = p.backlash_observer.c_mode == CMode::oracle ? c_true_ : c_fixed_;
     half_c_const_ = c_const_ / T(2);
     inv_eps_ = sw_.sign_smooth ? T(1) / p.friction_observer.eps : T(0);
+    const BacklashObserverParams<T>& b = p.backlash_observer;
+    j0_lo_ = b.j0_lower;
+    j0_hi_ = b.j0_upper;
+    sigma_ = b.sigma;
+    j0_nom_ = b.j0_nominal;
+    inv_band_ = b.sigma_band > T(0) ? T(1) / b.sigma_band : T(0);
+    neg_kp_ = -b.k_p();
+    neg_ki_ = -b.k_i();
   }
 
   const Params& params() const noexcept { return p_; }
@@ -141,7 +161,8 @@ class CompensatingController {
   bool has_switches() const noexcept {
     return sw_.observers == S::observers && sw_.pure_pd == S::pure_pd && sw_.accel_filter == S::accel_filter &&
            sw_.sign_smooth == S::sign_smooth && sw_.c_online == S::c_online && sw_.variant_a == S::variant_a &&
-           sw_.regressor == S::regressor && sw_.projection == S::projection;
+           sw_.regressor == S::regressor && sw_.projection == S::projection && sw_.j0_sigma == S::j0_sigma &&
+           sw_.j0_integral == S::j0_integral;
   }
 
   /// Initial controller state for the first input/reference: observers at their initial values,
@@ -153,6 +174,7 @@ class CompensatingController {
     x[ControllerIndex::dz_f] = T(0);
     x[ControllerIndex::accel] = in.dtheta_s;
     ControllerOutput<T> o;
+    o.e_s = in.theta_s - ref.theta_sd;  // the integral form's j0_hat reads it
     x[ControllerIndex::z_f] = T(0);
     compute_zd(sw_, x, ref, nonlinear_terms(sw_, x, in), o);
     x[ControllerIndex::z_f] = o.z_d;
@@ -252,7 +274,7 @@ class CompensatingController {
     if (sw.observers) {
       // The sgn_eps term (the late one) is added last.
       dx[ControllerIndex::mu_hat] = (neg_j_ * out.mu_hat - p_.friction_observer.k0 * out.e_s) + j_mu_c_ * nl.sgn;
-      dx[ControllerIndex::j0_hat] = j0_hat_rate(sw, out, nl.th);
+      dx[ControllerIndex::j0_hat] = j0_hat_rate(sw, out, nl.th, x[ControllerIndex::j0_hat]);
     } else {
       dx[ControllerIndex::mu_hat] = T(0);
       dx[ControllerIndex::j0_hat] = T(0);
@@ -286,14 +308,43 @@ class CompensatingController {
     return half_c_const_;
   }
 
-  /// Keep j0_hat inside [0, j0_max] when projection is on (used by sampled updates).
-  T project_j0(T j0_hat) const noexcept { return project_j0(sw_, j0_hat); }
+  /// Clip the observer state (j0_hat, or I in the integral form) to [j0_lower, j0_upper] when projection
+  /// is on: the Euclidean projection after every integration step or controller sample.
+  T project_j0(T state) const noexcept { return project_j0(sw_, state); }
   template <typename S>
-  T project_j0(const S& sw, T j0_hat) const noexcept {
-    if (!sw.projection) return j0_hat;
-    if (j0_hat < T(0)) return T(0);
-    if (j0_hat > p_.backlash_observer.j0_max) return p_.backlash_observer.j0_max;
-    return j0_hat;
+  T project_j0(const S& sw, T state) const noexcept {
+    if (!sw.projection) return state;
+    return clip_j0(state);
+  }
+
+  /// The estimate the law uses from the observer state: the state (rate form) or I - k_p e_s (integral
+  /// form), clipped to [j0_lower, j0_upper] when projection is on. The clip makes the interval hold for
+  /// the law at every evaluation, also at the stages of an integrator step that crosses a bound.
+  template <typename S>
+  T j0_estimate(const S& sw, T state, T e_s) const noexcept {
+    const T j = sw.j0_integral ? state + neg_kp_ * e_s : state;
+    return sw.projection ? clip_j0(j) : j;
+  }
+
+  /// The sigma-modification term sigma_s d, d = j0_hat - j0_nominal: sigma d, or with sigma_band = M0 > 0
+  /// the switching sigma_s = sigma clamp(|d| / M0 - 1, 0, 1) (no leak inside the band, all of it beyond 2 M0).
+  T j0_leak(T d) const noexcept {
+    if (inv_band_ > T(0)) {
+      T a = std::fabs(d) * inv_band_ - T(1);
+      a = a < T(0) ? T(0) : (a > T(1) ? T(1) : a);
+      return sigma_ * a * d;
+    }
+    return sigma_ * d;
+  }
+  /// d(j0_leak)/dd (the analytic Jacobian's j0 row): sigma; with the band 0 inside it, sigma (a + |d| / M0) on
+  /// the ramp, sigma beyond it.
+  T j0_leak_slope(T d) const noexcept {
+    if (inv_band_ > T(0)) {
+      const T ad = std::fabs(d) * inv_band_, a = ad - T(1);
+      if (a <= T(0)) return T(0);
+      return a >= T(1) ? sigma_ : sigma_ * (a + ad);
+    }
+    return sigma_;
   }
 
   T friction_pole() const noexcept { return j_; }
@@ -307,7 +358,7 @@ class CompensatingController {
                   ControllerOutput<T>& out) const noexcept {
     const NominalModel<T>& m = p_.model;
     out.mu_hat = x[ControllerIndex::mu_hat];
-    out.j0_hat = x[ControllerIndex::j0_hat];
+    out.j0_hat = j0_estimate(sw, x[ControllerIndex::j0_hat], out.e_s);
     out.c_hat = sw.c_online ? c_hat(out.j0_hat) : c_const_;
     if (sw.observers) {
       out.F_hat = m.G * out.mu_hat + m.a2 * nl.v_f;
@@ -319,18 +370,28 @@ class CompensatingController {
     out.z_d = (m.Js * ref.ddtheta_sd + out.F_hat) * inv_scale_ - out.w_hat;
   }
 
-  /// (38), optionally times the regressor th = tanh(c_hat dtheta / 2), with the projection of docs/model.md §4.4.
+  /// Rate of the observer state: (38), optionally times the regressor th = tanh(c_hat dtheta / 2), or
+  /// I' = -k_i e_s (integral form); minus the sigma-modification; zeroed where it would take the state
+  /// out of [j0_lower, j0_upper] (projection). docs/model.md §4.4.
   template <typename S>
-  T j0_hat_rate(const S& sw, const ControllerOutput<T>& out, T th) const noexcept {
+  T j0_hat_rate(const S& sw, const ControllerOutput<T>& out, T th, T state) const noexcept {
     const BacklashObserverParams<T>& b = p_.backlash_observer;
-    T r = sw.variant_a ? neg_k2_ * out.e_s - b.k3 * out.de_s : neg_k2_ * out.de_s - b.k3 * out.e_s;
-    if (sw.regressor) r *= th;
+    T r;
+    if (sw.j0_integral) {
+      r = neg_ki_ * out.e_s;
+    } else {
+      r = sw.variant_a ? neg_k2_ * out.e_s - b.k3 * out.de_s : neg_k2_ * out.de_s - b.k3 * out.e_s;
+      if (sw.regressor) r *= th;
+    }
+    if (sw.j0_sigma) r -= j0_leak(out.j0_hat - j0_nom_);
     if (sw.projection) {
-      if (out.j0_hat <= T(0) && r < T(0)) r = T(0);
-      if (out.j0_hat >= b.j0_max && r > T(0)) r = T(0);
+      if (state <= j0_lo_ && r < T(0)) r = T(0);
+      if (state >= j0_hi_ && r > T(0)) r = T(0);
     }
     return r;
   }
+
+  T clip_j0(T v) const noexcept { return v < j0_lo_ ? j0_lo_ : (v > j0_hi_ ? j0_hi_ : v); }
 
   Params p_{};
   T j_ = T(10), mu_c_ = T(0.5), c_fixed_ = T(10), c_true_ = T(5), inv_scale_ = T(1);
@@ -339,6 +400,8 @@ class CompensatingController {
   T j_mu_c_ = T(0), inv_eps_ = T(0);
   // Negated gains (-j, -KP1, -4 K, -k2: the leading factors of their products) and the constant c_hat.
   T neg_j_ = T(-10), neg_KP1_ = T(0), neg_4K_ = T(0), neg_k2_ = T(0), c_const_ = T(10), half_c_const_ = T(5);
+  // Bounded j0_hat (docs/model.md §4.4): interval, leak, 1 / sigma_band (0: no band), -k_p, -k_i.
+  T j0_lo_ = T(0), j0_hi_ = T(1), sigma_ = T(0), j0_nom_ = T(0), inv_band_ = T(0), neg_kp_ = T(0), neg_ki_ = T(0);
   LawSwitches sw_{};
 };
 

@@ -25,6 +25,10 @@ constexpr schema::EnumName<MuNominal> kMuNominalNames[] = {{"printed", MuNominal
 enum class J0ObserverVariant { A = 0, B = 1 };               ///< docs/model.md §4.3
 constexpr schema::EnumName<J0ObserverVariant> kJ0ObserverVariantNames[] = {{"A", J0ObserverVariant::A},
                                                                            {"B", J0ObserverVariant::B}};
+/// How j0_hat is formed (docs/model.md §4.4): integrating (38) (rate), or as the integral form
+/// j0_hat = I - k_p e_s with I' = -k_i e_s, which needs no e_s' (integral).
+enum class J0Form { rate = 0, integral = 1 };
+constexpr schema::EnumName<J0Form> kJ0FormNames[] = {{"rate", J0Form::rate}, {"integral", J0Form::integral}};
 enum class CMode { fixed_initial = 0, online = 1, oracle = 2 };  ///< docs/model.md §4.2
 /// The oracle is spelled "true" in scenario files (c_hat from the true j0).
 constexpr schema::EnumName<CMode> kCModeNames[] = {
@@ -74,7 +78,13 @@ struct FrictionObserverParams {
   ParamError validate() const noexcept { return schema::check_fields(*this); }
 };
 
-/// Backlash-magnitude observer, eq. (38): j0_hat' = -k2 e_s - k3 e_s' (A) or -k2 e_s' - k3 e_s (B).
+/// Backlash-magnitude observer, eq. (38): j0_hat' = -k2 e_s - k3 e_s' (A) or -k2 e_s' - k3 e_s (B), with the
+/// bounded options of docs/model.md §4.4:
+///   sigma-modification   rate - sigma_s (j0_hat - j0_nominal),  sigma_s = sigma, or with sigma_band = M0 > 0
+///                        the switching sigma_s = sigma clamp(|j0_hat - j0_nominal| / M0 - 1, 0, 1)
+///   projection           j0_hat kept in [j0_lower, j0_upper]
+///   form = integral      j0_hat = clamp(I - k_p e_s), I' = -k_i e_s - sigma_s (j0_hat - j0_nominal), I clamped
+///                        too; (k_p, k_i) = (k3, k2) for A, (k2, k3) for B; I(0) = j0_hat0.
 template <typename T>
 struct BacklashObserverParams {
   J0ObserverVariant variant = J0ObserverVariant::A;
@@ -83,13 +93,33 @@ struct BacklashObserverParams {
   T j0_hat0 = T(paper::simulation::j0_hat0);  ///< initial estimate [rad] (docs/model.md §7.4: 0.5 j0)
   CMode c_mode = CMode::fixed_initial;
   T j0_min = T(1e-3);        ///< c_mode = online: c_hat = 1/(2 max(j0_hat, j0_min)) [rad]
-  bool projection = false;   ///< keep j0_hat in [0, j0_max] (docs/model.md §4.4)
-  T j0_max = T(1);           ///< [rad]
+  bool projection = false;   ///< keep j0_hat in [j0_lower, j0_upper] (docs/model.md §4.4)
+  T j0_lower = T(0);         ///< [rad]
+  T j0_upper = T(1);         ///< [rad]
+  T sigma = T(0);            ///< sigma-modification leak rate [1/s]; 0 = off
+  T j0_nominal = T(paper::simulation::j0_hat0);  ///< what the leak pulls j0_hat toward [rad] (files: j0_hat0)
+  T sigma_band = T(0);       ///< M0 of the switching sigma [rad]; 0 = the leak acts everywhere
+  J0Form form = J0Form::rate;
   bool regressor = false;    ///< multiply (38) by tanh(c_hat dtheta / 2) (docs/model.md §4.4)
+
+  /// The gains of the integral form: k_p multiplies e_s in j0_hat, k_i in I'.
+  T k_p() const noexcept { return variant == J0ObserverVariant::A ? k3 : k2; }
+  T k_i() const noexcept { return variant == J0ObserverVariant::A ? k2 : k3; }
+
   ParamError validate() const noexcept {
     LASH_RETURN_IF_INVALID(schema::check_fields(*this));
-    if (projection && j0_hat0 > j0_max)
-      return schema::error(*this, j0_hat0, "must be <= j0_max when projection is on", static_cast<double>(j0_hat0));
+    if (projection && j0_lower > j0_upper)
+      return schema::error(*this, j0_lower, "must be <= j0_upper when projection is on", static_cast<double>(j0_lower));
+    if (projection && j0_hat0 > j0_upper)
+      return schema::error(*this, j0_hat0, "must be <= j0_upper when projection is on", static_cast<double>(j0_hat0));
+    if (projection && j0_hat0 < j0_lower)
+      return schema::error(*this, j0_hat0, "must be >= j0_lower when projection is on", static_cast<double>(j0_hat0));
+    if (form == J0Form::integral && regressor)
+      return schema::error(*this, regressor, "must be false with form = integral (the regressor multiplies a rate)",
+                           1.0, "true");
+    if (form == J0Form::integral && c_mode == CMode::online)
+      return schema::error(*this, c_mode, "online is not available with form = integral (c_hat would follow e_s)",
+                           0.0, "online");
     return {};
   }
 };
@@ -169,8 +199,20 @@ void describe(V& v, BacklashObserverParams<T>& o) {
   v.enumeration({"c_mode", "", "c_hat: fixed_initial, online (1/(2 max(j0_hat, j0_min))) or true (oracle)"},
                 o.c_mode, kCModeNames);
   v.number({"j0_min", "rad", "floor of j0_hat for c_mode = online", schema::positive()}, o.j0_min);
-  v.boolean({"projection", "", "keep j0_hat in [0, j0_max]"}, o.projection);
-  v.number({"j0_max", "rad", "upper bound of the projection", schema::positive()}, o.j0_max);
+  v.boolean({"projection", "", "keep j0_hat in [j0_lower, j0_upper]"}, o.projection);
+  v.number({"j0_lower", "rad", "lower bound of the projection", schema::finite()}, o.j0_lower);
+  v.number({"j0_upper", "rad", "upper bound of the projection", schema::finite()}, o.j0_upper);
+  v.number({"sigma", "1/s", "sigma-modification: rate - sigma (j0_hat - j0_nominal)", schema::nonnegative(), "0 = off"},
+           o.sigma);
+  v.derive([&o] { o.j0_nominal = o.j0_hat0; });  // a file that sets j0_hat0 moves the default with it
+  v.number({"j0_nominal", "rad", "what the sigma-modification pulls j0_hat toward", schema::finite(),
+            "default: j0_hat0"},
+           o.j0_nominal);
+  v.number({"sigma_band", "rad", "switching sigma: no leak while |j0_hat - j0_nominal| <= sigma_band",
+            schema::nonnegative(), "0 = leak everywhere"},
+           o.sigma_band);
+  v.enumeration({"form", "", "rate: integrate (38); integral: j0_hat = I - k_p e_s, I' = -k_i e_s (no e_s')"},
+                o.form, kJ0FormNames);
   v.boolean({"regressor", "", "multiply (38) by tanh(c_hat dtheta / 2)"}, o.regressor);
 }
 

@@ -65,8 +65,9 @@ std::string scenario_unavailable_reason(const identify::Identification& id);
 ///     observer uses the sigmoid form (eq. 35, w_hat = -4 K j0 tanh(c dtheta / 2)), whose asymptotic
 ///     offset 4 j0 equals the exact dead zone's h; NominalModel::j0 is what c_mode = true uses;
 ///   controller.backlash_observer.j0_hat0 = h / 4 (the observer starts at the identified value, so
-///     c_hat = 1 / (2 j0_hat0) matches the identified play; with projection on, j0_max is raised to
-///     2 j0_hat0 if it was below j0_hat0);
+///     c_hat = 1 / (2 j0_hat0) matches the identified play; with projection on, j0_upper is raised to
+///     2 j0_hat0 if it was below j0_hat0, and j0_lower lowered to j0_hat0 / 2 if it was above j0_hat0; with
+///     sigma-modification on, j0_nominal = j0_hat0);
 ///   name = "identified-<stem of source>" (characters other than letters, digits, '.', '_', '-'
 ///     replaced by '_'; "identified" without a source), description naming the source, the fit and
 ///     every substitution.

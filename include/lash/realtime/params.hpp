@@ -55,6 +55,9 @@ struct RealtimeParams {
     if (law.mode != ControllerMode::pure_pd && jTs > T(1))
       return schema::error(*this, sample_period, "too long for the friction observer (needs lambda / v_s * Ts <= 1)",
                            static_cast<double>(Ts));
+    if (law.mode == ControllerMode::compensated && law.backlash_observer.sigma * Ts > T(1))
+      return schema::error(*this, sample_period, "too long for the sigma-modification (needs sigma * Ts <= 1)",
+                           static_cast<double>(Ts));
     if (acceleration == SignalSource::estimated && law.filters.omega_a * Ts > T(1))
       return schema::error(*this, sample_period, "too long for the acceleration filter (needs omega_a * Ts <= 1)",
                            static_cast<double>(Ts));

@@ -7,8 +7,9 @@
 //           F(v, mu) of every friction model (d/dv of [level(v)] sgn_eps(v) + a2 v; lugre / dahl: the bristle
 //           law's partials in v and z, and the rows of dz/dt), S C - F over Js
 //   law     e_s, e_s', the oracle or filtered load acceleration, F_hat, w_hat (with d c_hat/d j0_hat for
-//           c_mode = online), z_d, the z_d filter, theta_ed, theta_eref and U of (31) (docs/model.md §5.4 form)
-//   rates   observers (11), (38) incl. projection, the filters.
+//           c_mode = online, and the integral form's j0_hat = clamp(I - k_p e_s)), z_d, the z_d filter, theta_ed,
+//           theta_eref and U of (31) (docs/model.md §5.4 form)
+//   rates   observers (11), (38) in either form, with the sigma-modification and the projection, the filters.
 // Not covered (supported() returns false; the integrator then uses finite differences): the Karnopp
 // stick band (friction.stick_band > 0) and the regressor variant of (38).
 // Checked against central differences on random states for every option (tests/unit/test_integrators.cpp).
@@ -112,6 +113,16 @@ class ClosedLoopJacobian {
     gafilt[accel] = -cp.filters.omega_a;
     const Grad& gdd = cp.accel_source == AccelSource::filter ? gafilt : gA;  // d(dde_s) = d(ddtheta_s used)
 
+    // The estimate the law uses, j0e = j0_estimate(state, e_s), and its partials in the state and theta_s:
+    // 1 and -k_p (integral form) or 1 and 0 (rate form) inside the interval, 0 and 0 where it is clipped.
+    const BacklashObserverParams<double>& b = cp.backlash_observer;
+    const bool integral = b.form == J0Form::integral;
+    const double es = x[theta_s] - ref.theta_sd;
+    const double j0e = ctrl.j0_estimate(ctrl.switches(), x[j0_hat], es);
+    const double raw = integral ? x[j0_hat] - b.k_p() * es : x[j0_hat];
+    const bool clipped = b.projection && (raw < b.j0_lower || raw > b.j0_upper);
+    const double dj0e_dstate = clipped ? 0.0 : 1.0;
+    const double dj0e_dtheta_s = clipped || !integral ? 0.0 : -b.k_p();
     Grad gFhat{}, gwhat{};
     if (observers) {
       gFhat[mu_hat] = m.G;
@@ -122,10 +133,10 @@ class ClosedLoopJacobian {
       if (cp.backlash_observer.c_mode == CMode::online && j0h > cp.backlash_observer.j0_min) dc = -1.0 / (2.0 * j0h * j0h);
       const double dthc = x[theta_e] - m.N0 * x[theta_s];
       const double q = std::tanh(c * dthc / 2.0), sech2 = 1.0 - q * q;
-      const double dw_ddth = -4.0 * m.K * j0h * sech2 * c / 2.0;
+      const double dw_ddth = -4.0 * m.K * j0e * sech2 * c / 2.0;
       gwhat[theta_e] = dw_ddth;
-      gwhat[theta_s] = -m.N0 * dw_ddth;
-      gwhat[j0_hat] = -4.0 * m.K * q - 4.0 * m.K * j0h * sech2 * (dthc / 2.0) * dc;
+      gwhat[theta_s] = -m.N0 * dw_ddth - 4.0 * m.K * q * dj0e_dtheta_s;
+      gwhat[j0_hat] = -4.0 * m.K * q * dj0e_dstate - 4.0 * m.K * j0e * sech2 * (dthc / 2.0) * dc;
     }
     Grad gzd{};
     if (!pure_pd) {
@@ -189,14 +200,24 @@ class ClosedLoopJacobian {
       J[mu_hat][mu_hat] = -jo;
       J[mu_hat][dtheta_s] = jo * ctrl.mu_c() * sgn_eps_derivative(v, cp.friction_observer.eps);
       J[mu_hat][theta_s] = -cp.friction_observer.k0;
-      const BacklashObserverParams<double>& b = cp.backlash_observer;
-      const double es = x[theta_s] - ref.theta_sd, des = v - ref.dtheta_sd;
+      // Rate r = base(e_s, e_s') - leak(j0e - j0_nominal), zero where the projection freezes it.
+      const double des = v - ref.dtheta_sd;
       const bool a = b.variant == J0ObserverVariant::A;
-      const double r = a ? -b.k2 * es - b.k3 * des : -b.k2 * des - b.k3 * es;
-      const bool frozen = b.projection && ((x[j0_hat] <= 0.0 && r < 0.0) || (x[j0_hat] >= b.j0_max && r > 0.0));
+      double r = integral ? -b.k_i() * es : (a ? -b.k2 * es - b.k3 * des : -b.k2 * des - b.k3 * es);
+      double dr_dtheta_s = integral ? -b.k_i() : (a ? -b.k2 : -b.k3);
+      const double dr_ddtheta_s = integral ? 0.0 : (a ? -b.k3 : -b.k2);
+      double dr_dstate = 0.0;
+      if (b.sigma > 0.0) {
+        const double d = j0e - b.j0_nominal, slope = ctrl.j0_leak_slope(d);
+        r -= ctrl.j0_leak(d);
+        dr_dtheta_s -= slope * dj0e_dtheta_s;
+        dr_dstate -= slope * dj0e_dstate;
+      }
+      const bool frozen = b.projection && ((x[j0_hat] <= b.j0_lower && r < 0.0) || (x[j0_hat] >= b.j0_upper && r > 0.0));
       if (!frozen) {
-        J[j0_hat][theta_s] = a ? -b.k2 : -b.k3;
-        J[j0_hat][dtheta_s] = a ? -b.k3 : -b.k2;
+        J[j0_hat][theta_s] = dr_dtheta_s;
+        J[j0_hat][dtheta_s] = dr_ddtheta_s;
+        J[j0_hat][j0_hat] = dr_dstate;
       }
     }
     if (!pure_pd) {
