@@ -105,9 +105,10 @@ struct ExternalSlots {
 
 /// The same switches fixed at compile time, for the default configuration of a sampled loop
 /// (compensated, acceleration from the law's own filter, smoothed sign, constant c_hat, variant A,
-/// no regressor, no projection, rate form without sigma-modification). A caller that has checked CompensatingController::has_switches()
-/// passes it to the template members, and the compiler folds the configuration branches away; the
-/// arithmetic is the same expressions in the same order, so the results are bit-identical.
+/// no regressor, no projection, rate form without sigma-modification). A caller that has checked
+/// CompensatingController::has_switches() passes it to the template members, and the compiler folds
+/// the configuration branches away; the arithmetic is the same expressions in the same order, so the
+/// results are bit-identical.
 struct DefaultSampledSwitches {
   static constexpr bool observers = true, pure_pd = false, accel_filter = true, sign_smooth = true,
                         c_online = false, variant_a = true, regressor = false, projection = false,

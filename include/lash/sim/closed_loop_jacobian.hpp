@@ -213,7 +213,8 @@ class ClosedLoopJacobian {
         dr_dtheta_s -= slope * dj0e_dtheta_s;
         dr_dstate -= slope * dj0e_dstate;
       }
-      const bool frozen = b.projection && ((x[j0_hat] <= b.j0_lower && r < 0.0) || (x[j0_hat] >= b.j0_upper && r > 0.0));
+      const bool frozen =
+          b.projection && ((x[j0_hat] <= b.j0_lower && r < 0.0) || (x[j0_hat] >= b.j0_upper && r > 0.0));
       if (!frozen) {
         J[j0_hat][theta_s] = dr_dtheta_s;
         J[j0_hat][dtheta_s] = dr_ddtheta_s;
