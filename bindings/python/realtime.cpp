@@ -40,7 +40,7 @@ constexpr LawField kLawFields[] = {
     {"F_hat", &Out::F_hat, "friction estimate [N m]"},
     {"w_hat", &Out::w_hat, "disturbing-torque estimate [N m]"},
     {"mu_hat", &Out::mu_hat, "friction observer state [-]"},
-    {"j0_hat", &Out::j0_hat, "backlash observer state [rad]"},
+    {"j0_hat", &Out::j0_hat, "backlash estimate the law uses [rad]"},
     {"c_hat", &Out::c_hat, "sigmoid steepness [1/rad]"},
     {"z", &Out::z, "link torque K (theta_e - N0 theta_s) [N m]"},
     {"z_d", &Out::z_d, "desired link torque [N m]"},
@@ -479,7 +479,7 @@ Returns a CompensatorRun.)doc")
         Busy b(self);
         const auto& x = self.c.state();
         return array_of(std::vector<double>(x.begin(), x.end()));
-      }, "Controller state [mu_hat, j0_hat [rad], z_f [N m], dz_f [N m/s], accel [rad/s^2]].")
+      }, "Controller state [mu_hat, j0_hat (I with form = integral) [rad], z_f [N m], dz_f [N m/s], accel [rad/s^2]].")
       .def_property_readonly("last_command", [](PyCompensator& self) { Busy b(self); return self.c.last_command(); },
                              "Last torque commanded [N m].")
       .def("copy", [](PyCompensator& self) { Busy b(self); return PyCompensator(self); }, "An independent copy (state included).")

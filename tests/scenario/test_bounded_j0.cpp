@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -75,48 +76,56 @@ void expect_in_interval(const Numbers& n) {
 
 const std::vector<lash::io::Override> kIntegral = {{"controller.backlash_observer.form", "integral"}};
 
+/// The paper's law (`paper_file` with `paper_ov`) and the bounded law in both forms (`bounded_file` with
+/// `bounded_ov`, then also form = integral), recorded under `tag`.
+struct Trio {
+  Numbers paper, rate, integral;
+};
+Trio run_trio(const std::string& paper_file, const std::vector<lash::io::Override>& paper_ov,
+              const std::string& bounded_file, const std::vector<lash::io::Override>& bounded_ov,
+              const std::string& tag) {
+  Trio t;
+  t.paper = compensated(paper_file, paper_ov);
+  t.rate = compensated(bounded_file, bounded_ov);
+  auto ovi = bounded_ov;
+  ovi.insert(ovi.end(), kIntegral.begin(), kIntegral.end());
+  t.integral = compensated(bounded_file, ovi);
+  record("paper_law" + tag, t.paper);
+  record("bounded_rate" + tag, t.rate);
+  record("bounded_integral" + tag, t.integral);
+  expect_in_interval(t.rate);
+  expect_in_interval(t.integral);
+  return t;
+}
+
 TEST(BoundedJ0, ContinuousAgainstThePaperLaw) {
-  const Numbers paper = compensated("paper-experiment.toml");
-  const Numbers rate = compensated("paper-experiment-bounded.toml");
-  const Numbers integral = compensated("paper-experiment-bounded.toml", kIntegral);
-  record("paper_law", paper);
-  record("bounded_rate", rate);
-  record("bounded_integral", integral);
+  const Trio t = run_trio("paper-experiment.toml", {}, "paper-experiment-bounded.toml", {}, "");
   // The paper's law: the numbers the bounded law is compared with.
-  EXPECT_LE(paper.static_error, 0.0044);
-  EXPECT_GT(paper.overshoot_percent, 55.0);
-  EXPECT_LT(paper.overshoot_percent, 58.0);
-  EXPECT_LT(paper.j0_final, -1.3);
+  EXPECT_LE(t.paper.static_error, 0.0044);
+  EXPECT_GT(t.paper.overshoot_percent, 55.0);
+  EXPECT_LT(t.paper.overshoot_percent, 58.0);
+  EXPECT_LT(t.paper.j0_final, -1.3);
   // The bounded law: the estimate is physical and close to the truth (0.48 rad) ...
-  for (const Numbers* n : {&rate, &integral}) {
-    expect_in_interval(*n);
+  for (const Numbers* n : {&t.rate, &t.integral}) {
     EXPECT_LT(std::fabs(n->j0_final - 0.48), 0.3);
     EXPECT_GT(n->overshoot_percent, 70.0);  // ... but the overshoot is not reduced (see the header)
     EXPECT_LT(n->overshoot_percent, 85.0);
   }
-  EXPECT_EQ(rate.j0_min, 0.1);  // the lower bound is what stops the wind-up
-  EXPECT_LT(std::fabs(rate.j0_final - 0.48), 0.1);
-  EXPECT_LT(rate.overshoot_percent, 75.0);
+  EXPECT_EQ(t.rate.j0_min, 0.1);  // the lower bound is what stops the wind-up
+  EXPECT_LT(std::fabs(t.rate.j0_final - 0.48), 0.1);
+  EXPECT_LT(t.rate.overshoot_percent, 75.0);
 }
 
 TEST(BoundedJ0, SampledIdealSensorsAt1kHz) {
   const std::vector<lash::io::Override> ov = {{"simulation.sample_rate", "1000.0"}};
-  const Numbers paper = compensated("paper-experiment.toml", ov);
-  const Numbers rate = compensated("paper-experiment-bounded.toml", ov);
-  auto ovi = ov;
-  ovi.insert(ovi.end(), kIntegral.begin(), kIntegral.end());
-  const Numbers integral = compensated("paper-experiment-bounded.toml", ovi);
-  record("paper_law_1kHz", paper);
-  record("bounded_rate_1kHz", rate);
-  record("bounded_integral_1kHz", integral);
-  for (const Numbers* n : {&rate, &integral}) {
-    expect_in_interval(*n);
+  const Trio t = run_trio("paper-experiment.toml", ov, "paper-experiment-bounded.toml", ov, "_1kHz");
+  for (const Numbers* n : {&t.rate, &t.integral}) {
     EXPECT_GT(n->overshoot_percent, 70.0);
     EXPECT_LT(n->overshoot_percent, 85.0);
   }
   // The sampled loop follows the continuous one (same law, 1 kHz).
   const Numbers cont = compensated("paper-experiment-bounded.toml");
-  EXPECT_NEAR(rate.overshoot_percent, cont.overshoot_percent, 1.0);
+  EXPECT_NEAR(t.rate.overshoot_percent, cont.overshoot_percent, 1.0);
 }
 
 TEST(BoundedJ0, SampledOnTheBenchEncoders) {
@@ -128,17 +137,10 @@ TEST(BoundedJ0, SampledOnTheBenchEncoders) {
   const std::vector<lash::io::Override> ov = {{"controller.backlash_observer.projection", "true"},
                                               {"controller.backlash_observer.j0_lower", std::to_string(b.j0_lower)},
                                               {"controller.backlash_observer.j0_upper", std::to_string(b.j0_upper)}};
-  const Numbers paper = compensated("paper-experiment-encoders.toml");
-  const Numbers rate = compensated("paper-experiment-encoders.toml", ov);
-  auto ovi = ov;
-  ovi.insert(ovi.end(), kIntegral.begin(), kIntegral.end());
-  const Numbers integral = compensated("paper-experiment-encoders.toml", ovi);
-  record("paper_law_encoders", paper);
-  record("bounded_rate_encoders", rate);
-  record("bounded_integral_encoders", integral);
-  for (const Numbers* n : {&rate, &integral}) {
-    expect_in_interval(*n);
+  const Trio t = run_trio("paper-experiment-encoders.toml", {}, "paper-experiment-encoders.toml", ov, "_encoders");
+  for (const Numbers* n : {&t.rate, &t.integral}) {
     EXPECT_TRUE(std::isfinite(n->static_error));
+    EXPECT_GT(n->overshoot_percent, 70.0);  // the same finding on the bench
   }
 }
 

@@ -45,13 +45,6 @@ lash::BacklashObserverParams<T> bounded(J0Form form, T lo, T hi) {
 }
 
 template <typename T>
-std::string message(const lash::ParamError& e) {
-  char buf[256];
-  e.format(buf, sizeof buf);
-  return buf;
-}
-
-template <typename T>
 class BoundedTyped : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(BoundedTyped, Scalars);
