@@ -182,6 +182,7 @@ constexpr ShippedCase kShipped[] = {
     {"paper-experiment-encoders", true, 2000.0},
     {"paper-experiment-lugre", true, 0.0},
     {"paper-experiment-physical", true, 0.0},
+    {"paper-experiment-bounded", true, 0.0},
 };
 
 TEST(PaperConstants, ShippedScenariosHaveThePapersValues) {
@@ -218,6 +219,18 @@ TEST(PaperConstants, ShippedVariantsChangeOnlyTheirOwnKeys) {
   EXPECT_EQ(physical.plant.backlash.damping, lash::BacklashParams<double>{}.damping);
   EXPECT_EQ(physical.plant.load_torque_scaling, lash::LoadTorqueScaling::physical);
   EXPECT_EQ(physical.plant.friction.model, lash::FrictionModel::tustin_level);
+  // the experiment with j0_hat projected onto the prior [0.1, 1] rad (docs/compensators.md), rate form
+  const auto bounded = shipped("paper-experiment-bounded").controller.backlash_observer;
+  const auto paper_obs = shipped("paper-experiment").controller.backlash_observer;
+  EXPECT_TRUE(bounded.projection);
+  EXPECT_EQ(bounded.j0_lower, 0.1);
+  EXPECT_EQ(bounded.j0_upper, 1.0);
+  EXPECT_EQ(bounded.form, lash::J0Form::rate);
+  EXPECT_EQ(bounded.sigma, paper_obs.sigma);
+  EXPECT_EQ(bounded.k2, paper_obs.k2);
+  EXPECT_EQ(bounded.k3, paper_obs.k3);
+  EXPECT_EQ(bounded.j0_hat0, paper_obs.j0_hat0);
+  EXPECT_FALSE(paper_obs.projection);
 }
 
 // Scenarios of actuators that are not the paper's: every mechanical and friction value differs from
