@@ -18,7 +18,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/sanitizers.cmake)  # LASH_SANITIZE, LASH_BUI
 #                          and the configured lash/version.hpp. What firmware uses.
 #   lash::lash  lash       C++20 library: src/sim, src/analysis (+ the header-only include/lash/integrators);
 #                          Eigen and Boost.Odeint in its public headers.
-#   lash::io    lash_io    scenarios and outputs: src/io, and sweeps: src/sweep (lash/sweep/*.hpp);
+#   lash::io    lash_io    scenarios and outputs: src/io, sweeps: src/sweep (lash/sweep/*.hpp), comparisons: src/compare;
 #                          nlohmann-json in its public headers, toml++ and SQLite inside.
 #   lash_cli               the command-line tool (apps/lash), on top of lash::io.
 # tests/layering checks that the headers respect these boundaries.
@@ -59,7 +59,8 @@ target_link_libraries(lash PUBLIC lash_core Eigen3::Eigen Boost::headers
 # lash::io -----------------------------------------------------------------------------------------------
 # nlohmann-json is PUBLIC: lash/io/{scenario,output,run_output}.hpp name nlohmann::json in their API.
 # toml++ is used only inside src/io (cmake/install.cmake: how the installed static library links it).
-file(GLOB LASH_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/sweep/*.cpp)
+file(GLOB LASH_IO_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/sweep/*.cpp
+                             ${PROJECT_SOURCE_DIR}/src/compare/*.cpp)
 add_library(lash_io ${LASH_IO_SOURCES})
 add_library(lash::io ALIAS lash_io)
 target_compile_features(lash_io PUBLIC cxx_std_20)

@@ -100,6 +100,12 @@ if(LASH_INSTALL_SWEEPS)
   install(FILES ${LASH_INSTALL_SWEEPS} DESTINATION ${LASH_INSTALL_DATADIR}/scenarios/sweeps COMPONENT io)
 endif()
 
+# Comparison files (`lash compare`; their `base` paths are relative to the scenarios folder).
+file(GLOB LASH_INSTALL_COMPARE CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/compare/*.toml)
+if(LASH_INSTALL_COMPARE)
+  install(FILES ${LASH_INSTALL_COMPARE} DESTINATION ${LASH_INSTALL_DATADIR}/scenarios/compare COMPONENT io)
+endif()
+
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/lashConfig.cmake.in
   ${PROJECT_BINARY_DIR}/lashConfig.cmake
   INSTALL_DESTINATION ${LASH_INSTALL_CMAKEDIR}

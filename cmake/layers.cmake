@@ -2,7 +2,8 @@
 # Used by cmake/install.cmake (headers per component) and tests/layering (the include rules).
 #   core  lash::core  C++17, standard library only; also the configured lash/version.hpp
 #   lash  lash::lash  simulation, analysis, identification and the generic integrators (Eigen, Boost)
-#   io    lash::io    scenario files and outputs (toml++, nlohmann-json), sweeps and their database (SQLite)
+#   io    lash::io    scenario files and outputs (toml++, nlohmann-json), sweeps and their database (SQLite),
+#                     method comparisons (lash compare)
 set(LASH_LAYER_core_DIRS core model control realtime)
 set(LASH_LAYER_lash_DIRS integrators sim analysis identify tune)
-set(LASH_LAYER_io_DIRS io sweep)
+set(LASH_LAYER_io_DIRS io sweep compare)

@@ -32,6 +32,7 @@ Command make_command(CLI::App* sub, std::shared_ptr<Options> opts, int (*run)(co
   return {sub, [opts = std::move(opts), run] { return run(*opts); }};
 }
 
+Command add_compare(CLI::App& root);    // cmd_compare.cpp
 Command add_excite(CLI::App& root);     // cmd_excite.cpp
 Command add_identify(CLI::App& root);   // cmd_identify.cpp
 Command add_reproduce(CLI::App& root);  // cmd_reproduce.cpp

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("lash ") + lash::version_string);
 
   // Fixed order: the order of `lash --help`.
-  const std::vector<lash::cli::Command> runners = {lash::cli::add_excite(app),   lash::cli::add_identify(app),
+  const std::vector<lash::cli::Command> runners = {lash::cli::add_compare(app),   lash::cli::add_excite(app),
+                                                   lash::cli::add_identify(app),
                                                    lash::cli::add_reproduce(app), lash::cli::add_routh(app),
                                                    lash::cli::add_simulate(app),  lash::cli::add_stability(app),
                                                    lash::cli::add_sweep(app),     lash::cli::add_tune(app)};

@@ -19,6 +19,7 @@
 #include "lash/identify/plant_of.hpp"
 #include "lash/model/friction.hpp"
 #include "lash/model/transmission.hpp"
+#include "lash/sim/parallel_for.hpp"
 #include "lash/sim/simulator.hpp"
 
 namespace lash::identify {
@@ -134,30 +135,7 @@ class ZeroPhaseLowPass {
   bool on_ = false;
 };
 
-/// Run body(i) for i in [0, n) on `threads` threads (the caller's thread is one of them). Each index
-/// is independent and writes its own slot, so the results do not depend on the thread count. The
-/// exception of the lowest failing index is rethrown.
-template <class Body>
-void parallel_for(std::size_t n, unsigned threads, const Body& body) {
-  std::vector<std::exception_ptr> errors(n);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
-      try {
-        body(i);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const std::size_t workers = std::min<std::size_t>(std::max(1u, threads), n);
-  std::vector<std::thread> pool;
-  for (std::size_t k = 1; k < workers; ++k) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
+using sim::parallel_for;
 
 /// One simulation of the loop at some parameters, reduced to what the cost needs.
 struct Run {
@@ -195,9 +173,7 @@ class Problem {
   const std::vector<double>& logged_torque() const noexcept { return U_; }
   const OutputErrorOptions& options() const noexcept { return options_; }
   unsigned threads() const noexcept {
-    unsigned t = options_.threads;
-    if (t == 0) t = std::thread::hardware_concurrency();
-    return t == 0 ? 1u : t;
+    return sim::worker_count(options_.threads);
   }
 
   /// Fit the first `samples` log samples from now on.

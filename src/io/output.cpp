@@ -216,6 +216,7 @@ nlohmann::json metrics_to_json(const sim::Metrics& m) {
   j["max_abs_e_s"] = num(m.max_abs_e_s);
   j["rms_e_s"] = num(m.rms_e_s);
   j["static_error"] = opt(m.static_error);
+  j["overshoot"] = opt(m.overshoot);
   j["hysteresis_width"] = opt(m.hysteresis_width);
   j["hysteresis_area"] = opt(m.hysteresis_area);
   j["hysteresis_width_desired"] = opt(m.hysteresis_width_desired);
@@ -224,6 +225,7 @@ nlohmann::json metrics_to_json(const sim::Metrics& m) {
   j["u_std_window"] = num(m.u_std_window);
   j["u_p2p_window"] = num(m.u_p2p_window);
   j["max_abs_U"] = num(m.max_abs_U);
+  j["energy"] = num(m.energy);
   j["final_e_s"] = num(m.final_e_s);
   j["final_j0_hat"] = num(m.final_j0_hat);
   j["final_mu_hat"] = num(m.final_mu_hat);

@@ -28,6 +28,10 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
   const double U_ref = traj.at(traj.size() - 1, Column::U);  // shift: the variance without cancellation
   double u_sq = 0.0;
   const double N0 = sc.plant.N0;
+  // Regulation: the step from theta_s(t0) to the target, and the largest excursion beyond it.
+  const double target = sc.reference.offset + sc.reference.amplitude;
+  bool step_seen = false;
+  double step = 0.0, beyond = 0.0;
   for (std::size_t i = 0; i < traj.size(); ++i) {
     const double t = traj.at(i, Column::t);
     const double U = traj.at(i, Column::U);
@@ -36,6 +40,17 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
       const double dU = std::fabs(U - traj.at(i - 1, Column::U));
       tv += dU;
       if (traj.at(i - 1, Column::t) >= m.window_start) tv_w += dU;
+      const double p0 = std::fabs(traj.at(i - 1, Column::U) * traj.at(i - 1, Column::dtheta_e));
+      const double p1 = std::fabs(U * traj.at(i, Column::dtheta_e));
+      m.energy += 0.5 * (p0 + p1) * (t - traj.at(i - 1, Column::t));
+    }
+    if (!tracking && !excitation && t >= sc.reference.t0) {
+      const double y = traj.at(i, Column::theta_s);
+      if (!step_seen) {
+        step_seen = true;
+        step = target - y;
+      }
+      beyond = std::max(beyond, (step >= 0 ? 1.0 : -1.0) * (y - target));
     }
     if (t < m.window_start) continue;
     u_sum += U - U_ref;
@@ -74,6 +89,7 @@ Metrics compute_metrics(const Trajectory& traj, const Scenario& sc) {
     m.hysteresis_width_desired = (ymax > ymin) ? std::fabs(area_d) / (ymax - ymin) : 0.0;
   } else if (!excitation) {
     m.static_error = n ? sum_abs / static_cast<double>(n) : 0.0;
+    if (step_seen && step != 0.0) m.overshoot = 100.0 * beyond / std::fabs(step);
   }
   const auto& last = traj.row(traj.size() - 1);
   m.final_e_s = last[static_cast<std::size_t>(Column::e_s)];

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "lash/sim/metrics.hpp"
+#include "lash/sim/parallel_for.hpp"
 #include "lash/sim/simulator.hpp"
 #include "lash/tune/nelder_mead.hpp"
 
@@ -98,28 +99,7 @@ SampleResult run_sample(const sim::Scenario& sc, const ControllerParams<double>&
   return r;
 }
 
-/// Runs f(i) for i in [0, n) on up to `threads` threads; each call writes only its own slot.
-template <class F>
-void parallel_for(int n, int threads, F f) {
-  if (threads <= 1 || n <= 1) {
-    for (int i = 0; i < n; ++i) f(i);
-    return;
-  }
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  const int k = std::min(threads, n);
-  for (int t = 0; t < k; ++t)
-    pool.emplace_back([&] {
-      for (int i = next++; i < n; i = next++) f(i);
-    });
-  for (auto& th : pool) th.join();
-}
-
-int thread_count(const TuneOptions& o) {
-  if (o.threads > 0) return o.threads;
-  const unsigned h = std::thread::hardware_concurrency();
-  return h == 0 ? 1 : static_cast<int>(h);
-}
+unsigned thread_count(const TuneOptions& o) { return sim::worker_count(o.threads > 0 ? static_cast<unsigned>(o.threads) : 0u); }
 
 }  // namespace
 
@@ -173,7 +153,8 @@ Evaluation evaluate(const sim::Scenario& sc, const GainSet& g, const TuneOptions
     e.cost = 1e6;
     return e;
   }
-  parallel_for(o.samples, thread_count(o), [&](int i) { rs[static_cast<std::size_t>(i)] = run_sample(sc, c, o, i, itae0, tv0); });
+  sim::parallel_for(static_cast<std::size_t>(o.samples), thread_count(o),
+                     [&](std::size_t i) { rs[i] = run_sample(sc, c, o, static_cast<int>(i), itae0, tv0); });
   double J = 0, G = 0;
   e.worst_modulus_margin = 1e300;
   for (const SampleResult& r : rs) {  // index order: the same sum for any thread count

@@ -15,6 +15,12 @@
 //         second, at the recording rate), and the same over the window; the torque ripple over the
 //         window, u_std_window = standard deviation of U and u_p2p_window = max U - min U [N m];
 //         max |U|; final e_s.
+//   all: energy = integral of |U dtheta_e/dt| dt over the whole run [J] (the mechanical work the motor
+//         delivers or absorbs, trapezoid rule on the recorded rows).
+//   regulation: overshoot = 100 max(0, max over t >= t0 of sgn(S) (theta_s - target)) / |S| [%], the
+//         largest excursion of theta_s beyond the target in percent of the step S = target - theta_s(t0)
+//         (target = offset + amplitude; theta_s(t0) from the first row at or after the step time t0);
+//         empty when the step is zero.
 // Metrics that do not apply are empty optionals (JSON null), never NaN.
 #include <optional>
 #include <string>
@@ -30,6 +36,7 @@ struct Metrics {
   double max_abs_e_s = 0.0;                ///< [rad]
   double rms_e_s = 0.0;                    ///< [rad]
   std::optional<double> static_error;      ///< regulation only [rad]
+  std::optional<double> overshoot;         ///< regulation only, in % of the step [%]
   std::optional<double> hysteresis_width;  ///< tracking only [rad]
   std::optional<double> hysteresis_area;   ///< tracking only [rad^2]
   std::optional<double> hysteresis_width_desired;  ///< tracking only, loop (theta_sd, theta_s) [rad]
@@ -38,6 +45,7 @@ struct Metrics {
   double u_std_window = 0.0;               ///< standard deviation of U over the window [N m]
   double u_p2p_window = 0.0;               ///< max U - min U over the window [N m]
   double max_abs_U = 0.0;                  ///< [N m]
+  double energy = 0.0;                     ///< integral of |U dtheta_e| over the whole run [J]
   double final_e_s = 0.0;                  ///< [rad]
   double final_j0_hat = 0.0;               ///< [rad]
   double final_mu_hat = 0.0;               ///< [-]
