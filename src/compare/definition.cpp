@@ -237,6 +237,10 @@ CompareDefinition parse_compare(std::string_view text_in, const std::string& sou
       const toml::table& t = *sensors->get(i)->as_table();
       check_keys(t, pre + ".", {"name", "description", "set"});
       Entry e = read_entry(t, pre);
+      // On top of the ideal set, so that a base scenario's own [sensors] never leaks into it.
+      std::vector<io::Override> set = ideal_sensor_overrides();
+      set.insert(set.end(), e.set.begin(), e.set.end());
+      e.set = std::move(set);
       auto same = std::find_if(available.begin(), available.end(), [&](const Entry& a) { return a.name == e.name; });
       if (same != available.end()) *same = std::move(e);
       else available.push_back(std::move(e));

@@ -24,7 +24,8 @@
 //   set = ["simulation.duration=20"]
 //   metric = "static_error"                # key metric (mismatch percentiles); default by kind
 //
-//   [[sensor]]                             # optional: a sensor set of its own (or redefine a built-in)
+//   [[sensor]]                             # optional: a sensor set of its own (or redefine a built-in);
+//                                          # its set is applied on top of the ideal one
 //   name = "coarse"
 //   set = ["sensors.motor.counts_per_rev=1024.0", ...]
 //

@@ -1,0 +1,105 @@
+// The comparison table of docs/compensators.md: scenarios/compare/default.toml run as `lash compare`
+// runs it, and every ordering the docs state about it asserted here, so that the docs cannot drift
+// from the numbers.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "lash/compare/definition.hpp"
+#include "lash/compare/run.hpp"
+#include "lash/compare/score.hpp"
+
+namespace {
+
+using namespace lash::compare;
+
+class DefaultComparison : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    def_ = new CompareDefinition(load_compare(std::string(LASH_SCENARIO_DIR) + "/compare/default.toml", LASH_SCENARIO_DIR));
+    res_ = new CompareResult(run_compare(*def_));
+    sc_ = new Scores(score(*def_, *res_));
+  }
+  static void TearDownTestSuite() {
+    delete sc_;
+    delete res_;
+    delete def_;
+  }
+  /// A metric of run (case, sensor set, method), by names.
+  static double metric(const char* c, const char* s, const char* m, const char* name) {
+    const RunResult& r = res_->at(*def_, def_->case_index(c), def_->sensor_index(s), method(m));
+    EXPECT_TRUE(r.summary.completed()) << c << " " << s << " " << m;
+    return metric_value(*r.summary.metrics, name).value_or(-1.0);
+  }
+  static std::size_t method(const char* m) {
+    for (std::size_t i = 0; i < def_->methods.size(); ++i)
+      if (def_->methods[i].name == m) return i;
+    ADD_FAILURE() << "no method " << m;
+    return 0;
+  }
+  static CompareDefinition* def_;
+  static CompareResult* res_;
+  static Scores* sc_;
+};
+CompareDefinition* DefaultComparison::def_ = nullptr;
+CompareResult* DefaultComparison::res_ = nullptr;
+Scores* DefaultComparison::sc_ = nullptr;
+
+TEST_F(DefaultComparison, EveryRunCompletes) {
+  for (const auto& r : res_->runs) EXPECT_TRUE(r.summary.completed());
+  ASSERT_EQ(res_->mismatch.size(), def_->methods.size());
+  for (const auto& m : res_->mismatch) EXPECT_EQ(m.fraction_stable, 1.0) << def_->methods[m.method_index].name;
+}
+
+TEST_F(DefaultComparison, RegulationThePaperLawRemovesTheStaticErrorButOvershoots) {
+  for (const char* s : {"ideal", "encoders"}) {
+    // observers_off stops about 0.28 rad short; the paper law within 0.012 rad
+    EXPECT_GT(metric("regulation", s, "observers_off", "static_error"), 0.25) << s;
+    EXPECT_LT(metric("regulation", s, "paper", "static_error"), 0.012) << s;
+    EXPECT_LT(metric("regulation", s, "paper", "static_error"), 0.05 * metric("regulation", s, "observers_off", "static_error")) << s;
+    // ... with an overshoot above 50 % of the step, where the two others do not overshoot
+    EXPECT_GT(metric("regulation", s, "paper", "overshoot"), 50.0) << s;
+    EXPECT_LT(metric("regulation", s, "pure_pd", "overshoot"), 1.0) << s;
+    EXPECT_LT(metric("regulation", s, "observers_off", "overshoot"), 1.0) << s;
+    // the PD on the motor alone ends closer still (below 0.004 rad)
+    EXPECT_LT(metric("regulation", s, "pure_pd", "static_error"), metric("regulation", s, "paper", "static_error")) << s;
+  }
+}
+
+TEST_F(DefaultComparison, TrackingThePaperLawHasTheSmallestError) {
+  for (const char* c : {"tracking", "low-velocity"})
+    for (const char* s : {"ideal", "encoders"})
+      for (const char* m : {"pure_pd", "observers_off"}) {
+        EXPECT_LT(metric(c, s, "paper", "rms_e_s"), metric(c, s, m, "rms_e_s")) << c << " " << s << " " << m;
+        EXPECT_LT(metric(c, s, "paper", "max_abs_e_s"), metric(c, s, m, "max_abs_e_s")) << c << " " << s << " " << m;
+        // at a higher torque activity
+        EXPECT_GT(metric(c, s, "paper", "u_tv_per_s"), metric(c, s, m, "u_tv_per_s")) << c << " " << s << " " << m;
+      }
+  // with encoders the paper law tracks the paper's sine to 0.02 rad rms, against 0.16-0.17 rad without it
+  EXPECT_LT(metric("tracking", "encoders", "paper", "rms_e_s"), 0.02);
+  EXPECT_GT(metric("tracking", "encoders", "observers_off", "rms_e_s"), 0.15);
+}
+
+TEST_F(DefaultComparison, ReversalsWithoutObserversTheLoadHardlyMoves) {
+  // max |e_s| equal to the amplitude (0.2 rad) to within 1 %: the load stays near 0
+  for (const char* s : {"ideal", "encoders"}) {
+    EXPECT_NEAR(metric("reversals", s, "observers_off", "max_abs_e_s"), 0.2, 0.002) << s;
+    EXPECT_LT(metric("reversals", s, "paper", "max_abs_e_s"), metric("reversals", s, "observers_off", "max_abs_e_s")) << s;
+  }
+}
+
+TEST_F(DefaultComparison, MismatchThePaperLawsStaticErrorIsFragile) {
+  // +-20 % on j0, K, a0, a2, Js with the nominal model: the median static error of the paper law
+  // grows above 0.1 rad, the PD's stays below 0.05 rad
+  EXPECT_GT(res_->mismatch[method("paper")].p50, 0.1);
+  EXPECT_LT(res_->mismatch[method("pure_pd")].p50, 0.05);
+  EXPECT_LT(res_->mismatch[method("paper")].p50, res_->mismatch[method("observers_off")].p50);
+}
+
+TEST_F(DefaultComparison, OverallRanking) {
+  EXPECT_EQ(sc_->rank[method("pure_pd")], 1u);
+  EXPECT_EQ(sc_->rank[method("paper")], 2u);
+  EXPECT_EQ(sc_->rank[method("observers_off")], 3u);
+}
+
+}  // namespace
