@@ -69,7 +69,7 @@ TEST_F(DefaultComparison, RegulationThePaperLawRemovesTheStaticErrorButOvershoot
 TEST_F(DefaultComparison, TrackingThePaperLawHasTheSmallestError) {
   for (const char* c : {"tracking", "low-velocity"})
     for (const char* s : {"ideal", "encoders"})
-      for (const char* m : {"pure_pd", "observers_off"}) {
+      for (const char* m : {"pure_pd", "observers_off", "backlash_only", "pid"}) {
         EXPECT_LT(metric(c, s, "paper", "rms_e_s"), metric(c, s, m, "rms_e_s")) << c << " " << s << " " << m;
         EXPECT_LT(metric(c, s, "paper", "max_abs_e_s"), metric(c, s, m, "max_abs_e_s")) << c << " " << s << " " << m;
         // at a higher torque activity
@@ -78,6 +78,29 @@ TEST_F(DefaultComparison, TrackingThePaperLawHasTheSmallestError) {
   // with encoders the paper law tracks the paper's sine to 0.02 rad rms, against 0.16-0.17 rad without it
   EXPECT_LT(metric("tracking", "encoders", "paper", "rms_e_s"), 0.02);
   EXPECT_GT(metric("tracking", "encoders", "observers_off", "rms_e_s"), 0.15);
+}
+
+TEST_F(DefaultComparison, RegulationThePidRemovesMostOfTheStaticError) {
+  for (const char* s : {"ideal", "encoders"}) {
+    // 0.031 rad: a ninth of the cascade's without estimates, seven times the paper law's
+    EXPECT_LT(metric("regulation", s, "pid", "static_error"), 0.15 * metric("regulation", s, "observers_off", "static_error")) << s;
+    EXPECT_GT(metric("regulation", s, "pid", "static_error"), metric("regulation", s, "paper", "static_error")) << s;
+    EXPECT_LT(metric("regulation", s, "pid", "overshoot"), metric("regulation", s, "paper", "overshoot")) << s;
+    // the backlash observer alone does not help at rest: the static error grows
+    EXPECT_GT(metric("regulation", s, "backlash_only", "static_error"), metric("regulation", s, "observers_off", "static_error")) << s;
+  }
+}
+
+TEST_F(DefaultComparison, HuntingThePidLimitCycle) {
+  for (const char* s : {"ideal", "encoders"}) {
+    // ki = 100 against stiction: the load overshoots the 0.2 rad step several times over and the torque
+    // oscillates by tens of N m at the end; the paper law settles within 0.015 rad
+    EXPECT_GT(metric("hunting", s, "pid", "overshoot"), 500.0) << s;
+    EXPECT_GT(metric("hunting", s, "pid", "u_std_window"), 10.0) << s;
+    EXPECT_LT(metric("hunting", s, "paper", "static_error"), 0.015) << s;
+    for (const char* m : {"pure_pd", "observers_off", "backlash_only"})
+      EXPECT_GT(metric("hunting", s, m, "static_error"), 0.15) << s << " " << m;  // stuck by stiction
+  }
 }
 
 TEST_F(DefaultComparison, ReversalsWithoutObserversTheLoadHardlyMoves) {
@@ -94,12 +117,17 @@ TEST_F(DefaultComparison, MismatchThePaperLawsStaticErrorIsFragile) {
   EXPECT_GT(res_->mismatch[method("paper")].p50, 0.1);
   EXPECT_LT(res_->mismatch[method("pure_pd")].p50, 0.05);
   EXPECT_LT(res_->mismatch[method("paper")].p50, res_->mismatch[method("observers_off")].p50);
+  // the integral action keeps its static error small: the most robust at rest
+  EXPECT_LT(res_->mismatch[method("pid")].p50, 0.05);
+  EXPECT_LT(res_->mismatch[method("pid")].p95, res_->mismatch[method("paper")].p95);
 }
 
 TEST_F(DefaultComparison, OverallRanking) {
   EXPECT_EQ(sc_->rank[method("pure_pd")], 1u);
   EXPECT_EQ(sc_->rank[method("paper")], 2u);
   EXPECT_EQ(sc_->rank[method("observers_off")], 3u);
+  EXPECT_EQ(sc_->rank[method("backlash_only")], 4u);
+  EXPECT_EQ(sc_->rank[method("pid")], 5u);
 }
 
 }  // namespace
