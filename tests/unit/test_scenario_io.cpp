@@ -84,6 +84,9 @@ lash::sim::Scenario every_field_changed() {
   se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
   se.standstill.mode = lash::sim::StandstillChoice::hysteresis; se.standstill.velocity_band = 0.02;
   se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
+  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp)
+  cp.friction = lash::FrictionCompensation::integral; cp.backlash = lash::BacklashCompensation::none;
+  cp.integral.ki = 20; cp.integral.limit = 50; cp.integral.dead_band = 1e-3;
   return s;
 }
 
