@@ -86,7 +86,7 @@ lash::sim::Scenario every_field_changed() {
   se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
   auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp)
   cp.friction = lash::FrictionCompensation::integral; cp.backlash = lash::BacklashCompensation::none;
-  cp.integral.ki = 20; cp.integral.limit = 50; cp.integral.dead_band = 1e-3;
+  cp.integral.ki = 4.0; cp.integral.limit = 2.0; cp.integral.dead_band = 1e-3;
   return s;
 }
 
