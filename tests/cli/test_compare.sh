@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CLI tests of `lash compare`: a reduced comparison (2 methods x 2 short cases x 2 sensor sets, plus
 # mismatch samples) writes its four files and the figures; 1 and 2 threads give the same files; bad
-# definition files and options exit 2 naming the key and value, with nothing written; an output that
+# definition files and options exit 2 naming the key and value, with nothing written; SIGTERM mid-run
+# exits 143 and removes the folder it created; an output that
 # cannot be written exits 3 and leaves no temporary file.
 # Run by ctest as: bash tests/cli/test_compare.sh <path-to-lash-binary> <repo-source-dir>
 . "$(dirname "$0")/lib.sh"
@@ -140,6 +141,19 @@ mkdir -p "$TMP/clash/compare.json/sub"
 expect_lash "a destination that cannot be replaced: exit 3" 3 compare "$DEF" --out "$TMP/clash" --no-figures
 expect_no_temp "no temporaries left" "$TMP/clash"
 expect_absent "compare.txt not written after the failed set" "$TMP/clash/compare.txt"
+
+# ------------------------------------------------------------------ SIGTERM mid-run: exit 143, nothing left
+"$LASH" compare --out "$TMP/sig" --threads 1 --no-figures >"$TMP/stdout" 2>"$TMP/stderr" &
+pid=$!
+sleep 1
+alive=0
+kill -0 "$pid" 2>/dev/null && alive=1
+kill -TERM "$pid" 2>/dev/null
+wait "$pid"
+RC=$?
+[ "$alive" = 1 ] && ok "SIGTERM: default comparison still running after 1 s" || bad "SIGTERM: finished before the signal"
+[ "$RC" -eq 143 ] && ok "SIGTERM: exit 143" || bad "SIGTERM: exit $RC, expected 143"
+expect_absent "SIGTERM: the folder it created is removed" "$TMP/sig"
 
 expect_lash "help" 0 compare --help
 expect_output "help names the options" "--mismatch" "--spread" "--no-figures" "scenarios/compare/default.toml"
