@@ -9,7 +9,9 @@
 // update() are noexcept, allocation-free and O(1). C++17 (firmware-safe core).
 #include "lash/compensators/compensation.hpp"
 #include "lash/compensators/compensation_params.hpp"
+#include "lash/compensators/friedland_park_observer.hpp"
 #include "lash/compensators/integral_action.hpp"
+#include "lash/compensators/lugre_observer.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
@@ -30,6 +32,14 @@ class AlternativeCompensation {
       case FrictionCompensation::integral:
         e = integral_.configure(p.integral, Ts, model);
         if (!e.ok()) return e.prepend(schema::key_of(p_, p_.integral));
+        break;
+      case FrictionCompensation::lugre:
+        e = lugre_.configure(p.lugre, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.lugre));
+        break;
+      case FrictionCompensation::friedland_park:
+        e = friedland_park_.configure(p.friedland_park, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.friedland_park));
         break;
       case FrictionCompensation::observer:
       case FrictionCompensation::none:
@@ -52,24 +62,34 @@ class AlternativeCompensation {
 
   void reset(const CompensationInputs<T>& in) noexcept {
     if (p_.friction == FrictionCompensation::integral) integral_.reset(in);
+    if (p_.friction == FrictionCompensation::lugre) lugre_.reset(in);
+    if (p_.friction == FrictionCompensation::friedland_park) friedland_park_.reset(in);
   }
 
   /// This sample's contribution of both methods (fields a method does not set stay 0).
   void terms(const CompensationInputs<T>& in, CompensationTerms<T>& out) const noexcept {
     out = CompensationTerms<T>{};
     if (p_.friction == FrictionCompensation::integral) integral_.terms(in, out);
+    if (p_.friction == FrictionCompensation::lugre) lugre_.terms(in, out);
+    if (p_.friction == FrictionCompensation::friedland_park) friedland_park_.terms(in, out);
   }
 
   /// Advance both methods over Ts with the command U applied this sample.
   void update(const CompensationInputs<T>& in, T U) noexcept {
     if (p_.friction == FrictionCompensation::integral) integral_.update(in, U);
+    if (p_.friction == FrictionCompensation::lugre) lugre_.update(in, U);
+    if (p_.friction == FrictionCompensation::friedland_park) friedland_park_.update(in, U);
   }
 
   const IntegralAction<T>& integral() const noexcept { return integral_; }
+  const LugreObserver<T>& lugre() const noexcept { return lugre_; }
+  const FriedlandParkObserver<T>& friedland_park() const noexcept { return friedland_park_; }
 
  private:
   Params p_{};
   IntegralAction<T> integral_{};
+  LugreObserver<T> lugre_{};
+  FriedlandParkObserver<T> friedland_park_{};
 };
 
 }  // namespace lash

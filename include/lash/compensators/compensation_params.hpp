@@ -5,6 +5,9 @@
 //   friction = "observer"  the paper's friction observer (11) (default)
 //              "none"      no friction estimate (F_hat = 0)
 //              "integral"  integral action on e_s: the PID cascade (IntegralAction, integral_action.hpp)
+//              "lugre"     the LuGre-observer compensator (LugreObserver, lugre_observer.hpp)
+//              "friedland_park"  the Friedland-Park Coulomb observer (FriedlandParkObserver,
+//                          friedland_park_observer.hpp)
 //   backlash = "observer"  the paper's disturbing-torque estimate (35) with the j0_hat observer (38) (default)
 //              "none"      no backlash estimate (w_hat = 0)
 // Each method's parameters are in the table of its name ([compensation.integral]). The alternatives
@@ -14,17 +17,28 @@
 // C++17, plain aggregates (firmware-safe core).
 #include <cstdint>
 
+#include "lash/compensators/friedland_park_observer.hpp"
 #include "lash/compensators/integral_action.hpp"
+#include "lash/compensators/lugre_observer.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 
 namespace lash {
 
-enum class FrictionCompensation : std::uint8_t { observer = 0, none = 1, integral = 2 };
+enum class FrictionCompensation : std::uint8_t {
+  observer = 0,
+  none = 1,
+  integral = 2,
+  lugre = 3,
+  friedland_park = 4,
+};
 constexpr schema::EnumName<FrictionCompensation> kFrictionCompensationNames[] = {
     {"observer", FrictionCompensation::observer},
     {"none", FrictionCompensation::none},
-    {"integral", FrictionCompensation::integral}};
+    {"integral", FrictionCompensation::integral},
+    {"lugre", FrictionCompensation::lugre},
+    {"friedland_park", FrictionCompensation::friedland_park},
+};
 
 enum class BacklashCompensation : std::uint8_t { observer = 0, none = 1 };
 constexpr schema::EnumName<BacklashCompensation> kBacklashCompensationNames[] = {
@@ -35,6 +49,8 @@ struct CompensationParams {
   FrictionCompensation friction = FrictionCompensation::observer;
   BacklashCompensation backlash = BacklashCompensation::observer;
   IntegralParams<T> integral{};
+  LugreObserverParams<T> lugre{};
+  FriedlandParkParams<T> friedland_park{};
 
   /// Something other than the paper's two observers.
   constexpr bool alternative() const noexcept {
@@ -45,11 +61,15 @@ struct CompensationParams {
 
 template <class V, class T>
 void describe(V& v, CompensationParams<T>& p) {
-  v.enumeration({"friction", "", "friction estimate: observer (the paper's (11)), none, integral"}, p.friction,
+  v.enumeration({"friction", "", "friction estimate: observer (the paper's (11)), none, integral, lugre, friedland_park"},
+                p.friction,
                 kFrictionCompensationNames);
   v.enumeration({"backlash", "", "backlash estimate: observer (the paper's (35), (38)), none"}, p.backlash,
                 kBacklashCompensationNames);
   v.table({"integral", "integral action on the load error (friction = integral)"}, p.integral);
+  v.table({"lugre", "LuGre-observer friction compensator (friction = lugre)"}, p.lugre);
+  v.table({"friedland_park", "Friedland-Park Coulomb-friction observer (friction = friedland_park)"},
+          p.friedland_park);
 }
 
 }  // namespace lash

@@ -1,6 +1,7 @@
 #pragma once
 // The small numeric definitions every layer shares, each defined once: pi, the exact sign function,
-// the symmetric clamp, the finiteness test of a sample and the subnormal flush.
+// the symmetric clamp, the exact step of a first-order linear ODE with held inputs, the finiteness
+// test of a sample and the subnormal flush.
 // Real-time safe: constexpr / noexcept, no allocation, no errno. C++17.
 #include <cmath>
 #include <limits>
@@ -22,6 +23,16 @@ constexpr T sign(T x) noexcept {
 template <typename T>
 constexpr T clamp_abs(T x, T limit) noexcept {
   return x > limit ? limit : (x < -limit ? -limit : x);
+}
+
+/// The exact step of z' = f - a z over h with f and a >= 0 held, from the products fh = f h and
+/// ah = a h:  z+ = z + (fh - ah z) (1 - exp(-ah)) / ah  (= z_ss + (z - z_ss) exp(-ah), z_ss = f / a).
+/// The form has no division by a, so a -> 0 (a frozen or slow state) is the limit z + fh, taken
+/// exactly at ah = 0; the factor of z is exp(-ah) in (0, 1], so the step is stable for every h.
+template <typename T>
+inline T held_linear_step(T z, T fh, T ah) noexcept {
+  const T phi = ah > T(0) ? -std::expm1(-ah) / ah : T(1);
+  return z + (fh - ah * z) * phi;
 }
 
 /// All three values finite.

@@ -73,12 +73,8 @@ struct BristleLaw {
   T z_bound() const noexcept { return (Fs > Fc ? Fs : Fc) / sigma0; }
 
   /// z after a displacement dx at velocity v held over the step (exact for constant v).
-  T exact_step(T z, T dx, T v) const noexcept {
-    if (dx == T(0)) return z;
-    const T gv = g(v);
-    const T z_ss = sign(dx) * gv / sigma0;
-    return z_ss + (z - z_ss) * std::exp(-sigma0 * std::fabs(dx) / gv);
-  }
+  /// (held_linear_step with f h = dx and a h = sigma0 |dx| / g(v): dx = 0 leaves z unchanged.)
+  T exact_step(T z, T dx, T v) const noexcept { return held_linear_step(z, dx, sigma0 * std::fabs(dx) / g(v)); }
 
   /// Partial derivatives of dz/dt and F (|v| differentiated as sgn(v)).
   BristlePartials<T> partials(T v, T z) const noexcept {
