@@ -14,7 +14,8 @@
 // positions only (tracking loops 1000 / 300 rad/s), |U| <= 100 N m; the plant is integrated by explicit
 // Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s. Then the same regulation,
 // 2000 samples each, with the standstill modes dead_band, reference and hysteresis (2 counts) on
-// 16384-count encoders (positions rounded to whole counts); their checksums are summed.
+// 16384-count encoders (positions rounded to whole counts); their checksums are summed. Then the
+// friction slot's alternatives lugre and friedland_park (lash/compensators/), 2000 samples each.
 //
 // RLS: 3000 samples of y = a0 sign(v) + a2 v + offset + noise (a0 = 8, a2 = 16, offset = 0.7; per
 // direction a0_neg = 5, a2_neg = 12, no offset) at velocities and noise drawn from a 32-bit LCG (no libm
@@ -214,7 +215,8 @@ float quantize(float x, float q) {
   return q * static_cast<float>(static_cast<std::int32_t>(c + (c >= 0.0f ? 0.5f : -0.5f)));
 }
 
-RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quantum, int samples, bool via_fw_step) {
+RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quantum, int samples, bool via_fw_step,
+                             lash::FrictionCompensation friction = lash::FrictionCompensation::observer) {
   using T = float;
   constexpr int kSub = 5;
   constexpr T kTs = T(5e-4);
@@ -229,6 +231,7 @@ RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quan
   p.load_filter.bandwidth = T(300);
   p.U_max = T(100);
   p.standstill = st;
+  p.compensation.friction = friction;
 
   static lash::RealtimeCompensator<T> comp;  // static: no large stack frame on small targets
   RegulationRun run;
@@ -274,7 +277,13 @@ extern "C" int lash_fw_main() {
 #define LASH_FW_SAMPLES 4000
 #endif
   constexpr int kSamples = LASH_FW_SAMPLES;
-  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true);
+  // -DLASH_FW_COST_FRICTION=<kind> puts a friction-slot alternative in the default run, so that the cost
+  // build (run_firmware_test.sh cost) measures that configuration's step instead (docs/compensators.md).
+#ifndef LASH_FW_COST_FRICTION
+#define LASH_FW_COST_FRICTION observer
+#endif
+  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true,
+                                           lash::FrictionCompensation::LASH_FW_COST_FRICTION);
   if (!reg.configured) return 1;
   const float checksum = reg.checksum;
   const int n_ok = reg.n_ok, n_sat = reg.n_sat, n_other = reg.n_other;
@@ -362,7 +371,33 @@ extern "C" int lash_fw_main() {
   r.put_int(sym.converged && dir.converged ? 1 : 0);
   r.put("\n");
   out(r.buf);
-  return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged)
+
+  // The friction slot's alternatives (lash/compensators/): the LuGre observer and the Friedland-Park
+  // observer with their default parameters, 2000 samples each; their checksums are summed.
+  const lash::FrictionCompensation frictions[] = {lash::FrictionCompensation::lugre,
+                                                  lash::FrictionCompensation::friedland_park};
+  float friction_sum = 0.0f;
+  int friction_other = 0;
+  bool friction_finite = true;
+  for (const lash::FrictionCompensation f : frictions) {
+    const RegulationRun fr = run_regulation(lash::StandstillParams<float>{}, 0.0f, 2000, false, f);
+    if (!fr.configured) return 1;
+    friction_sum += fr.checksum;
+    friction_other += fr.n_other;
+    friction_finite = friction_finite && fr.checksum == fr.checksum && fr.theta_s == fr.theta_s;
+  }
+  Line fl;
+  fl.put("lash-fw-friction kinds=2 friction_sum=");
+  fl.put_fixed(friction_sum);
+  fl.put(" friction_hex=");
+  fl.put_hex(bits(friction_sum));
+  fl.put(" other=");
+  fl.put_int(friction_other);
+  fl.put("\n");
+  out(fl.buf);
+
+  return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged &&
+          friction_finite && friction_other == 0)
              ? 0
              : 1;
 }

@@ -140,6 +140,19 @@ qemu)
       exit 1
     fi
   fi
+  # The friction slot's alternatives (lugre, friedland_park): libm expm1f/powf, the same tolerance.
+  tf=$(get friction_hex "$target") hf=$(get friction_hex "$hostline")
+  if [[ -n "$tf" && "$tf" == "$hf" ]]; then
+    echo "MATCH: friction-slot checksum bit-identical on Cortex-M4F (qemu) and host ($tf)"
+  else
+    tfs=$(get friction_sum "$target") hfs=$(get friction_sum "$hostline")
+    if [[ -n "$tfs" ]] && awk -v a="$tfs" -v b="$hfs" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
+      echo "MATCH: friction-slot checksum within 1e-4 relative (target $tfs, host $hfs; bits $tf vs $hf)"
+    else
+      echo "FAIL: friction-slot checksums differ (target $tfs $tf, host $hfs $hf)"
+      exit 1
+    fi
+  fi
   tb=$(get bits "$target") hb=$(get bits "$hostline")
   if [[ -n "$tb" && "$tb" == "$hb" ]]; then
     echo "MATCH: float checksum bit-identical on Cortex-M4F (qemu) and host ($tb)"
@@ -164,6 +177,8 @@ cost)
   c="$out/cost"
   mkdir -p "$c"
   COST=(-DLASH_FW_STEP_COST -DLASH_FW_SAMPLES=40000 -DLASH_FW_ICOUNT_SHIFT=10)
+  # LASH_FW_COST_FRICTION=lugre (any friction kind) measures that friction-slot configuration instead.
+  [[ -n "${LASH_FW_COST_FRICTION:-}" ]] && COST+=("-DLASH_FW_COST_FRICTION=$LASH_FW_COST_FRICTION")
   (cd "$c" && arm-none-eabi-g++ "${CFLAGS[@]}" "${COST[@]}" -fstack-usage -c "$src/firmware/harness.cpp" -o harness.o &&
      arm-none-eabi-g++ "${CFLAGS[@]}" "${COST[@]}" -c "$src/firmware/startup_cortex_m.cpp" -o startup.o) ||
     { echo "FAIL: cross-compilation (cost build)"; exit 1; }

@@ -160,7 +160,7 @@ TEST(FriedlandPark, ClosedLoopOnThePaperExperiment) {
     fp_nb = fp;
     fp_nb.compensation.backlash = BacklashCompensation::none;
     const LoopNumbers a = run(base), n = run(none), f = run(fp), g = run(fp_nb);
-    std::cout << "[friedland-park] " << file << ": observer static " << a.static_error << " rms " << a.rms << " max "
+    std::cout << "[friedland-park] " << file << ": observer static " << a.static_error << " overshoot " << a.overshoot << " rms " << a.rms << " max "
               << a.max_abs << " | none static " << n.static_error << " rms " << n.rms << " | fp static "
               << f.static_error << " rms " << f.rms << " max " << f.max_abs << " overshoot " << f.overshoot << " | fp+backlash none static "
               << g.static_error << " rms " << g.rms << " max " << g.max_abs << " overshoot " << g.overshoot << "\n";
