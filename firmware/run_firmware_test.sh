@@ -127,32 +127,25 @@ qemu)
     exit 1
   fi
   echo "MATCH: RLS estimates bit-identical on Cortex-M4F (qemu) and host (theta_hex $trls)"
-  # The standstill modes: the same libm calls as the default run, so the same tolerance.
-  ts=$(get standstill_hex "$target") hs=$(get standstill_hex "$hostline")
-  if [[ -n "$ts" && "$ts" == "$hs" ]]; then
-    echo "MATCH: standstill-mode checksum bit-identical on Cortex-M4F (qemu) and host ($ts)"
-  else
-    tsum=$(get standstill_sum "$target") hsum=$(get standstill_sum "$hostline")
-    if [[ -n "$tsum" ]] && awk -v a="$tsum" -v b="$hsum" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
-      echo "MATCH: standstill-mode checksum within 1e-4 relative (target $tsum, host $hsum; bits $ts vs $hs)"
-    else
-      echo "FAIL: standstill-mode checksums differ (target $tsum $ts, host $hsum $hs)"
-      exit 1
+  # A checksum of runs that call libm (tanhf, expf, expm1f, powf: newlib vs glibc may differ by an
+  # ulp): bit-identical, or within 1e-4 relative. $1 = key prefix (<prefix>_hex, <prefix>_sum), $2 = label.
+  match_sum() {
+    local t h ts hs
+    t=$(get "$1_hex" "$target") h=$(get "$1_hex" "$hostline")
+    if [[ -n "$t" && "$t" == "$h" ]]; then
+      echo "MATCH: $2 checksum bit-identical on Cortex-M4F (qemu) and host ($t)"
+      return 0
     fi
-  fi
-  # The friction slot's alternatives (lugre, friedland_park): libm expm1f/powf, the same tolerance.
-  tf=$(get friction_hex "$target") hf=$(get friction_hex "$hostline")
-  if [[ -n "$tf" && "$tf" == "$hf" ]]; then
-    echo "MATCH: friction-slot checksum bit-identical on Cortex-M4F (qemu) and host ($tf)"
-  else
-    tfs=$(get friction_sum "$target") hfs=$(get friction_sum "$hostline")
-    if [[ -n "$tfs" ]] && awk -v a="$tfs" -v b="$hfs" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
-      echo "MATCH: friction-slot checksum within 1e-4 relative (target $tfs, host $hfs; bits $tf vs $hf)"
-    else
-      echo "FAIL: friction-slot checksums differ (target $tfs $tf, host $hfs $hf)"
-      exit 1
+    ts=$(get "$1_sum" "$target") hs=$(get "$1_sum" "$hostline")
+    if [[ -n "$ts" ]] && awk -v a="$ts" -v b="$hs" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
+      echo "MATCH: $2 checksum within 1e-4 relative (target $ts, host $hs; bits $t vs $h)"
+      return 0
     fi
-  fi
+    echo "FAIL: $2 checksums differ (target $ts $t, host $hs $h)"
+    exit 1
+  }
+  match_sum standstill "standstill-mode"
+  match_sum friction "friction-slot"  # the friction slot's alternatives (lugre, friedland_park)
   tb=$(get bits "$target") hb=$(get bits "$hostline")
   if [[ -n "$tb" && "$tb" == "$hb" ]]; then
     echo "MATCH: float checksum bit-identical on Cortex-M4F (qemu) and host ($tb)"

@@ -11,9 +11,9 @@
 #include "lash/compensators/friedland_park_observer.hpp"
 #include "lash/io/scenario.hpp"
 #include "lash/realtime/compensator.hpp"
-#include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/regulation_numbers.hpp"
 
 namespace {
 
@@ -136,19 +136,7 @@ TEST(FriedlandPark, ConfigureNamesTheKey) {
   EXPECT_STREQ(e.field, "compensation.friedland_park.mu");
 }
 
-struct LoopNumbers {
-  double static_error, rms, max_abs, overshoot;
-};
-LoopNumbers run(lash::sim::Scenario sc) {
-  const auto r = lash::sim::simulate(sc);
-  const auto m = lash::sim::compute_metrics(r.trajectory, sc);
-  EXPECT_TRUE(m.static_error.has_value());
-  // Overshoot past the target 0 of the step from -pi/2 [rad].
-  double overshoot = 0.0;
-  const auto is = static_cast<std::size_t>(lash::sim::Column::theta_s);
-  for (std::size_t k = 0; k < r.trajectory.size(); ++k) overshoot = std::fmax(overshoot, r.trajectory.row(k)[is]);
-  return {m.static_error.value_or(1e9), m.rms_e_s, m.max_abs_e_s, overshoot};
-}
+using lash::test_support::regulation_numbers;
 
 TEST(FriedlandPark, ClosedLoopOnThePaperExperiment) {
   for (const char* file : {"/paper-experiment.toml", "/paper-experiment-lugre.toml"}) {
@@ -159,7 +147,8 @@ TEST(FriedlandPark, ClosedLoopOnThePaperExperiment) {
     fp.compensation.friction = FrictionCompensation::friedland_park;
     fp_nb = fp;
     fp_nb.compensation.backlash = BacklashCompensation::none;
-    const LoopNumbers a = run(base), n = run(none), f = run(fp), g = run(fp_nb);
+    const auto a = regulation_numbers(base), n = regulation_numbers(none);
+    const auto f = regulation_numbers(fp), g = regulation_numbers(fp_nb);
     std::cout << "[friedland-park] " << file << ": observer static " << a.static_error << " overshoot " << a.overshoot << " rms " << a.rms << " max "
               << a.max_abs << " | none static " << n.static_error << " rms " << n.rms << " | fp static "
               << f.static_error << " rms " << f.rms << " max " << f.max_abs << " overshoot " << f.overshoot << " | fp+backlash none static "
@@ -167,7 +156,7 @@ TEST(FriedlandPark, ClosedLoopOnThePaperExperiment) {
     for (const double k : {1.0, 3.0, 10.0, 20.0, 50.0}) {
       lash::sim::Scenario s = fp;
       s.compensation.friedland_park.k = k;
-      const LoopNumbers x = run(s);
+      const auto x = regulation_numbers(s);
       std::cout << "[friedland-park] k " << k << " static " << x.static_error << " rms " << x.rms << " max " << x.max_abs << " overshoot " << x.overshoot
                 << "\n";
     }

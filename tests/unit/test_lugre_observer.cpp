@@ -12,9 +12,9 @@
 #include "lash/compensators/lugre_observer.hpp"
 #include "lash/io/scenario.hpp"
 #include "lash/realtime/compensator.hpp"
-#include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/regulation_numbers.hpp"
 
 namespace {
 
@@ -177,19 +177,7 @@ TEST(LugreObserver, ConfigureNamesTheKey) {
   EXPECT_STREQ(e.field, "compensation.lugre.v_s");
 }
 
-struct LoopNumbers {
-  double static_error, rms, max_abs, overshoot;
-};
-LoopNumbers run(lash::sim::Scenario sc) {
-  const auto r = lash::sim::simulate(sc);
-  const auto m = lash::sim::compute_metrics(r.trajectory, sc);
-  EXPECT_TRUE(m.static_error.has_value());
-  // Overshoot past the target 0 of the step from -pi/2 [rad].
-  double overshoot = 0.0;
-  const auto is = static_cast<std::size_t>(lash::sim::Column::theta_s);
-  for (std::size_t k = 0; k < r.trajectory.size(); ++k) overshoot = std::fmax(overshoot, r.trajectory.row(k)[is]);
-  return {m.static_error.value_or(1e9), m.rms_e_s, m.max_abs_e_s, overshoot};
-}
+using lash::test_support::regulation_numbers;
 
 TEST(LugreObserver, ClosedLoopOnTheLugrePlant) {
   // The paper's experiment on the LuGre plant, sampled at 1 kHz: the paper's friction observer, no
@@ -199,14 +187,14 @@ TEST(LugreObserver, ClosedLoopOnTheLugrePlant) {
   lash::sim::Scenario none = base, lugre = base;
   none.compensation.friction = FrictionCompensation::none;
   lugre.compensation.friction = FrictionCompensation::lugre;
-  const LoopNumbers a = run(base), n = run(none), l = run(lugre);
+  const auto a = regulation_numbers(base), n = regulation_numbers(none), l = regulation_numbers(lugre);
   std::cout << "[lugre-observer] closed loop: observer static " << a.static_error << " rms " << a.rms << " max " << a.max_abs << " overshoot " << a.overshoot
             << " | none static " << n.static_error << " rms " << n.rms << " max " << n.max_abs << " | lugre static "
             << l.static_error << " rms " << l.rms << " max " << l.max_abs << " overshoot " << l.overshoot << "\n";
   for (const double k : {0.0, 1e-4, 5e-4, 2e-3, 1e-2, 5e-2}) {
     lash::sim::Scenario s = lugre;
     s.compensation.lugre.k = k;
-    const LoopNumbers x = run(s);
+    const auto x = regulation_numbers(s);
     std::cout << "[lugre-observer] k " << k << " static " << x.static_error << " rms " << x.rms << " max " << x.max_abs << " overshoot " << x.overshoot << "\n";
   }
   // Measured (k = 5e-4): static error 0.0062 rad against 0.0049 (paper observer) and 0.40 (none);
