@@ -1,12 +1,15 @@
 #pragma once
 // The numbers a closed-loop test of a compensator compares on the paper's regulation (a step from
 // -pi/2 to the target 0): one simulation of the scenario, its static error and error statistics
-// (lash/sim/metrics.hpp) and the overshoot past the target.
+// (lash/sim/metrics.hpp) and the overshoot past the target; and the shipped scenario it runs, sampled.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstddef>
 
+#include <string>
+
+#include "lash/io/scenario.hpp"
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 
@@ -18,6 +21,13 @@ struct RegulationNumbers {
   double max_abs = 0.0;       ///< max |e_s| over the metrics window [rad]
   double overshoot = 0.0;     ///< max theta_s over the run (the target is 0, the start below it) [rad]
 };
+
+/// scenarios/<file> (e.g. "paper-experiment.toml") with the controller sampled at `rate` [Hz].
+inline sim::Scenario sampled_scenario(const char* file, double rate = 1000.0) {
+  sim::Scenario sc = io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + "/" + file).scenario;
+  sc.simulation.sample_rate = rate;
+  return sc;
+}
 
 inline RegulationNumbers regulation_numbers(const sim::Scenario& sc) {
   const auto r = sim::simulate(sc);

@@ -18,6 +18,8 @@
 namespace {
 
 using lash::BacklashCompensation;
+using lash::test_support::regulation_numbers;
+using lash::test_support::sampled_scenario;
 using lash::FrictionCompensation;
 
 lash::CompensationInputs<double> inputs(double w, double u) {
@@ -126,8 +128,7 @@ TEST(FriedlandPark, ConfigureNamesTheKey) {
   r = c.configure(p);
   ASSERT_FALSE(r.ok());
   EXPECT_STREQ(r.error.field, "compensation.friedland_park.k");
-  lash::sim::Scenario sc = lash::io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + "/paper-experiment.toml").scenario;
-  sc.simulation.sample_rate = 1000.0;
+  lash::sim::Scenario sc = sampled_scenario("paper-experiment.toml");
   sc.compensation.friction = FrictionCompensation::friedland_park;
   EXPECT_TRUE(sc.validate().ok());
   sc.compensation.friedland_park.mu = 0.9;
@@ -136,12 +137,9 @@ TEST(FriedlandPark, ConfigureNamesTheKey) {
   EXPECT_STREQ(e.field, "compensation.friedland_park.mu");
 }
 
-using lash::test_support::regulation_numbers;
-
 TEST(FriedlandPark, ClosedLoopOnThePaperExperiment) {
-  for (const char* file : {"/paper-experiment.toml", "/paper-experiment-lugre.toml"}) {
-    lash::sim::Scenario base = lash::io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + file).scenario;
-    base.simulation.sample_rate = 1000.0;
+  for (const char* file : {"paper-experiment.toml", "paper-experiment-lugre.toml"}) {
+    lash::sim::Scenario base = sampled_scenario(file);
     lash::sim::Scenario none = base, fp = base, fp_nb = base;
     none.compensation.friction = FrictionCompensation::none;
     fp.compensation.friction = FrictionCompensation::friedland_park;

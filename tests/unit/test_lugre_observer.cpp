@@ -19,6 +19,8 @@
 namespace {
 
 using lash::BacklashCompensation;
+using lash::test_support::regulation_numbers;
+using lash::test_support::sampled_scenario;
 using lash::FrictionCompensation;
 
 lash::LugreObserver<double> observer(const lash::LugreObserverParams<double>& p, double Ts) {
@@ -167,8 +169,7 @@ TEST(LugreObserver, ConfigureNamesTheKey) {
   r = c.configure(p);
   ASSERT_FALSE(r.ok());
   EXPECT_STREQ(r.error.field, "compensation.lugre.k");
-  lash::sim::Scenario sc = lash::io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + "/paper-experiment-lugre.toml").scenario;
-  sc.simulation.sample_rate = 1000.0;
+  lash::sim::Scenario sc = sampled_scenario("paper-experiment-lugre.toml");
   sc.compensation.friction = FrictionCompensation::lugre;
   EXPECT_TRUE(sc.validate().ok());
   sc.compensation.lugre.v_s = 0.0;
@@ -177,13 +178,10 @@ TEST(LugreObserver, ConfigureNamesTheKey) {
   EXPECT_STREQ(e.field, "compensation.lugre.v_s");
 }
 
-using lash::test_support::regulation_numbers;
-
 TEST(LugreObserver, ClosedLoopOnTheLugrePlant) {
   // The paper's experiment on the LuGre plant, sampled at 1 kHz: the paper's friction observer, no
   // friction estimate, and the LuGre observer (backlash slot: the paper's observer in all three).
-  lash::sim::Scenario base = lash::io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + "/paper-experiment-lugre.toml").scenario;
-  base.simulation.sample_rate = 1000.0;
+  lash::sim::Scenario base = sampled_scenario("paper-experiment-lugre.toml");
   lash::sim::Scenario none = base, lugre = base;
   none.compensation.friction = FrictionCompensation::none;
   lugre.compensation.friction = FrictionCompensation::lugre;
