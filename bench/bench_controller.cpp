@@ -169,9 +169,11 @@ lash::ControllerParams<T> experiment_law() {
 // J0: the backlash estimate (docs/model.md §4.4): paper = (38) as printed; projected = the rate form onto
 // [0.1, 1] rad (scenarios/paper-experiment-bounded.toml); integral = the integral form with the projection
 // and a switching sigma-modification (every bounded option on). Both run the generic copy.
+// Fric: the friction slot (lash/compensators/compensation_params.hpp); anything but observer runs the
+// generic copy with that method's terms() and update() (its default parameters).
 enum class J0Bench { paper, projected, integral };
 template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper,
-          J0Bench J0 = J0Bench::paper>
+          J0Bench J0 = J0Bench::paper, lash::FrictionCompensation Fric = lash::FrictionCompensation::observer>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
@@ -205,6 +207,7 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
       b.sigma_band = T(0.05);
     }
   }
+  p.compensation.friction = Fric;
   lash::RealtimeCompensator<T> comp;
   if (!comp.configure(p).ok()) {
     st.SkipWithError("configure failed");
@@ -272,7 +275,10 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
               (J0 == J0Bench::paper ? ""
                                     : (J0 == J0Bench::projected ? ", j0_hat projected (generic configuration)"
                                                                 : ", j0_hat integral form, projected, switching sigma "
-                                                                  "(generic configuration)")));
+                                                                  "(generic configuration)"))) +
+              (Fric == lash::FrictionCompensation::observer
+                   ? ""
+                   : std::string(", friction = ") + lash::schema::name_of(lash::kFrictionCompensationNames, Fric)));
 }
 #endif
 
@@ -392,5 +398,20 @@ BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode:
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_RealtimeCompensator_step<float, true, false, lash::StandstillMode::paper, J0Bench::projected>)
     ->Name("controller/RealtimeCompensator<float>::step(m,ref,out)/j0-projected")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+// The friction slot: the LuGre observer and the Friedland-Park observer.
+BENCHMARK(BM_RealtimeCompensator_step<float, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::lugre>)
+    ->Name("controller/RealtimeCompensator<float>::step(m,ref,out)/friction-lugre")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::lugre>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-lugre")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<float, true, false, lash::StandstillMode::paper, J0Bench::paper,
+                                      lash::FrictionCompensation::friedland_park>)
+    ->Name("controller/RealtimeCompensator<float>::step(m,ref,out)/friction-friedland_park")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper,
+                                      lash::FrictionCompensation::friedland_park>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-friedland_park")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif
