@@ -9,7 +9,10 @@
 // update() are noexcept, allocation-free and O(1). C++17 (firmware-safe core).
 #include "lash/compensators/compensation.hpp"
 #include "lash/compensators/compensation_params.hpp"
+#include "lash/compensators/disturbance_observer.hpp"
+#include "lash/compensators/friction_feedforward.hpp"
 #include "lash/compensators/integral_action.hpp"
+#include "lash/compensators/karnopp_compensator.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
@@ -30,6 +33,19 @@ class AlternativeCompensation {
       case FrictionCompensation::integral:
         e = integral_.configure(p.integral, Ts, model);
         if (!e.ok()) return e.prepend(schema::key_of(p_, p_.integral));
+        break;
+      // drive-firmware methods
+      case FrictionCompensation::feedforward:
+        e = feedforward_.configure(p.feedforward, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.feedforward));
+        break;
+      case FrictionCompensation::karnopp:
+        e = karnopp_.configure(p.karnopp, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.karnopp));
+        break;
+      case FrictionCompensation::dob:
+        e = dob_.configure(p.dob, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.dob));
         break;
       case FrictionCompensation::observer:
       case FrictionCompensation::none:
@@ -52,24 +68,44 @@ class AlternativeCompensation {
 
   void reset(const CompensationInputs<T>& in) noexcept {
     if (p_.friction == FrictionCompensation::integral) integral_.reset(in);
+    // drive-firmware methods
+    if (p_.friction == FrictionCompensation::feedforward) feedforward_.reset(in);
+    if (p_.friction == FrictionCompensation::karnopp) karnopp_.reset(in);
+    if (p_.friction == FrictionCompensation::dob) dob_.reset(in);
   }
 
   /// This sample's contribution of both methods (fields a method does not set stay 0).
   void terms(const CompensationInputs<T>& in, CompensationTerms<T>& out) const noexcept {
     out = CompensationTerms<T>{};
     if (p_.friction == FrictionCompensation::integral) integral_.terms(in, out);
+    // drive-firmware methods
+    if (p_.friction == FrictionCompensation::feedforward) feedforward_.terms(in, out);
+    if (p_.friction == FrictionCompensation::karnopp) karnopp_.terms(in, out);
+    if (p_.friction == FrictionCompensation::dob) dob_.terms(in, out);
   }
 
   /// Advance both methods over Ts with the command U applied this sample.
   void update(const CompensationInputs<T>& in, T U) noexcept {
     if (p_.friction == FrictionCompensation::integral) integral_.update(in, U);
+    // drive-firmware methods
+    if (p_.friction == FrictionCompensation::feedforward) feedforward_.update(in, U);
+    if (p_.friction == FrictionCompensation::karnopp) karnopp_.update(in, U);
+    if (p_.friction == FrictionCompensation::dob) dob_.update(in, U);
   }
 
   const IntegralAction<T>& integral() const noexcept { return integral_; }
+  // drive-firmware methods
+  const FrictionFeedforward<T>& feedforward() const noexcept { return feedforward_; }
+  const KarnoppCompensator<T>& karnopp() const noexcept { return karnopp_; }
+  const DisturbanceObserver<T>& dob() const noexcept { return dob_; }
 
  private:
   Params p_{};
   IntegralAction<T> integral_{};
+  // drive-firmware methods
+  FrictionFeedforward<T> feedforward_{};
+  KarnoppCompensator<T> karnopp_{};
+  DisturbanceObserver<T> dob_{};
 };
 
 }  // namespace lash

@@ -5,6 +5,9 @@
 //   friction = "observer"  the paper's friction observer (11) (default)
 //              "none"      no friction estimate (F_hat = 0)
 //              "integral"  integral action on e_s: the PID cascade (IntegralAction, integral_action.hpp)
+//              "feedforward" static friction feed-forward with a dead band (friction_feedforward.hpp)
+//              "karnopp"   Karnopp's stick/slip friction estimate (karnopp_compensator.hpp)
+//              "dob"       motor-side disturbance observer, through U_add (disturbance_observer.hpp)
 //   backlash = "observer"  the paper's disturbing-torque estimate (35) with the j0_hat observer (38) (default)
 //              "none"      no backlash estimate (w_hat = 0)
 // Each method's parameters are in the table of its name ([compensation.integral]). The alternatives
@@ -14,17 +17,33 @@
 // C++17, plain aggregates (firmware-safe core).
 #include <cstdint>
 
+#include "lash/compensators/disturbance_observer.hpp"
+#include "lash/compensators/friction_feedforward.hpp"
 #include "lash/compensators/integral_action.hpp"
+#include "lash/compensators/karnopp_compensator.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 
 namespace lash {
 
-enum class FrictionCompensation : std::uint8_t { observer = 0, none = 1, integral = 2 };
+enum class FrictionCompensation : std::uint8_t {
+  observer = 0,
+  none = 1,
+  integral = 2,
+  // drive-firmware methods
+  feedforward = 10,
+  karnopp = 11,
+  dob = 12,
+};
 constexpr schema::EnumName<FrictionCompensation> kFrictionCompensationNames[] = {
     {"observer", FrictionCompensation::observer},
     {"none", FrictionCompensation::none},
-    {"integral", FrictionCompensation::integral}};
+    {"integral", FrictionCompensation::integral},
+    // drive-firmware methods
+    {"feedforward", FrictionCompensation::feedforward},
+    {"karnopp", FrictionCompensation::karnopp},
+    {"dob", FrictionCompensation::dob},
+};
 
 enum class BacklashCompensation : std::uint8_t { observer = 0, none = 1 };
 constexpr schema::EnumName<BacklashCompensation> kBacklashCompensationNames[] = {
@@ -35,6 +54,10 @@ struct CompensationParams {
   FrictionCompensation friction = FrictionCompensation::observer;
   BacklashCompensation backlash = BacklashCompensation::observer;
   IntegralParams<T> integral{};
+  // drive-firmware methods
+  FeedforwardParams<T> feedforward{};
+  KarnoppParams<T> karnopp{};
+  DobParams<T> dob{};
 
   /// Something other than the paper's two observers.
   constexpr bool alternative() const noexcept {
@@ -45,11 +68,15 @@ struct CompensationParams {
 
 template <class V, class T>
 void describe(V& v, CompensationParams<T>& p) {
-  v.enumeration({"friction", "", "friction estimate: observer (the paper's (11)), none, integral"}, p.friction,
+  v.enumeration({"friction", "", "friction estimate: observer (the paper's (11)), none, integral, feedforward, karnopp, dob"}, p.friction,
                 kFrictionCompensationNames);
   v.enumeration({"backlash", "", "backlash estimate: observer (the paper's (35), (38)), none"}, p.backlash,
                 kBacklashCompensationNames);
   v.table({"integral", "integral action on the load error (friction = integral)"}, p.integral);
+  // drive-firmware methods
+  v.table({"feedforward", "friction feed-forward with a dead band (friction = feedforward)"}, p.feedforward);
+  v.table({"karnopp", "Karnopp stick/slip friction estimate (friction = karnopp)"}, p.karnopp);
+  v.table({"dob", "motor-side disturbance observer (friction = dob)"}, p.dob);
 }
 
 }  // namespace lash

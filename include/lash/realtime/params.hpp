@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "lash/compensators/alternative_compensation.hpp"
 #include "lash/compensators/compensation_params.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/core/param_error.hpp"
@@ -60,6 +61,12 @@ struct RealtimeParams {
     if (acceleration == SignalSource::estimated && law.filters.omega_a * Ts > T(1))
       return schema::error(*this, sample_period, "too long for the acceleration filter (needs omega_a * Ts <= 1)",
                            static_cast<double>(Ts));
+    // The alternative compensators' rules that need Ts and the nominal model (their configure()).
+    if (compensation.alternative()) {
+      AlternativeCompensation<T> alt;
+      e = alt.configure(compensation, Ts, law.model);
+      if (!e.ok()) return e.prepend(schema::key_of(*this, compensation));
+    }
     return {};
   }
 };
