@@ -166,7 +166,10 @@ lash::ControllerParams<T> experiment_law() {
 // (configuration switches read at run time).
 // Mode: the standstill rule (lash/realtime/standstill.hpp); any mode but paper runs the generic copy
 // plus the rule (16384-count load encoder, 2 counts of hysteresis).
-template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper>
+// Friction: the friction slot ([compensation] friction, lash/compensators/); any kind but observer runs
+// the generic copy plus the method (its default parameters).
+template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper,
+          lash::FrictionCompensation Friction = lash::FrictionCompensation::observer>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
@@ -188,6 +191,7 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
     p.standstill.load_quantum = T(2.0 * 3.14159265358979323846 / 16384.0);
     p.standstill.position_hysteresis = T(2);
   }
+  p.compensation.friction = Friction;
   lash::RealtimeCompensator<T> comp;
   if (!comp.configure(p).ok()) {
     st.SkipWithError("configure failed");
@@ -251,7 +255,10 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, " +
               (Tacho ? "measured velocities (generic configuration)" : "encoder positions only") +
               (OutParam ? ", into a reused Command" : ", Command returned by value") +
-              (Mode == lash::StandstillMode::paper ? "" : ", standstill mode (generic configuration)"));
+              (Mode == lash::StandstillMode::paper ? "" : ", standstill mode (generic configuration)") +
+              (Friction == lash::FrictionCompensation::observer
+                   ? ""
+                   : std::string(", friction = ") + lash::schema::name_of(lash::kFrictionCompensationNames, Friction)));
 }
 #endif
 
@@ -362,5 +369,15 @@ BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode:
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::hysteresis>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/standstill-hysteresis")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+// drive-firmware methods (friction slot)
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, lash::FrictionCompensation::feedforward>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-feedforward")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, lash::FrictionCompensation::karnopp>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-karnopp")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, lash::FrictionCompensation::dob>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-dob")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif

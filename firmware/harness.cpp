@@ -14,7 +14,9 @@
 // positions only (tracking loops 1000 / 300 rad/s), |U| <= 100 N m; the plant is integrated by explicit
 // Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s. Then the same regulation,
 // 2000 samples each, with the standstill modes dead_band, reference and hysteresis (2 counts) on
-// 16384-count encoders (positions rounded to whole counts); their checksums are summed.
+// 16384-count encoders (positions rounded to whole counts); their checksums are summed. Then the same
+// for the drive-firmware friction methods (friction = feedforward from the measured velocity, karnopp,
+// dob; 2000 samples each, lash-fw-drive line).
 //
 // RLS: 3000 samples of y = a0 sign(v) + a2 v + offset + noise (a0 = 8, a2 = 16, offset = 0.7; per
 // direction a0_neg = 5, a2_neg = 12, no offset) at velocities and noise drawn from a 32-bit LCG (no libm
@@ -214,7 +216,8 @@ float quantize(float x, float q) {
   return q * static_cast<float>(static_cast<std::int32_t>(c + (c >= 0.0f ? 0.5f : -0.5f)));
 }
 
-RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quantum, int samples, bool via_fw_step) {
+RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quantum, int samples, bool via_fw_step,
+                             const lash::CompensationParams<float>& compensation = {}) {
   using T = float;
   constexpr int kSub = 5;
   constexpr T kTs = T(5e-4);
@@ -229,6 +232,7 @@ RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quan
   p.load_filter.bandwidth = T(300);
   p.U_max = T(100);
   p.standstill = st;
+  p.compensation = compensation;
 
   static lash::RealtimeCompensator<T> comp;  // static: no large stack frame on small targets
   RegulationRun run;
@@ -328,6 +332,24 @@ extern "C" int lash_fw_main() {
   st.put("\n");
   out(st.buf);
 
+  // drive-firmware methods (friction slot: feed-forward from the measured velocity, Karnopp, the DOB)
+  // on the same 16384-count encoders, 2000 samples each; their checksums are summed.
+  const lash::FrictionCompensation drive_kinds[] = {lash::FrictionCompensation::feedforward,
+                                                    lash::FrictionCompensation::karnopp, lash::FrictionCompensation::dob};
+  float drive_sum = 0.0f;
+  int drive_other = 0;
+  bool drive_finite = true;
+  for (const lash::FrictionCompensation kind : drive_kinds) {
+    lash::CompensationParams<float> cp;
+    cp.friction = kind;
+    cp.feedforward.source = lash::FeedforwardSource::measured;
+    const RegulationRun r = run_regulation(lash::StandstillParams<float>{}, q, 2000, false, cp);
+    if (!r.configured) return 1;
+    drive_sum += r.checksum;
+    drive_other += r.n_other;
+    drive_finite = drive_finite && r.checksum == r.checksum && r.theta_s == r.theta_s;
+  }
+
   const RlsRun sym = run_rls(lash::RlsRegressor::symmetric);
   const RlsRun dir = run_rls(lash::RlsRegressor::per_direction);
   const float theta_sum = sym.theta_sum + dir.theta_sum;
@@ -362,7 +384,17 @@ extern "C" int lash_fw_main() {
   r.put_int(sym.converged && dir.converged ? 1 : 0);
   r.put("\n");
   out(r.buf);
-  return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged)
+  Line dl;  // drive-firmware methods
+  dl.put("lash-fw-drive kinds=3 drive_sum=");
+  dl.put_fixed(drive_sum);
+  dl.put(" drive_hex=");
+  dl.put_hex(bits(drive_sum));
+  dl.put(" other=");
+  dl.put_int(drive_other);
+  dl.put("\n");
+  out(dl.buf);
+  return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged &&
+          drive_finite && drive_other == 0)
              ? 0
              : 1;
 }

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lash/compensators/disturbance_observer.hpp"
@@ -17,6 +19,7 @@
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/compensation_steps.hpp"
 
 namespace {
 
@@ -242,6 +245,8 @@ TEST(DisturbanceObserver, TwoMassCaveatMotorInertiaAboveTheAntiresonanceLeavesTh
   const Decay lumped = two_mass_decay(true, DobInertia::lumped, 2.0);
   const Decay motor_low = two_mass_decay(true, DobInertia::motor, 1.0);
   const Decay motor_high = two_mass_decay(true, DobInertia::motor, 50.0);
+  std::printf("load damping ratio: PD %.3f, lumped g=2 %.3f, motor g=1 %.3f, motor g=50 %.4f (late/early %.3f)\n",
+              pd.zeta, lumped.zeta, motor_low.zeta, motor_high.zeta, motor_high.late_over_early);
   EXPECT_LT(motor_high.zeta, 0.02) << motor_high.zeta;
   EXPECT_GT(motor_high.late_over_early, 0.5);
   EXPECT_GT(pd.zeta, 0.1) << pd.zeta;
@@ -279,27 +284,16 @@ TYPED_TEST_SUITE(DobTyped, Types);
 TYPED_TEST(DobTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
   lash::RealtimeCompensator<T> c;
-  lash::Command<T> out;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, out)), "step is noexcept");
+  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, std::declval<lash::Command<T>&>())),
+                "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::dob;
   p.compensation.dob.order = 2;
-  T sum = T(0);
   lash::test_support::CountingScope scope;
-  (void)c.configure(p);
-  (void)c.reset(lash::Measurement<T>{}, {});
-  for (int k = 0; k < 20000; ++k) {
-    const T t = T(k) * p.sample_period;
-    lash::ReferenceSample<T> ref{};
-    ref.theta_sd = T(0.4) * std::sin(T(0.6) * t);
-    lash::Measurement<T> m;
-    m.theta_s = T(0.38) * std::sin(T(0.6) * t);
-    m.theta_e = T(59) * m.theta_s;
-    c.step(m, ref, out);
-    sum += out.U;
-  }
+  const auto r = lash::test_support::run_compensation_steps(c, p);
   EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(std::isfinite(sum));
+  EXPECT_TRUE(r.configured);
+  EXPECT_TRUE(std::isfinite(r.sum_U));
 }
 
 }  // namespace

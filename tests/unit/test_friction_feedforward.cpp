@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "lash/compensators/friction_feedforward.hpp"
 #include "lash/io/scenario.hpp"
@@ -13,6 +14,7 @@
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/compensation_steps.hpp"
 
 namespace {
 
@@ -43,7 +45,7 @@ TEST(FrictionFeedforward, TanhAndSaturationShapes) {
   p.v_db = 0.04;
   p.shape = FeedforwardShape::tanh;
   const auto t = make(p);
-  for (double v : {-0.1, -0.01, 0.0, 0.003, 0.05}) EXPECT_NEAR(t.raw(v), 2.0 * std::tanh(v / 0.04) + 0.5 * v, 1e-15);
+  for (double v : {-0.1, -0.01, 0.0, 0.003, 0.05}) EXPECT_NEAR(t.raw(v), 2.0 * std::tanh(v / 0.04) + 0.5 * v, 1e-14);
   p.shape = FeedforwardShape::saturation;
   const auto s = make(p);
   EXPECT_DOUBLE_EQ(s.raw(0.01), 2.0 * 0.25 + 0.5 * 0.01);  // the ramp: a quarter of the band
@@ -165,31 +167,18 @@ TYPED_TEST_SUITE(FeedforwardTyped, Types);
 TYPED_TEST(FeedforwardTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
   lash::RealtimeCompensator<T> c;
-  lash::Command<T> out;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, out)), "step is noexcept");
+  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, std::declval<lash::Command<T>&>())),
+                "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::feedforward;
   p.compensation.feedforward.shape = FeedforwardShape::tanh;
   p.compensation.feedforward.Fs = T(10.5);
   p.compensation.feedforward.rate_limit = T(5000);
-  T sum = T(0);
   lash::test_support::CountingScope scope;
-  (void)c.configure(p);
-  lash::Measurement<T> m0;
-  (void)c.reset(m0, {});
-  for (int k = 0; k < 20000; ++k) {
-    const T t = T(k) * p.sample_period;
-    lash::ReferenceSample<T> ref{};
-    ref.theta_sd = T(0.4) * std::sin(T(0.6) * t);
-    ref.dtheta_sd = T(0.24) * std::cos(T(0.6) * t);
-    lash::Measurement<T> m;
-    m.theta_s = T(0.38) * std::sin(T(0.6) * t);
-    m.theta_e = T(59) * m.theta_s;
-    c.step(m, ref, out);
-    sum += out.U;
-  }
+  const auto r = lash::test_support::run_compensation_steps(c, p);
   EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(std::isfinite(sum));
+  EXPECT_TRUE(r.configured);
+  EXPECT_TRUE(std::isfinite(r.sum_U));
   EXPECT_NE(c.alternative().feedforward().last(), T(0));
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "lash/compensators/karnopp_compensator.hpp"
 #include "lash/io/scenario.hpp"
@@ -13,6 +14,7 @@
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/compensation_steps.hpp"
 
 namespace {
 
@@ -95,27 +97,16 @@ TYPED_TEST_SUITE(KarnoppTyped, Types);
 TYPED_TEST(KarnoppTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
   lash::RealtimeCompensator<T> c;
-  lash::Command<T> out;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, out)), "step is noexcept");
+  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, std::declval<lash::Command<T>&>())),
+                "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::karnopp;
   p.compensation.karnopp.Fs = T(10.5);
-  T sum = T(0);
   lash::test_support::CountingScope scope;
-  (void)c.configure(p);
-  (void)c.reset(lash::Measurement<T>{}, {});
-  for (int k = 0; k < 20000; ++k) {
-    const T t = T(k) * p.sample_period;
-    lash::ReferenceSample<T> ref{};
-    ref.theta_sd = T(0.4) * std::sin(T(0.6) * t);
-    lash::Measurement<T> m;
-    m.theta_s = T(0.38) * std::sin(T(0.6) * t);
-    m.theta_e = T(59) * m.theta_s + T(0.01) * std::cos(T(3) * t);
-    c.step(m, ref, out);
-    sum += out.U;
-  }
+  const auto r = lash::test_support::run_compensation_steps(c, p);
   EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(std::isfinite(sum));
+  EXPECT_TRUE(r.configured);
+  EXPECT_TRUE(std::isfinite(r.sum_U));
 }
 
 }  // namespace

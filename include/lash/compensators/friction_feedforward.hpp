@@ -6,7 +6,7 @@
 //   level(v) = Fc+ (v > 0) or Fc- (v < 0)  +  (Fs - Fc) exp(-|v| / v_s)        (Stribeck term optional)
 //   F_raw(v) = level(v) shape(v) + viscous v
 //   shape    sign:       sgn(v) outside the dead band, 0 inside (|v| < v_db); the viscous term too
-//            tanh:       tanh(v / v_db)
+//            tanh:       tanh(v / v_db)   (lash::fast_tanh, as the law)
 //            saturation: clamp(v / v_db, -1, 1)  (a linear ramp across the band)
 //   F_hat_k  = F_hat_k-1 + clamp(F_raw(v_k) - F_hat_k-1, -rate_limit Ts, +rate_limit Ts)
 //
@@ -26,6 +26,7 @@
 
 #include "lash/compensators/compensation.hpp"
 #include "lash/control/controller_params.hpp"
+#include "lash/core/fast_tanh.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 
@@ -42,8 +43,17 @@ constexpr schema::EnumName<FeedforwardShape> kFeedforwardShapeNames[] = {
     {"sign", FeedforwardShape::sign}, {"tanh", FeedforwardShape::tanh}, {"saturation", FeedforwardShape::saturation}};
 
 namespace compensation_detail {
-/// NaN or a finite value >= 0 (a coefficient that defaults to the nominal model).
-inline bool nan_or_nonnegative(double v) noexcept { return v != v || (v >= 0.0 && v - v == 0.0); }
+/// A coefficient of `owner` that defaults to the nominal model when NaN: NaN or finite and >= 0
+/// (positive = true: > 0). The error names the field.
+template <class S, typename T>
+ParamError check_nominal_coefficient(const S& owner, const T& v, bool positive = false) noexcept {
+  if (v != v) return {};
+  if (v - v == T(0) && (positive ? v > T(0) : v >= T(0))) return {};
+  return schema::error(owner, v,
+                       positive ? "must be NaN (the nominal model) or finite and > 0"
+                                : "must be NaN (the nominal model) or finite and >= 0",
+                       double(v));
+}
 /// A NaN coefficient takes `fallback`.
 template <typename T>
 constexpr T or_nominal(T v, T fallback) noexcept {
@@ -70,15 +80,12 @@ struct FeedforwardParams {
 
   ParamError validate() const noexcept {
     LASH_RETURN_IF_INVALID(schema::check_fields(*this));
-    using compensation_detail::nan_or_nonnegative;
-    const char* reason = "must be NaN (the nominal model) or finite and >= 0";
-    if (!nan_or_nonnegative(Fc)) return schema::error(*this, Fc, reason, double(Fc));
-    if (!nan_or_nonnegative(Fc_neg)) return schema::error(*this, Fc_neg, reason, double(Fc_neg));
-    if (!nan_or_nonnegative(Fs)) return schema::error(*this, Fs, reason, double(Fs));
-    if (!nan_or_nonnegative(viscous)) return schema::error(*this, viscous, reason, double(viscous));
-    if (!(v_s != v_s || (v_s > T(0) && v_s - v_s == T(0))))
-      return schema::error(*this, v_s, "must be NaN (the nominal model) or finite and > 0", double(v_s));
-    return {};
+    using compensation_detail::check_nominal_coefficient;
+    LASH_RETURN_IF_INVALID(check_nominal_coefficient(*this, Fc));
+    LASH_RETURN_IF_INVALID(check_nominal_coefficient(*this, Fc_neg));
+    LASH_RETURN_IF_INVALID(check_nominal_coefficient(*this, Fs));
+    LASH_RETURN_IF_INVALID(check_nominal_coefficient(*this, v_s, true));
+    return check_nominal_coefficient(*this, viscous);
   }
 };
 
@@ -90,13 +97,12 @@ void describe(V& v, FeedforwardParams<T>& p) {
                 kFeedforwardShapeNames);
   v.number({"v_db", "rad/s", "dead band (sign), tanh width (tanh) or ramp half-width (saturation)", schema::positive()},
            p.v_db);
-  v.number({"Fc", "N m", "Coulomb level for v > 0", schema::any(), "NaN = the nominal model's a0"}, p.Fc);
-  v.number({"Fc_neg", "N m", "Coulomb level for v < 0 (magnitude)", schema::any(), "NaN = Fc"}, p.Fc_neg);
-  v.number({"Fs", "N m", "stiction level of the Stribeck term (v > 0; Fc_neg + Fs - Fc for v < 0)", schema::any(),
-            "NaN = Fc, no Stribeck term"},
+  v.number({"Fc", "N m", "Coulomb level for v > 0 (NaN = the nominal model's a0)", schema::any()}, p.Fc);
+  v.number({"Fc_neg", "N m", "Coulomb level for v < 0, a magnitude (NaN = Fc)", schema::any()}, p.Fc_neg);
+  v.number({"Fs", "N m", "stiction level, Stribeck peak Fs - Fc added on both sides (NaN = Fc: no Stribeck term)", schema::any()},
            p.Fs);
-  v.number({"v_s", "rad/s", "Stribeck velocity", schema::any(), "NaN = the nominal model's v_s"}, p.v_s);
-  v.number({"viscous", "N m s/rad", "viscous coefficient", schema::any(), "NaN = the nominal model's a2"}, p.viscous);
+  v.number({"v_s", "rad/s", "Stribeck velocity (NaN = the nominal model's v_s)", schema::any()}, p.v_s);
+  v.number({"viscous", "N m s/rad", "viscous coefficient (NaN = the nominal model's a2)", schema::any()}, p.viscous);
   v.number({"rate_limit", "N m/s", "slew limit of F_hat (softens the reversal step)", schema::positive_or_infinite(),
             "infinity = off"},
            p.rate_limit);
@@ -137,7 +143,7 @@ class FrictionFeedforward {
     const T Fc = v >= T(0) ? Fc_pos_ : Fc_neg_;
     switch (p_.shape) {
       case FeedforwardShape::tanh:
-        return stribeck_level(Fc, dF_, v, inv_vs_) * std::tanh(v * inv_db_) + viscous_ * v;
+        return stribeck_level(Fc, dF_, v, inv_vs_) * fast_tanh(v * inv_db_) + viscous_ * v;
       case FeedforwardShape::saturation: {
         const T r = v * inv_db_;
         return stribeck_level(Fc, dF_, v, inv_vs_) * (r > T(1) ? T(1) : (r < T(-1) ? T(-1) : r)) + viscous_ * v;

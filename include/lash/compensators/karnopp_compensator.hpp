@@ -42,13 +42,11 @@ struct KarnoppParams {
 
   ParamError validate() const noexcept {
     LASH_RETURN_IF_INVALID(schema::check_fields(*this));
-    using compensation_detail::nan_or_nonnegative;
-    const char* reason = "must be NaN (the nominal model) or finite and >= 0";
-    if (!nan_or_nonnegative(Fc)) return schema::error(*this, Fc, reason, double(Fc));
-    if (!nan_or_nonnegative(Fs)) return schema::error(*this, Fs, reason, double(Fs));
-    if (!nan_or_nonnegative(sigma2)) return schema::error(*this, sigma2, reason, double(sigma2));
-    if (!(v_s != v_s || (v_s > T(0) && v_s - v_s == T(0))))
-      return schema::error(*this, v_s, "must be NaN (the nominal model) or finite and > 0", double(v_s));
+    using compensation_detail::check_nominal_coefficient;
+    LASH_RETURN_IF_INVALID(check_nominal_coefficient(*this, Fc));
+    LASH_RETURN_IF_INVALID(check_nominal_coefficient(*this, Fs));
+    LASH_RETURN_IF_INVALID(check_nominal_coefficient(*this, v_s, true));
+    LASH_RETURN_IF_INVALID(check_nominal_coefficient(*this, sigma2));
     if (Fs == Fs && Fc == Fc && Fs < Fc) return schema::error(*this, Fs, "must be >= Fc", double(Fs));
     return {};
   }
@@ -57,10 +55,10 @@ struct KarnoppParams {
 template <class V, class T>
 void describe(V& v, KarnoppParams<T>& p) {
   v.number({"dv", "rad/s", "stick window |theta_s'| < dv (choose dv >= Ts max|theta_s''|)", schema::positive()}, p.dv);
-  v.number({"Fc", "N m", "Coulomb level", schema::any(), "NaN = the nominal model's a0"}, p.Fc);
-  v.number({"Fs", "N m", "stiction level: the stick bound and the Stribeck peak", schema::any(), "NaN = Fc"}, p.Fs);
-  v.number({"v_s", "rad/s", "Stribeck velocity", schema::any(), "NaN = the nominal model's v_s"}, p.v_s);
-  v.number({"sigma2", "N m s/rad", "viscous coefficient", schema::any(), "NaN = the nominal model's a2"}, p.sigma2);
+  v.number({"Fc", "N m", "Coulomb level (NaN = the nominal model's a0)", schema::any()}, p.Fc);
+  v.number({"Fs", "N m", "stiction level: the stick bound and the Stribeck peak (NaN = Fc)", schema::any()}, p.Fs);
+  v.number({"v_s", "rad/s", "Stribeck velocity (NaN = the nominal model's v_s)", schema::any()}, p.v_s);
+  v.number({"sigma2", "N m s/rad", "viscous coefficient (NaN = the nominal model's a2)", schema::any()}, p.sigma2);
 }
 
 template <typename T>
