@@ -84,6 +84,15 @@ lash::sim::Scenario every_field_changed() {
   se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
   se.standstill.mode = lash::sim::StandstillChoice::hysteresis; se.standstill.velocity_band = 0.02;
   se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
+  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp)
+  cp.friction = lash::FrictionCompensation::integral; cp.backlash = lash::BacklashCompensation::none;
+  cp.integral.ki = 4.0; cp.integral.limit = 2.0; cp.integral.dead_band = 1e-3;
+  // drive-firmware methods
+  cp.feedforward.source = lash::FeedforwardSource::measured; cp.feedforward.shape = lash::FeedforwardShape::tanh;
+  cp.feedforward.v_db = 0.02; cp.feedforward.Fc = 7.0; cp.feedforward.Fc_neg = 6.0; cp.feedforward.Fs = 9.0;
+  cp.feedforward.v_s = 0.2; cp.feedforward.viscous = 12.0; cp.feedforward.rate_limit = 500.0;
+  cp.karnopp.dv = 0.02; cp.karnopp.Fc = 7.5; cp.karnopp.Fs = 10.0; cp.karnopp.v_s = 0.05; cp.karnopp.sigma2 = 15.0;
+  cp.dob.g = 4.0; cp.dob.inertia = lash::DobInertia::motor; cp.dob.order = 2;
   return s;
 }
 
