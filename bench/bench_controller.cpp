@@ -414,4 +414,14 @@ BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode:
                                       lash::FrictionCompensation::friedland_park>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-friedland_park")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+// The drive-firmware methods in the friction slot.
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::feedforward>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-feedforward")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::karnopp>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-karnopp")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::dob>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-dob")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif

@@ -146,6 +146,7 @@ qemu)
   }
   match_sum standstill "standstill-mode"
   match_sum friction "friction-slot"  # the friction slot's alternatives (lugre, friedland_park)
+  match_sum drive "drive-method"  # the drive-firmware friction methods (feedforward, karnopp, dob)
   tb=$(get bits "$target") hb=$(get bits "$hostline")
   if [[ -n "$tb" && "$tb" == "$hb" ]]; then
     echo "MATCH: float checksum bit-identical on Cortex-M4F (qemu) and host ($tb)"

@@ -92,6 +92,12 @@ lash::sim::Scenario every_field_changed() {
   auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp)
   cp.friction = lash::FrictionCompensation::integral; cp.backlash = lash::BacklashCompensation::none;
   cp.integral.ki = 4.0; cp.integral.limit = 2.0; cp.integral.dead_band = 1e-3;
+  // drive-firmware methods
+  cp.feedforward.source = lash::FeedforwardSource::measured; cp.feedforward.shape = lash::FeedforwardShape::tanh;
+  cp.feedforward.v_db = 0.02; cp.feedforward.Fc = 7.0; cp.feedforward.Fc_neg = 6.0; cp.feedforward.Fs = 9.0;
+  cp.feedforward.v_s = 0.2; cp.feedforward.viscous = 12.0; cp.feedforward.rate_limit = 500.0;
+  cp.karnopp.dv = 0.02; cp.karnopp.Fc = 7.5; cp.karnopp.Fs = 10.0; cp.karnopp.v_s = 0.05; cp.karnopp.sigma2 = 15.0;
+  cp.dob.g = 4.0; cp.dob.inertia = lash::DobInertia::motor; cp.dob.order = 2;
   return s;
 }
 

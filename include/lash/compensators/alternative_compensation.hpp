@@ -9,8 +9,11 @@
 // update() are noexcept, allocation-free and O(1). C++17 (firmware-safe core).
 #include "lash/compensators/compensation.hpp"
 #include "lash/compensators/compensation_params.hpp"
+#include "lash/compensators/disturbance_observer.hpp"
+#include "lash/compensators/friction_feedforward.hpp"
 #include "lash/compensators/friedland_park_observer.hpp"
 #include "lash/compensators/integral_action.hpp"
+#include "lash/compensators/karnopp_compensator.hpp"
 #include "lash/compensators/lugre_observer.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/core/param_error.hpp"
@@ -41,6 +44,18 @@ class AlternativeCompensation {
         e = friedland_park_.configure(p.friedland_park, Ts, model);
         if (!e.ok()) return e.prepend(schema::key_of(p_, p_.friedland_park));
         break;
+      case FrictionCompensation::feedforward:
+        e = feedforward_.configure(p.feedforward, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.feedforward));
+        break;
+      case FrictionCompensation::karnopp:
+        e = karnopp_.configure(p.karnopp, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.karnopp));
+        break;
+      case FrictionCompensation::dob:
+        e = dob_.configure(p.dob, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.dob));
+        break;
       case FrictionCompensation::observer:
       case FrictionCompensation::none:
         break;
@@ -61,35 +76,62 @@ class AlternativeCompensation {
   bool active() const noexcept { return p_.alternative(); }
 
   void reset(const CompensationInputs<T>& in) noexcept {
-    if (p_.friction == FrictionCompensation::integral) integral_.reset(in);
-    if (p_.friction == FrictionCompensation::lugre) lugre_.reset(in);
-    if (p_.friction == FrictionCompensation::friedland_park) friedland_park_.reset(in);
+    switch (p_.friction) {
+      case FrictionCompensation::integral: integral_.reset(in); break;
+      case FrictionCompensation::lugre: lugre_.reset(in); break;
+      case FrictionCompensation::friedland_park: friedland_park_.reset(in); break;
+      case FrictionCompensation::feedforward: feedforward_.reset(in); break;
+      case FrictionCompensation::karnopp: karnopp_.reset(in); break;
+      case FrictionCompensation::dob: dob_.reset(in); break;
+      case FrictionCompensation::observer:
+      case FrictionCompensation::none: break;
+    }
   }
 
   /// This sample's contribution of both methods (fields a method does not set stay 0).
   void terms(const CompensationInputs<T>& in, CompensationTerms<T>& out) const noexcept {
     out = CompensationTerms<T>{};
-    if (p_.friction == FrictionCompensation::integral) integral_.terms(in, out);
-    if (p_.friction == FrictionCompensation::lugre) lugre_.terms(in, out);
-    if (p_.friction == FrictionCompensation::friedland_park) friedland_park_.terms(in, out);
+    switch (p_.friction) {
+      case FrictionCompensation::integral: integral_.terms(in, out); break;
+      case FrictionCompensation::lugre: lugre_.terms(in, out); break;
+      case FrictionCompensation::friedland_park: friedland_park_.terms(in, out); break;
+      case FrictionCompensation::feedforward: feedforward_.terms(in, out); break;
+      case FrictionCompensation::karnopp: karnopp_.terms(in, out); break;
+      case FrictionCompensation::dob: dob_.terms(in, out); break;
+      case FrictionCompensation::observer:
+      case FrictionCompensation::none: break;
+    }
   }
 
   /// Advance both methods over Ts with the command U applied this sample.
   void update(const CompensationInputs<T>& in, T U) noexcept {
-    if (p_.friction == FrictionCompensation::integral) integral_.update(in, U);
-    if (p_.friction == FrictionCompensation::lugre) lugre_.update(in, U);
-    if (p_.friction == FrictionCompensation::friedland_park) friedland_park_.update(in, U);
+    switch (p_.friction) {
+      case FrictionCompensation::integral: integral_.update(in, U); break;
+      case FrictionCompensation::lugre: lugre_.update(in, U); break;
+      case FrictionCompensation::friedland_park: friedland_park_.update(in, U); break;
+      case FrictionCompensation::feedforward: feedforward_.update(in, U); break;
+      case FrictionCompensation::karnopp: karnopp_.update(in, U); break;
+      case FrictionCompensation::dob: dob_.update(in, U); break;
+      case FrictionCompensation::observer:
+      case FrictionCompensation::none: break;
+    }
   }
 
   const IntegralAction<T>& integral() const noexcept { return integral_; }
   const LugreObserver<T>& lugre() const noexcept { return lugre_; }
   const FriedlandParkObserver<T>& friedland_park() const noexcept { return friedland_park_; }
+  const FrictionFeedforward<T>& feedforward() const noexcept { return feedforward_; }
+  const KarnoppCompensator<T>& karnopp() const noexcept { return karnopp_; }
+  const DisturbanceObserver<T>& dob() const noexcept { return dob_; }
 
  private:
   Params p_{};
   IntegralAction<T> integral_{};
   LugreObserver<T> lugre_{};
   FriedlandParkObserver<T> friedland_park_{};
+  FrictionFeedforward<T> feedforward_{};
+  KarnoppCompensator<T> karnopp_{};
+  DisturbanceObserver<T> dob_{};
 };
 
 }  // namespace lash

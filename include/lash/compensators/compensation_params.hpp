@@ -8,6 +8,9 @@
 //              "lugre"     the LuGre-observer compensator (LugreObserver, lugre_observer.hpp)
 //              "friedland_park"  the Friedland-Park Coulomb observer (FriedlandParkObserver,
 //                          friedland_park_observer.hpp)
+//              "feedforward" static friction feed-forward with a dead band (friction_feedforward.hpp)
+//              "karnopp"   Karnopp's stick/slip friction estimate (karnopp_compensator.hpp)
+//              "dob"       motor-side disturbance observer, through U_add (disturbance_observer.hpp)
 //   backlash = "observer"  the paper's disturbing-torque estimate (35) with the j0_hat observer (38) (default)
 //              "none"      no backlash estimate (w_hat = 0)
 // Each method's parameters are in the table of its name ([compensation.integral]). The alternatives
@@ -17,8 +20,11 @@
 // C++17, plain aggregates (firmware-safe core).
 #include <cstdint>
 
+#include "lash/compensators/disturbance_observer.hpp"
+#include "lash/compensators/friction_feedforward.hpp"
 #include "lash/compensators/friedland_park_observer.hpp"
 #include "lash/compensators/integral_action.hpp"
+#include "lash/compensators/karnopp_compensator.hpp"
 #include "lash/compensators/lugre_observer.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
@@ -31,6 +37,9 @@ enum class FrictionCompensation : std::uint8_t {
   integral = 2,
   lugre = 3,
   friedland_park = 4,
+  feedforward = 5,
+  karnopp = 6,
+  dob = 7,
 };
 constexpr schema::EnumName<FrictionCompensation> kFrictionCompensationNames[] = {
     {"observer", FrictionCompensation::observer},
@@ -38,6 +47,9 @@ constexpr schema::EnumName<FrictionCompensation> kFrictionCompensationNames[] = 
     {"integral", FrictionCompensation::integral},
     {"lugre", FrictionCompensation::lugre},
     {"friedland_park", FrictionCompensation::friedland_park},
+      {"feedforward", FrictionCompensation::feedforward},
+    {"karnopp", FrictionCompensation::karnopp},
+    {"dob", FrictionCompensation::dob},
 };
 
 enum class BacklashCompensation : std::uint8_t { observer = 0, none = 1 };
@@ -51,6 +63,9 @@ struct CompensationParams {
   IntegralParams<T> integral{};
   LugreObserverParams<T> lugre{};
   FriedlandParkParams<T> friedland_park{};
+  FeedforwardParams<T> feedforward{};
+  KarnoppParams<T> karnopp{};
+  DobParams<T> dob{};
 
   /// Something other than the paper's two observers.
   constexpr bool alternative() const noexcept {
@@ -61,7 +76,9 @@ struct CompensationParams {
 
 template <class V, class T>
 void describe(V& v, CompensationParams<T>& p) {
-  v.enumeration({"friction", "", "friction estimate: observer (the paper's (11)), none, integral, lugre, friedland_park"},
+  v.enumeration({"friction", "",
+                 "friction estimate: observer (the paper's (11)), none, integral, lugre, friedland_park, feedforward, "
+                 "karnopp, dob"},
                 p.friction,
                 kFrictionCompensationNames);
   v.enumeration({"backlash", "", "backlash estimate: observer (the paper's (35), (38)), none"}, p.backlash,
@@ -70,6 +87,9 @@ void describe(V& v, CompensationParams<T>& p) {
   v.table({"lugre", "LuGre-observer friction compensator (friction = lugre)"}, p.lugre);
   v.table({"friedland_park", "Friedland-Park Coulomb-friction observer (friction = friedland_park)"},
           p.friedland_park);
+  v.table({"feedforward", "friction feed-forward with a dead band (friction = feedforward)"}, p.feedforward);
+  v.table({"karnopp", "Karnopp stick/slip friction estimate (friction = karnopp)"}, p.karnopp);
+  v.table({"dob", "motor-side disturbance observer (friction = dob)"}, p.dob);
 }
 
 }  // namespace lash
