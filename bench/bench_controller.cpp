@@ -166,7 +166,10 @@ lash::ControllerParams<T> experiment_law() {
 // (configuration switches read at run time).
 // Mode: the standstill rule (lash/realtime/standstill.hpp); any mode but paper runs the generic copy
 // plus the rule (16384-count load encoder, 2 counts of hysteresis).
-template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper>
+// Backlash: the backlash slot of [compensation] (a backlash inverse runs the generic copy with the
+// alternative's terms).
+template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper,
+          lash::BacklashCompensation Backlash = lash::BacklashCompensation::observer>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
@@ -188,6 +191,7 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
     p.standstill.load_quantum = T(2.0 * 3.14159265358979323846 / 16384.0);
     p.standstill.position_hysteresis = T(2);
   }
+  p.compensation.backlash = Backlash;
   lash::RealtimeCompensator<T> comp;
   if (!comp.configure(p).ok()) {
     st.SkipWithError("configure failed");
@@ -251,7 +255,8 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
   st.SetLabel(std::string(sizeof(T) == 4 ? "float" : "double") + ", 1 kHz, " +
               (Tacho ? "measured velocities (generic configuration)" : "encoder positions only") +
               (OutParam ? ", into a reused Command" : ", Command returned by value") +
-              (Mode == lash::StandstillMode::paper ? "" : ", standstill mode (generic configuration)"));
+              (Mode == lash::StandstillMode::paper ? "" : ", standstill mode (generic configuration)") +
+              (Backlash == lash::BacklashCompensation::observer ? "" : ", backlash inverse (generic configuration)"));
 }
 #endif
 
@@ -362,5 +367,14 @@ BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode:
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::hysteresis>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/standstill-hysteresis")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+// The backlash inverses (backlash = inverse, smooth_inverse; lash/compensators/backlash_inverse.hpp).
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper,
+                                      lash::BacklashCompensation::inverse>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/backlash-inverse")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper,
+                                      lash::BacklashCompensation::smooth_inverse>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/backlash-smooth_inverse")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif

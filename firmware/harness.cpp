@@ -14,7 +14,8 @@
 // positions only (tracking loops 1000 / 300 rad/s), |U| <= 100 N m; the plant is integrated by explicit
 // Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s. Then the same regulation,
 // 2000 samples each, with the standstill modes dead_band, reference and hysteresis (2 counts) on
-// 16384-count encoders (positions rounded to whole counts); their checksums are summed.
+// 16384-count encoders (positions rounded to whole counts); their checksums are summed. Then the
+// backlash inverses (backlash = inverse and smooth_inverse), 2000 samples each, checksums summed.
 //
 // RLS: 3000 samples of y = a0 sign(v) + a2 v + offset + noise (a0 = 8, a2 = 16, offset = 0.7; per
 // direction a0_neg = 5, a2_neg = 12, no offset) at velocities and noise drawn from a 32-bit LCG (no libm
@@ -214,7 +215,8 @@ float quantize(float x, float q) {
   return q * static_cast<float>(static_cast<std::int32_t>(c + (c >= 0.0f ? 0.5f : -0.5f)));
 }
 
-RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quantum, int samples, bool via_fw_step) {
+RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quantum, int samples, bool via_fw_step,
+                             const lash::CompensationParams<float>& compensation = {}) {
   using T = float;
   constexpr int kSub = 5;
   constexpr T kTs = T(5e-4);
@@ -229,6 +231,7 @@ RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quan
   p.load_filter.bandwidth = T(300);
   p.U_max = T(100);
   p.standstill = st;
+  p.compensation = compensation;
 
   static lash::RealtimeCompensator<T> comp;  // static: no large stack frame on small targets
   RegulationRun run;
@@ -362,7 +365,34 @@ extern "C" int lash_fw_main() {
   r.put_int(sym.converged && dir.converged ? 1 : 0);
   r.put("\n");
   out(r.buf);
-  return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged)
+
+  // The backlash inverses (backlash = inverse, smooth_inverse), friction observer, ideal encoders,
+  // 2000 samples each; their checksums are summed.
+  float inverse_sum = 0.0f;
+  int inverse_other = 0;
+  bool inverse_finite = true;
+  const lash::BacklashCompensation inverses[] = {lash::BacklashCompensation::inverse,
+                                                 lash::BacklashCompensation::smooth_inverse};
+  for (const lash::BacklashCompensation kind : inverses) {
+    lash::CompensationParams<float> cp;
+    cp.backlash = kind;
+    const RegulationRun ri = run_regulation(lash::StandstillParams<float>{}, 0.0f, 2000, false, cp);
+    if (!ri.configured) return 1;
+    inverse_sum += ri.checksum;
+    inverse_other += ri.n_other;
+    inverse_finite = inverse_finite && ri.checksum == ri.checksum && ri.theta_s == ri.theta_s;
+  }
+  Line bi;
+  bi.put("lash-fw-backlash-inverse kinds=2 inverse_sum=");
+  bi.put_fixed(inverse_sum);
+  bi.put(" inverse_hex=");
+  bi.put_hex(bits(inverse_sum));
+  bi.put(" other=");
+  bi.put_int(inverse_other);
+  bi.put("\n");
+  out(bi.buf);
+  return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged &&
+          inverse_finite && inverse_other == 0)
              ? 0
              : 1;
 }

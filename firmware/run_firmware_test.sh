@@ -127,19 +127,25 @@ qemu)
     exit 1
   fi
   echo "MATCH: RLS estimates bit-identical on Cortex-M4F (qemu) and host (theta_hex $trls)"
-  # The standstill modes: the same libm calls as the default run, so the same tolerance.
-  ts=$(get standstill_hex "$target") hs=$(get standstill_hex "$hostline")
-  if [[ -n "$ts" && "$ts" == "$hs" ]]; then
-    echo "MATCH: standstill-mode checksum bit-identical on Cortex-M4F (qemu) and host ($ts)"
-  else
-    tsum=$(get standstill_sum "$target") hsum=$(get standstill_sum "$hostline")
-    if [[ -n "$tsum" ]] && awk -v a="$tsum" -v b="$hsum" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
-      echo "MATCH: standstill-mode checksum within 1e-4 relative (target $tsum, host $hsum; bits $ts vs $hs)"
-    else
-      echo "FAIL: standstill-mode checksums differ (target $tsum $ts, host $hsum $hs)"
-      exit 1
+  # The standstill modes and the backlash inverses: the same libm calls as the default run, so the
+  # same tolerance. same_sum LABEL KEY: bit-identical KEY_hex, or KEY_sum within 1e-4 relative.
+  same_sum() {
+    local th hh tsum hsum
+    th=$(get "$2_hex" "$target") hh=$(get "$2_hex" "$hostline")
+    if [[ -n "$th" && "$th" == "$hh" ]]; then
+      echo "MATCH: $1 checksum bit-identical on Cortex-M4F (qemu) and host ($th)"
+      return 0
     fi
-  fi
+    tsum=$(get "$2_sum" "$target") hsum=$(get "$2_sum" "$hostline")
+    if [[ -n "$tsum" ]] && awk -v a="$tsum" -v b="$hsum" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
+      echo "MATCH: $1 checksum within 1e-4 relative (target $tsum, host $hsum; bits $th vs $hh)"
+      return 0
+    fi
+    echo "FAIL: $1 checksums differ (target $tsum $th, host $hsum $hh)"
+    exit 1
+  }
+  same_sum standstill-mode standstill
+  same_sum backlash-inverse inverse
   tb=$(get bits "$target") hb=$(get bits "$hostline")
   if [[ -n "$tb" && "$tb" == "$hb" ]]; then
     echo "MATCH: float checksum bit-identical on Cortex-M4F (qemu) and host ($tb)"

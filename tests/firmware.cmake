@@ -39,7 +39,7 @@ target_compile_options(lash_fw_harness_host PRIVATE -ffreestanding -fno-exceptio
                        -Wall -Wextra -Wdouble-promotion -Wconversion -Werror)
 add_test(NAME firmware.host_harness COMMAND lash_fw_harness_host)
 set_tests_properties(firmware.host_harness PROPERTIES PASS_REGULAR_EXPRESSION
-                     "lash-fw steps=4000 [^\n]* other=0\nlash-fw-standstill modes=3 [^\n]* other=0\nlash-fw-rls samples=6000 [^\n]* converged=1")
+                     "lash-fw steps=4000 [^\n]* other=0\nlash-fw-standstill modes=3 [^\n]* other=0\nlash-fw-rls samples=6000 [^\n]* converged=1\nlash-fw-backlash-inverse kinds=2 [^\n]* other=0")
 
 set(LASH_FW_OUT ${CMAKE_CURRENT_BINARY_DIR}/firmware)
 add_test(NAME firmware.cortex_m4f_build

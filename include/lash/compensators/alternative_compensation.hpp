@@ -9,7 +9,9 @@
 // update() are noexcept, allocation-free and O(1). C++17 (firmware-safe core).
 #include "lash/compensators/compensation.hpp"
 #include "lash/compensators/compensation_params.hpp"
+#include "lash/compensators/backlash_inverse.hpp"
 #include "lash/compensators/integral_action.hpp"
+#include "lash/compensators/smooth_backlash_inverse.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
@@ -36,6 +38,14 @@ class AlternativeCompensation {
         break;
     }
     switch (p.backlash) {
+      case BacklashCompensation::inverse:
+        e = inverse_.configure(p.inverse, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.inverse));
+        break;
+      case BacklashCompensation::smooth_inverse:
+        e = smooth_inverse_.configure(p.smooth_inverse, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.smooth_inverse));
+        break;
       case BacklashCompensation::observer:
       case BacklashCompensation::none:
         break;
@@ -52,24 +62,34 @@ class AlternativeCompensation {
 
   void reset(const CompensationInputs<T>& in) noexcept {
     if (p_.friction == FrictionCompensation::integral) integral_.reset(in);
+    if (p_.backlash == BacklashCompensation::inverse) inverse_.reset(in);
+    if (p_.backlash == BacklashCompensation::smooth_inverse) smooth_inverse_.reset(in);
   }
 
   /// This sample's contribution of both methods (fields a method does not set stay 0).
   void terms(const CompensationInputs<T>& in, CompensationTerms<T>& out) const noexcept {
     out = CompensationTerms<T>{};
     if (p_.friction == FrictionCompensation::integral) integral_.terms(in, out);
+    if (p_.backlash == BacklashCompensation::inverse) inverse_.terms(in, out);
+    if (p_.backlash == BacklashCompensation::smooth_inverse) smooth_inverse_.terms(in, out);
   }
 
   /// Advance both methods over Ts with the command U applied this sample.
   void update(const CompensationInputs<T>& in, T U) noexcept {
     if (p_.friction == FrictionCompensation::integral) integral_.update(in, U);
+    if (p_.backlash == BacklashCompensation::inverse) inverse_.update(in, U);
+    if (p_.backlash == BacklashCompensation::smooth_inverse) smooth_inverse_.update(in, U);
   }
 
   const IntegralAction<T>& integral() const noexcept { return integral_; }
+  const BacklashInverse<T>& inverse() const noexcept { return inverse_; }
+  const SmoothBacklashInverse<T>& smooth_inverse() const noexcept { return smooth_inverse_; }
 
  private:
   Params p_{};
   IntegralAction<T> integral_{};
+  BacklashInverse<T> inverse_{};
+  SmoothBacklashInverse<T> smooth_inverse_{};
 };
 
 }  // namespace lash

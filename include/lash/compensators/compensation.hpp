@@ -28,6 +28,8 @@ struct CompensationInputs {
   T theta_sd = T(0), dtheta_sd = T(0), ddtheta_sd = T(0);  ///< reference sample
   T z = T(0);                         ///< link-torque proxy K (theta_e - N0 theta_s) [N m]
   T U_prev = T(0);                    ///< torque commanded over the previous sample [N m]
+  T theta_eref = T(0), dtheta_eref = T(0);  ///< the cascade's motor-side reference and its rate, before
+                                            ///< any offset (docs/model.md §5.4) [rad, rad/s]
 };
 
 template <typename T>

@@ -7,6 +7,8 @@
 //              "integral"  integral action on e_s: the PID cascade (IntegralAction, integral_action.hpp)
 //   backlash = "observer"  the paper's disturbing-torque estimate (35) with the j0_hat observer (38) (default)
 //              "none"      no backlash estimate (w_hat = 0)
+//              "inverse"   Tao-Kokotovic backlash inverse on theta_eref (BacklashInverse, backlash_inverse.hpp)
+//              "smooth_inverse"  smooth inverse b tanh(kappa tau) (SmoothBacklashInverse, smooth_backlash_inverse.hpp)
 // Each method's parameters are in the table of its name ([compensation.integral]). The alternatives
 // act only when the law runs with its observers (controller.mode = "compensated"); "observer" for
 // both is the paper's law exactly.
@@ -14,7 +16,9 @@
 // C++17, plain aggregates (firmware-safe core).
 #include <cstdint>
 
+#include "lash/compensators/backlash_inverse.hpp"
 #include "lash/compensators/integral_action.hpp"
+#include "lash/compensators/smooth_backlash_inverse.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
 
@@ -26,15 +30,20 @@ constexpr schema::EnumName<FrictionCompensation> kFrictionCompensationNames[] = 
     {"none", FrictionCompensation::none},
     {"integral", FrictionCompensation::integral}};
 
-enum class BacklashCompensation : std::uint8_t { observer = 0, none = 1 };
+enum class BacklashCompensation : std::uint8_t { observer = 0, none = 1, inverse = 2, smooth_inverse = 3 };
 constexpr schema::EnumName<BacklashCompensation> kBacklashCompensationNames[] = {
-    {"observer", BacklashCompensation::observer}, {"none", BacklashCompensation::none}};
+    {"observer", BacklashCompensation::observer},
+    {"none", BacklashCompensation::none},
+    {"inverse", BacklashCompensation::inverse},
+    {"smooth_inverse", BacklashCompensation::smooth_inverse}};
 
 template <typename T>
 struct CompensationParams {
   FrictionCompensation friction = FrictionCompensation::observer;
   BacklashCompensation backlash = BacklashCompensation::observer;
   IntegralParams<T> integral{};
+  BacklashInverseParams<T> inverse{};
+  SmoothBacklashInverseParams<T> smooth_inverse{};
 
   /// Something other than the paper's two observers.
   constexpr bool alternative() const noexcept {
@@ -47,9 +56,12 @@ template <class V, class T>
 void describe(V& v, CompensationParams<T>& p) {
   v.enumeration({"friction", "", "friction estimate: observer (the paper's (11)), none, integral"}, p.friction,
                 kFrictionCompensationNames);
-  v.enumeration({"backlash", "", "backlash estimate: observer (the paper's (35), (38)), none"}, p.backlash,
+  v.enumeration({"backlash", "", "backlash estimate: observer (the paper's (35), (38)), none, inverse, smooth_inverse"}, p.backlash,
                 kBacklashCompensationNames);
   v.table({"integral", "integral action on the load error (friction = integral)"}, p.integral);
+  v.table({"inverse", "Tao-Kokotovic backlash inverse on the motor reference (backlash = inverse)"}, p.inverse);
+  v.table({"smooth_inverse", "smooth backlash inverse on the motor reference (backlash = smooth_inverse)"},
+          p.smooth_inverse);
 }
 
 }  // namespace lash

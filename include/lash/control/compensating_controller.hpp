@@ -234,33 +234,23 @@ class CompensatingController {
                                      State& dx) const noexcept {
     const Gains<T>& g = p_.gains;
     const NominalModel<T>& m = p_.model;
-    const T s_out = p_.outer_loop_sign;
 
-    // Load errors and the acceleration the law uses.
-    out.e_s = in.theta_s - ref.theta_sd;
-    out.de_s = in.dtheta_s - ref.dtheta_sd;
+    // Load errors, the acceleration the law uses, z_f, z_f', the outer loop (32), theta_eref.
+    motor_reference(sw, x, in, ref, out);
     const T a_filt = p_.filters.omega_a * (in.dtheta_s - x[ControllerIndex::accel]);
-    out.ddtheta_s = sw.accel_filter ? a_filt : in.ddtheta_s;
-    out.dde_s = out.ddtheta_s - ref.ddtheta_sd;
 
     // Observers and z_d (27).
     compute_zd(sw, x, ref, nl, out);
 
     // z_d derivative filter.
     if (sw.pure_pd) {
-      out.z_f = out.dz_f = out.ddz_f = T(0);
+      out.ddz_f = T(0);
       out.z_d = T(0);
     } else {
-      out.z_f = x[ControllerIndex::z_f];
-      out.dz_f = x[ControllerIndex::dz_f];
       out.ddz_f = wf2_ * (out.z_d - out.z_f) - two_zeta_wf_ * out.dz_f;
     }
 
-    // Outer loop (32) and motor-side reference (§5.4).
-    out.theta_ed = s_out * (g.KD2 * out.de_s + g.KP2 * out.e_s);
-    out.dtheta_ed = s_out * (g.KD2 * out.dde_s + g.KP2 * out.de_s);
-    out.theta_eref = m.N0 * ref.theta_sd + out.z_f * inv_K_ + out.theta_ed;
-    out.dtheta_eref = m.N0 * ref.dtheta_sd + out.dz_f * inv_K_ + out.dtheta_ed;
+    // An alternative compensator's offset of the motor-side reference.
     if (sw.extra_terms) {
       out.theta_eref += nl.ext.theta_e_offset;
       out.dtheta_eref += nl.ext.dtheta_e_offset;
@@ -299,6 +289,33 @@ class CompensatingController {
       dx[ControllerIndex::dz_f] = out.ddz_f;
     }
     dx[ControllerIndex::accel] = a_filt;
+  }
+
+  /// The part of an evaluation that needs neither the observers nor z_d: the load errors e_s, e_s',
+  /// e_s'' with the acceleration the law uses, z_f and z_f' from the state (0 in pure_pd), the outer
+  /// loop (32) and the motor-side reference theta_eref, theta_eref' of docs/model.md §5.4 without any
+  /// alternative's offset. evaluate() starts with it; a backlash inverse reads the reference from it.
+  template <typename S>
+  LASH_CC_FORCE_INLINE void motor_reference(const S& sw, const State& x, const ControllerInput<T>& in,
+                                            const ReferenceSample<T>& ref, ControllerOutput<T>& out) const noexcept {
+    const Gains<T>& g = p_.gains;
+    const NominalModel<T>& m = p_.model;
+    const T s_out = p_.outer_loop_sign;
+    out.e_s = in.theta_s - ref.theta_sd;
+    out.de_s = in.dtheta_s - ref.dtheta_sd;
+    const T a_filt = p_.filters.omega_a * (in.dtheta_s - x[ControllerIndex::accel]);
+    out.ddtheta_s = sw.accel_filter ? a_filt : in.ddtheta_s;
+    out.dde_s = out.ddtheta_s - ref.ddtheta_sd;
+    if (sw.pure_pd) {
+      out.z_f = out.dz_f = T(0);
+    } else {
+      out.z_f = x[ControllerIndex::z_f];
+      out.dz_f = x[ControllerIndex::dz_f];
+    }
+    out.theta_ed = s_out * (g.KD2 * out.de_s + g.KP2 * out.e_s);
+    out.dtheta_ed = s_out * (g.KD2 * out.dde_s + g.KP2 * out.de_s);
+    out.theta_eref = m.N0 * ref.theta_sd + out.z_f * inv_K_ + out.theta_ed;
+    out.dtheta_eref = m.N0 * ref.dtheta_sd + out.dz_f * inv_K_ + out.dtheta_ed;
   }
 
   /// Sigmoid steepness c_hat used by the disturbing-torque observer (docs/model.md §4.2).

@@ -353,16 +353,18 @@ class RealtimeCompensator {
   CompensationInputs<T> compensation_inputs(const ControllerInput<T>& in, const ReferenceSample<T>& ref) const
       noexcept {
     const NominalModel<T>& m = p_.law.model;
+    ControllerOutput<T> o;  // the law's errors and motor-side reference (before any offset) at this sample
+    law_.motor_reference(law_.switches(), x_, in, ref, o);
     CompensationInputs<T> ci;
     ci.theta_e = in.theta_e;
     ci.dtheta_e = in.dtheta_e;
     ci.theta_s = in.theta_s;
     ci.dtheta_s = in.dtheta_s;
-    ci.ddtheta_s = p_.law.accel_source == AccelSource::filter
-                       ? p_.law.filters.omega_a * (in.dtheta_s - x_[ControllerIndex::accel])
-                       : in.ddtheta_s;
-    ci.e_s = in.theta_s - ref.theta_sd;
-    ci.de_s = in.dtheta_s - ref.dtheta_sd;
+    ci.ddtheta_s = o.ddtheta_s;
+    ci.e_s = o.e_s;
+    ci.de_s = o.de_s;
+    ci.theta_eref = o.theta_eref;
+    ci.dtheta_eref = o.dtheta_eref;
     ci.theta_sd = ref.theta_sd;
     ci.dtheta_sd = ref.dtheta_sd;
     ci.ddtheta_sd = ref.ddtheta_sd;
