@@ -46,8 +46,8 @@ TEST(BacklashInverseClosedLoop, PhysicalGapTheInverseBeatsTheObserver) {
   EXPECT_LT(inv, 0.2 * none);
   EXPECT_LT(inv, 0.1 * paper);
   EXPECT_LT(inv_f, 0.2 * paper);
-  // The smooth inverse leaves the band b (1 - tanh(kappa |tau|)) of the gap uncrossed: its static
-  // error is above the switching inverse's at the default kappa and shrinks as kappa grows.
+  // The smooth inverse: its static error is above the switching inverse's at the default kappa and
+  // shrinks towards it (and below) as kappa grows and the blend approaches the switch.
   double previous = 1e9;
   for (double kappa : {1.0, 10.0, 100.0}) {  // 0.0040, 0.0029, 0.0016 rad
     sc.compensation.smooth_inverse.kappa = kappa;

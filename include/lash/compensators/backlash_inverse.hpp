@@ -34,9 +34,7 @@ struct BacklashInverseParams {
 
 template <class V, class T>
 void describe(V& v, BacklashInverseParams<T>& p) {
-  v.number({"gap", "rad", "gap half-width b on the motor side", schema::nonnegative(),
-            "0 = 4 j0 of the nominal model (the sigmoid's far-field offset)"},
-           p.gap);
+  v.number(fields::inverse_gap, p.gap);
   v.number({"hysteresis", "N m", "switching band of the requested link torque", schema::nonnegative(),
             "0 = switch on its sign"},
            p.hysteresis);

@@ -18,6 +18,7 @@
 // C++17, noexcept, no allocation (firmware-safe core).
 #include "lash/compensators/compensation.hpp"
 #include "lash/control/controller_params.hpp"
+#include "lash/core/schema.hpp"
 
 namespace lash {
 
@@ -26,6 +27,12 @@ template <typename T>
 constexpr T backlash_gap(T gap, const NominalModel<T>& m) noexcept {
   return gap > T(0) ? gap : T(4) * m.j0;
 }
+
+namespace fields {
+/// The `gap` key of both inverses' tables.
+inline constexpr schema::Field inverse_gap{"gap", "rad", "gap half-width b on the motor side", schema::nonnegative(),
+                                           "0 = 4 j0 of the nominal model, the sigmoid's far-field offset"};
+}  // namespace fields
 
 /// The requested link torque tau = K (theta_eref - N0 theta_s) [N m].
 template <typename T>

@@ -36,9 +36,7 @@ struct SmoothBacklashInverseParams {
 
 template <class V, class T>
 void describe(V& v, SmoothBacklashInverseParams<T>& p) {
-  v.number({"gap", "rad", "gap half-width b on the motor side", schema::nonnegative(),
-            "0 = 4 j0 of the nominal model (the sigmoid's far-field offset)"},
-           p.gap);
+  v.number(fields::inverse_gap, p.gap);
   v.number({"kappa", "1/(N m)", "steepness of the blend b tanh(kappa tau) in the requested link torque",
             schema::positive()},
            p.kappa);

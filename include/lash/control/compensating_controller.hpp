@@ -291,13 +291,19 @@ class CompensatingController {
     dx[ControllerIndex::accel] = a_filt;
   }
 
+  /// The signals of motor_reference() (the fields of ControllerOutput with the same names).
+  struct MotorReference {
+    T e_s = T(0), de_s = T(0), ddtheta_s = T(0), dde_s = T(0), z_f = T(0), dz_f = T(0);
+    T theta_ed = T(0), dtheta_ed = T(0), theta_eref = T(0), dtheta_eref = T(0);
+  };
   /// The part of an evaluation that needs neither the observers nor z_d: the load errors e_s, e_s',
   /// e_s'' with the acceleration the law uses, z_f and z_f' from the state (0 in pure_pd), the outer
   /// loop (32) and the motor-side reference theta_eref, theta_eref' of docs/model.md §5.4 without any
-  /// alternative's offset. evaluate() starts with it; a backlash inverse reads the reference from it.
-  template <typename S>
+  /// alternative's offset, into `out` (a ControllerOutput or a MotorReference). evaluate() starts with
+  /// it; a backlash inverse reads the reference from it.
+  template <typename S, typename Out>
   LASH_CC_FORCE_INLINE void motor_reference(const S& sw, const State& x, const ControllerInput<T>& in,
-                                            const ReferenceSample<T>& ref, ControllerOutput<T>& out) const noexcept {
+                                            const ReferenceSample<T>& ref, Out& out) const noexcept {
     const Gains<T>& g = p_.gains;
     const NominalModel<T>& m = p_.model;
     const T s_out = p_.outer_loop_sign;

@@ -353,7 +353,7 @@ class RealtimeCompensator {
   CompensationInputs<T> compensation_inputs(const ControllerInput<T>& in, const ReferenceSample<T>& ref) const
       noexcept {
     const NominalModel<T>& m = p_.law.model;
-    ControllerOutput<T> o;  // the law's errors and motor-side reference (before any offset) at this sample
+    typename Law::MotorReference o;  // the law's errors and motor-side reference (before any offset)
     law_.motor_reference(law_.switches(), x_, in, ref, o);
     CompensationInputs<T> ci;
     ci.theta_e = in.theta_e;
