@@ -56,8 +56,8 @@ template <class V, class T>
 void describe(V& v, CompensationParams<T>& p) {
   v.enumeration({"friction", "", "friction estimate: observer (the paper's (11)), none, integral"}, p.friction,
                 kFrictionCompensationNames);
-  v.enumeration({"backlash", "", "backlash estimate: observer (the paper's (35), (38)), none, inverse, smooth_inverse"}, p.backlash,
-                kBacklashCompensationNames);
+  v.enumeration({"backlash", "", "backlash estimate: observer (the paper's (35), (38)), none, inverse, smooth_inverse"},
+                p.backlash, kBacklashCompensationNames);
   v.table({"integral", "integral action on the load error (friction = integral)"}, p.integral);
   v.table({"inverse", "Tao-Kokotovic backlash inverse on the motor reference (backlash = inverse)"}, p.inverse);
   v.table({"smooth_inverse", "smooth backlash inverse on the motor reference (backlash = smooth_inverse)"},
