@@ -171,9 +171,12 @@ lash::ControllerParams<T> experiment_law() {
 // and a switching sigma-modification (every bounded option on). Both run the generic copy.
 // Fric: the friction slot (lash/compensators/compensation_params.hpp); anything but observer runs the
 // generic copy with that method's terms() and update() (its default parameters).
+// Backlash: the backlash slot of [compensation] (a backlash inverse runs the generic copy with the
+// alternative's terms).
 enum class J0Bench { paper, projected, integral };
 template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper,
-          J0Bench J0 = J0Bench::paper, lash::FrictionCompensation Fric = lash::FrictionCompensation::observer>
+          J0Bench J0 = J0Bench::paper, lash::FrictionCompensation Fric = lash::FrictionCompensation::observer,
+          lash::BacklashCompensation Backlash = lash::BacklashCompensation::observer>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
   std::vector<lash::Measurement<T>> meas(states.size());
@@ -208,6 +211,7 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
     }
   }
   p.compensation.friction = Fric;
+  p.compensation.backlash = Backlash;
   lash::RealtimeCompensator<T> comp;
   if (!comp.configure(p).ok()) {
     st.SkipWithError("configure failed");
@@ -275,10 +279,11 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
               (J0 == J0Bench::paper ? ""
                                     : (J0 == J0Bench::projected ? ", j0_hat projected (generic configuration)"
                                                                 : ", j0_hat integral form, projected, switching sigma "
-                                                                  "(generic configuration)"))) +
+                                                                  "(generic configuration)")) +
               (Fric == lash::FrictionCompensation::observer
-                   ? ""
-                   : std::string(", friction = ") + lash::schema::name_of(lash::kFrictionCompensationNames, Fric)));
+                   ? std::string()
+                   : std::string(", friction = ") + lash::schema::name_of(lash::kFrictionCompensationNames, Fric)) +
+              (Backlash == lash::BacklashCompensation::observer ? "" : ", backlash inverse (generic configuration)"));
 }
 #endif
 
@@ -423,5 +428,13 @@ BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode:
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::dob>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-dob")
+// The backlash inverses (backlash = inverse, smooth_inverse; lash/compensators/backlash_inverse.hpp).
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper,
+                                      lash::FrictionCompensation::observer, lash::BacklashCompensation::inverse>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/backlash-inverse")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper,
+                                      lash::FrictionCompensation::observer, lash::BacklashCompensation::smooth_inverse>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/backlash-smooth_inverse")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif

@@ -17,7 +17,8 @@
 // 16384-count encoders (positions rounded to whole counts); their checksums are summed. Then the
 // friction slot's alternatives lugre and friedland_park (lash/compensators/), 2000 samples each, and the
 // drive-firmware friction methods (friction = feedforward from the measured velocity, karnopp, dob;
-// 2000 samples each, lash-fw-drive line).
+// 2000 samples each, lash-fw-drive line), and the backlash inverses (backlash = inverse and smooth_inverse),
+// 2000 samples each, checksums summed.
 //
 // RLS: 3000 samples of y = a0 sign(v) + a2 v + offset + noise (a0 = 8, a2 = 16, offset = 0.7; per
 // direction a0_neg = 5, a2_neg = 12, no offset) at velocities and noise drawn from a 32-bit LCG (no libm
@@ -427,8 +428,35 @@ extern "C" int lash_fw_main() {
   dl.put_int(drive_other);
   dl.put("\n");
   out(dl.buf);
+
+  // The backlash inverses (backlash = inverse, smooth_inverse), friction observer, ideal encoders,
+  // 2000 samples each; their checksums are summed.
+  float inverse_sum = 0.0f;
+  int inverse_other = 0;
+  bool inverse_finite = true;
+  const lash::BacklashCompensation inverses[] = {lash::BacklashCompensation::inverse,
+                                                 lash::BacklashCompensation::smooth_inverse};
+  for (const lash::BacklashCompensation kind : inverses) {
+    lash::CompensationParams<float> cp;
+    cp.backlash = kind;
+    const RegulationRun ri = run_regulation(lash::StandstillParams<float>{}, 0.0f, 2000, false, cp);
+    if (!ri.configured) return 1;
+    inverse_sum += ri.checksum;
+    inverse_other += ri.n_other;
+    inverse_finite = inverse_finite && ri.checksum == ri.checksum && ri.theta_s == ri.theta_s;
+  }
+  Line bi;
+  bi.put("lash-fw-backlash-inverse kinds=2 inverse_sum=");
+  bi.put_fixed(inverse_sum);
+  bi.put(" inverse_hex=");
+  bi.put_hex(bits(inverse_sum));
+  bi.put(" other=");
+  bi.put_int(inverse_other);
+  bi.put("\n");
+  out(bi.buf);
   return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged &&
-          friction_finite && friction_other == 0 && drive_finite && drive_other == 0)
+          friction_finite && friction_other == 0 && drive_finite && drive_other == 0 &&
+          inverse_finite && inverse_other == 0)
              ? 0
              : 1;
 }

@@ -7,6 +7,7 @@
 //
 // Real-time: configure() is noexcept and allocation-free (validation included); reset(), terms() and
 // update() are noexcept, allocation-free and O(1). C++17 (firmware-safe core).
+#include "lash/compensators/backlash_inverse.hpp"
 #include "lash/compensators/compensation.hpp"
 #include "lash/compensators/compensation_params.hpp"
 #include "lash/compensators/disturbance_observer.hpp"
@@ -15,6 +16,7 @@
 #include "lash/compensators/integral_action.hpp"
 #include "lash/compensators/karnopp_compensator.hpp"
 #include "lash/compensators/lugre_observer.hpp"
+#include "lash/compensators/smooth_backlash_inverse.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/core/param_error.hpp"
 #include "lash/core/schema.hpp"
@@ -61,6 +63,14 @@ class AlternativeCompensation {
         break;
     }
     switch (p.backlash) {
+      case BacklashCompensation::inverse:
+        e = inverse_.configure(p.inverse, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.inverse));
+        break;
+      case BacklashCompensation::smooth_inverse:
+        e = smooth_inverse_.configure(p.smooth_inverse, Ts, model);
+        if (!e.ok()) return e.prepend(schema::key_of(p_, p_.smooth_inverse));
+        break;
       case BacklashCompensation::observer:
       case BacklashCompensation::none:
         break;
@@ -86,6 +96,8 @@ class AlternativeCompensation {
       case FrictionCompensation::observer:
       case FrictionCompensation::none: break;
     }
+    if (p_.backlash == BacklashCompensation::inverse) inverse_.reset(in);
+    if (p_.backlash == BacklashCompensation::smooth_inverse) smooth_inverse_.reset(in);
   }
 
   /// This sample's contribution of both methods (fields a method does not set stay 0).
@@ -101,6 +113,8 @@ class AlternativeCompensation {
       case FrictionCompensation::observer:
       case FrictionCompensation::none: break;
     }
+    if (p_.backlash == BacklashCompensation::inverse) inverse_.terms(in, out);
+    if (p_.backlash == BacklashCompensation::smooth_inverse) smooth_inverse_.terms(in, out);
   }
 
   /// Advance both methods over Ts with the command U applied this sample.
@@ -115,6 +129,8 @@ class AlternativeCompensation {
       case FrictionCompensation::observer:
       case FrictionCompensation::none: break;
     }
+    if (p_.backlash == BacklashCompensation::inverse) inverse_.update(in, U);
+    if (p_.backlash == BacklashCompensation::smooth_inverse) smooth_inverse_.update(in, U);
   }
 
   const IntegralAction<T>& integral() const noexcept { return integral_; }
@@ -123,6 +139,8 @@ class AlternativeCompensation {
   const FrictionFeedforward<T>& feedforward() const noexcept { return feedforward_; }
   const KarnoppCompensator<T>& karnopp() const noexcept { return karnopp_; }
   const DisturbanceObserver<T>& dob() const noexcept { return dob_; }
+  const BacklashInverse<T>& inverse() const noexcept { return inverse_; }
+  const SmoothBacklashInverse<T>& smooth_inverse() const noexcept { return smooth_inverse_; }
 
  private:
   Params p_{};
@@ -132,6 +150,8 @@ class AlternativeCompensation {
   FrictionFeedforward<T> feedforward_{};
   KarnoppCompensator<T> karnopp_{};
   DisturbanceObserver<T> dob_{};
+  BacklashInverse<T> inverse_{};
+  SmoothBacklashInverse<T> smooth_inverse_{};
 };
 
 }  // namespace lash
