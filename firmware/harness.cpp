@@ -285,8 +285,9 @@ extern "C" int lash_fw_main() {
 #ifndef LASH_FW_COST_FRICTION
 #define LASH_FW_COST_FRICTION observer
 #endif
-  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true,
-                                           lash::FrictionCompensation::LASH_FW_COST_FRICTION);
+  lash::CompensationParams<float> cost_config;
+  cost_config.friction = lash::FrictionCompensation::LASH_FW_COST_FRICTION;
+  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true, cost_config);
   if (!reg.configured) return 1;
   const float checksum = reg.checksum;
   const int n_ok = reg.n_ok, n_sat = reg.n_sat, n_other = reg.n_other;

@@ -40,6 +40,20 @@ PY="${LASH_TEST_PYTHON:-/usr/bin/python3}"
 # subshell, which takes the signal instead), and its pid is CMD's after the exec.
 WITH_SIGINT=("$PY" -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], sys.argv[1:])')
 
+# wait_for_handler PID: wait (at most 60 s) until process PID catches SIGINT (bit 2 of SigCgt in
+# /proc/PID/status), i.e. lash has installed its handlers; a signal sent before that, while the
+# launcher still ignores it, would be lost. Returns 1 if PID ends first or the wait times out.
+wait_for_handler() {
+  local i cgt
+  for ((i = 0; i < 600; ++i)); do
+    cgt=$(awk '/^SigCgt:/ { print $2 }' "/proc/$1/status" 2>/dev/null) || return 1
+    [ -n "$cgt" ] || return 1
+    (( (16#$cgt & 2) != 0 )) && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
 TMP="$(mktemp -d "${TMPDIR:-/tmp}/lash_cli_test.XXXXXX")" || { echo "FAIL: mktemp -d"; exit 1; }
 if [ -n "${KEEP_TMP:-}" ]; then echo "keeping $TMP"; else trap 'rm -rf "$TMP"' EXIT; fi
 export MPLCONFIGDIR="$TMP/mplconfig"

@@ -15,6 +15,7 @@ interrupt() {
   shift 3
   "${WITH_SIGINT[@]}" "$LASH" "$@" >"$TMP/stdout" 2>"$TMP/stderr" &  # lib.sh: SIGINT not inherited as ignored
   local pid=$!
+  wait_for_handler "$pid"  # the launcher has exec'd lash and lash has its handlers (a loaded machine is slow)
   sleep "$delay"
   ALIVE=0
   kill -0 "$pid" 2>/dev/null && ALIVE=1
