@@ -135,7 +135,8 @@ def test_configure_params_and_errors():
     p = c.params
     assert p["sample_period"] == 1e-3 and p["velocity"] == "estimated" and p["U_max"] == float("inf")
     assert p["law"]["gains"]["KP1"] == lash.Scenario().get("controller.gains.KP1")
-    assert lash.RealtimeCompensator(p).params == p  # round trip
+    # round trip (NaN = "the nominal model" in [compensation.*] compares by its text: nan != nan)
+    assert repr(lash.RealtimeCompensator(p).params) == repr(p)
     c.configure({"U_max": 3.0, "law": {"gains": {"KP1": 2.0}}})
     assert c.params["U_max"] == 3.0 and c.params["law"]["gains"]["KP1"] == 2.0 and c.params["sample_period"] == 1e-3
     before = c.params
@@ -157,7 +158,7 @@ def test_configure_params_and_errors():
             c.configure(params)
         with pytest.raises(lash.ConfigError, match=msg):
             lash.RealtimeCompensator(params)
-        assert c.params == before and c.configured
+        assert repr(c.params) == repr(before) and c.configured
     with pytest.raises(lash.ConfigError, match=r"^sample_period: needed"):
         lash.RealtimeCompensator.from_scenario(lash.Scenario.shipped("paper-experiment"))
     assert lash.RealtimeCompensator.from_scenario(lash.Scenario.shipped("paper-experiment"), sample_period=1e-3).default_profile is False

@@ -23,15 +23,17 @@ SHIPPED = sorted(os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.
 def parameters(sc):
     d = sc.to_dict()
     del d["preset"], d["runs"]
-    return d
+    return as_run_json(d)  # comparable: NaN (a coefficient left to the nominal model) as its text
 
 
 def as_run_json(d):
-    """A to_dict() as run.json writes it: JSON has no infinity, the writer gives its text "inf"."""
+    """A to_dict() as run.json writes it: JSON has no infinity or NaN, the writer gives its text "inf", "nan"."""
     if isinstance(d, dict):
         return {k: as_run_json(v) for k, v in d.items()}
     if isinstance(d, float) and d in (float("inf"), float("-inf")):
         return "inf" if d > 0 else "-inf"
+    if isinstance(d, float) and d != d:  # a coefficient left to the nominal model ([compensation.*])
+        return "nan"
     return d
 
 
@@ -57,7 +59,7 @@ def test_round_trips(name):
     text = open(scenario_path(name)).read()
     assert lash.Scenario.from_string(text, source=scenario_path(name)) == sc
     assert lash.Scenario.from_dict(sc.to_dict()) == sc
-    assert lash.Scenario.from_dict(sc.to_dict()).to_dict() == sc.to_dict()
+    assert as_run_json(lash.Scenario.from_dict(sc.to_dict()).to_dict()) == as_run_json(sc.to_dict())
     assert parameters(lash.Scenario.from_string(sc.to_toml())) == parameters(sc)
     assert pickle.loads(pickle.dumps(sc)) == sc
     assert lash.Scenario.shipped(name) == sc
@@ -91,7 +93,7 @@ def test_set_changes_exactly_the_key():
     # The controller's nominal model follows the plant where the file does not set it (as in a file).
     assert after["controller"]["model"]["j0"] == 0.25
     after["plant"]["backlash"]["j0"] = after["controller"]["model"]["j0"] = before["plant"]["backlash"]["j0"]
-    assert after == before
+    assert as_run_json(after) == as_run_json(before)
     assert sc.set("controller.model.j0", 0.3).get("plant.backlash.j0") == 0.25
     # Chaining, each type, nested dicts, update().
     sc.set("simulation.integrator", "auto").set("simulation.decimation", 4).set("controller.backlash_observer.projection", True)
@@ -140,7 +142,7 @@ def test_errors_are_the_cli_messages(cli, tmp_path, key, value, cli_value):
     assert rc == 2
     assert err.strip() == "lash: error: " + str(e.value)
     assert e.value.key and str(e.value).startswith(e.value.key + ":")
-    assert sc.to_dict() == before  # unchanged
+    assert as_run_json(sc.to_dict()) == as_run_json(before)  # unchanged
 
 
 def test_error_messages_name_key_and_value():
@@ -181,7 +183,7 @@ def test_error_messages_name_key_and_value():
     before = sc.to_dict()
     with pytest.raises(lash.ConfigError, match=r"^plant\.K: must be finite and > 0"):
         sc.update({"plant.Js": 2.0, "plant.K": -1.0})
-    assert sc.to_dict() == before
+    assert as_run_json(sc.to_dict()) == as_run_json(before)
 
 
 def test_copies_are_independent():
