@@ -84,6 +84,11 @@ lash::sim::Scenario every_field_changed() {
   se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
   se.standstill.mode = lash::sim::StandstillChoice::hysteresis; se.standstill.velocity_band = 0.02;
   se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
+  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp)
+  cp.friction = lash::FrictionCompensation::integral; cp.backlash = lash::BacklashCompensation::inverse;
+  cp.integral.ki = 4; cp.integral.limit = 2; cp.integral.dead_band = 1e-3;
+  cp.inverse.gap = 0.3; cp.inverse.hysteresis = 0.05;
+  cp.smooth_inverse.gap = 0.25; cp.smooth_inverse.kappa = 20;
   return s;
 }
 
