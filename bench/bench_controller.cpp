@@ -166,9 +166,16 @@ lash::ControllerParams<T> experiment_law() {
 // (configuration switches read at run time).
 // Mode: the standstill rule (lash/realtime/standstill.hpp); any mode but paper runs the generic copy
 // plus the rule (16384-count load encoder, 2 counts of hysteresis).
+// J0: the backlash estimate (docs/model.md §4.4): paper = (38) as printed; projected = the rate form onto
+// [0.1, 1] rad (scenarios/paper-experiment-bounded.toml); integral = the integral form with the projection
+// and a switching sigma-modification (every bounded option on). Both run the generic copy.
+// Fric: the friction slot (lash/compensators/compensation_params.hpp); anything but observer runs the
+// generic copy with that method's terms() and update() (its default parameters).
 // Backlash: the backlash slot of [compensation] (a backlash inverse runs the generic copy with the
 // alternative's terms).
+enum class J0Bench { paper, projected, integral };
 template <typename T, bool OutParam, bool Tacho = false, lash::StandstillMode Mode = lash::StandstillMode::paper,
+          J0Bench J0 = J0Bench::paper, lash::FrictionCompensation Fric = lash::FrictionCompensation::observer,
           lash::BacklashCompensation Backlash = lash::BacklashCompensation::observer>
 void BM_RealtimeCompensator_step(benchmark::State& st) {
   const auto& states = experiment_states();
@@ -191,6 +198,19 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
     p.standstill.load_quantum = T(2.0 * 3.14159265358979323846 / 16384.0);
     p.standstill.position_hysteresis = T(2);
   }
+  if (J0 != J0Bench::paper) {
+    auto& b = p.law.backlash_observer;
+    b.projection = true;
+    b.j0_lower = T(0.1);
+    b.j0_upper = T(1.0);
+    if (J0 == J0Bench::integral) {
+      b.form = lash::J0Form::integral;
+      b.sigma = T(0.5);
+      b.j0_nominal = b.j0_hat0;
+      b.sigma_band = T(0.05);
+    }
+  }
+  p.compensation.friction = Fric;
   p.compensation.backlash = Backlash;
   lash::RealtimeCompensator<T> comp;
   if (!comp.configure(p).ok()) {
@@ -256,6 +276,13 @@ void BM_RealtimeCompensator_step(benchmark::State& st) {
               (Tacho ? "measured velocities (generic configuration)" : "encoder positions only") +
               (OutParam ? ", into a reused Command" : ", Command returned by value") +
               (Mode == lash::StandstillMode::paper ? "" : ", standstill mode (generic configuration)") +
+              (J0 == J0Bench::paper ? ""
+                                    : (J0 == J0Bench::projected ? ", j0_hat projected (generic configuration)"
+                                                                : ", j0_hat integral form, projected, switching sigma "
+                                                                  "(generic configuration)")) +
+              (Fric == lash::FrictionCompensation::observer
+                   ? std::string()
+                   : std::string(", friction = ") + lash::schema::name_of(lash::kFrictionCompensationNames, Fric)) +
               (Backlash == lash::BacklashCompensation::observer ? "" : ", backlash inverse (generic configuration)"));
 }
 #endif
@@ -368,13 +395,46 @@ BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode:
 BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::hysteresis>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/standstill-hysteresis")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::projected>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/j0-projected")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::integral>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/j0-integral-sigma")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<float, true, false, lash::StandstillMode::paper, J0Bench::projected>)
+    ->Name("controller/RealtimeCompensator<float>::step(m,ref,out)/j0-projected")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+// The friction slot: the LuGre observer and the Friedland-Park observer.
+BENCHMARK(BM_RealtimeCompensator_step<float, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::lugre>)
+    ->Name("controller/RealtimeCompensator<float>::step(m,ref,out)/friction-lugre")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::lugre>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-lugre")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<float, true, false, lash::StandstillMode::paper, J0Bench::paper,
+                                      lash::FrictionCompensation::friedland_park>)
+    ->Name("controller/RealtimeCompensator<float>::step(m,ref,out)/friction-friedland_park")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper,
+                                      lash::FrictionCompensation::friedland_park>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-friedland_park")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+// The drive-firmware methods in the friction slot.
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::feedforward>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-feedforward")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::karnopp>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-karnopp")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::dob>)
+    ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-dob")
 // The backlash inverses (backlash = inverse, smooth_inverse; lash/compensators/backlash_inverse.hpp).
-BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper,
-                                      lash::BacklashCompensation::inverse>)
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper,
+                                      lash::FrictionCompensation::observer, lash::BacklashCompensation::inverse>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/backlash-inverse")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
-BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper,
-                                      lash::BacklashCompensation::smooth_inverse>)
+BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper,
+                                      lash::FrictionCompensation::observer, lash::BacklashCompensation::smooth_inverse>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/backlash-smooth_inverse")
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 #endif

@@ -15,7 +15,10 @@
 // Euler at 10 kHz (5 sub-steps per sample) in float. 4000 samples = 2 s. Then the same regulation,
 // 2000 samples each, with the standstill modes dead_band, reference and hysteresis (2 counts) on
 // 16384-count encoders (positions rounded to whole counts); their checksums are summed. Then the
-// backlash inverses (backlash = inverse and smooth_inverse), 2000 samples each, checksums summed.
+// friction slot's alternatives lugre and friedland_park (lash/compensators/), 2000 samples each, and the
+// drive-firmware friction methods (friction = feedforward from the measured velocity, karnopp, dob;
+// 2000 samples each, lash-fw-drive line), and the backlash inverses (backlash = inverse and smooth_inverse),
+// 2000 samples each, checksums summed.
 //
 // RLS: 3000 samples of y = a0 sign(v) + a2 v + offset + noise (a0 = 8, a2 = 16, offset = 0.7; per
 // direction a0_neg = 5, a2_neg = 12, no offset) at velocities and noise drawn from a 32-bit LCG (no libm
@@ -277,7 +280,14 @@ extern "C" int lash_fw_main() {
 #define LASH_FW_SAMPLES 4000
 #endif
   constexpr int kSamples = LASH_FW_SAMPLES;
-  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true);
+  // -DLASH_FW_COST_FRICTION=<kind> puts a friction-slot alternative in the default run, so that the cost
+  // build (run_firmware_test.sh cost) measures that configuration's step instead (docs/compensators.md).
+#ifndef LASH_FW_COST_FRICTION
+#define LASH_FW_COST_FRICTION observer
+#endif
+  lash::CompensationParams<float> cost_config;
+  cost_config.friction = lash::FrictionCompensation::LASH_FW_COST_FRICTION;
+  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true, cost_config);
   if (!reg.configured) return 1;
   const float checksum = reg.checksum;
   const int n_ok = reg.n_ok, n_sat = reg.n_sat, n_other = reg.n_other;
@@ -331,6 +341,24 @@ extern "C" int lash_fw_main() {
   st.put("\n");
   out(st.buf);
 
+  // drive-firmware methods (friction slot: feed-forward from the measured velocity, Karnopp, the DOB)
+  // on the same 16384-count encoders, 2000 samples each; their checksums are summed.
+  const lash::FrictionCompensation drive_kinds[] = {lash::FrictionCompensation::feedforward,
+                                                    lash::FrictionCompensation::karnopp, lash::FrictionCompensation::dob};
+  float drive_sum = 0.0f;
+  int drive_other = 0;
+  bool drive_finite = true;
+  for (const lash::FrictionCompensation kind : drive_kinds) {
+    lash::CompensationParams<float> cp;
+    cp.friction = kind;
+    cp.feedforward.source = lash::FeedforwardSource::measured;
+    const RegulationRun r = run_regulation(lash::StandstillParams<float>{}, q, 2000, false, cp);
+    if (!r.configured) return 1;
+    drive_sum += r.checksum;
+    drive_other += r.n_other;
+    drive_finite = drive_finite && r.checksum == r.checksum && r.theta_s == r.theta_s;
+  }
+
   const RlsRun sym = run_rls(lash::RlsRegressor::symmetric);
   const RlsRun dir = run_rls(lash::RlsRegressor::per_direction);
   const float theta_sum = sym.theta_sum + dir.theta_sum;
@@ -366,6 +394,42 @@ extern "C" int lash_fw_main() {
   r.put("\n");
   out(r.buf);
 
+  // The friction slot's alternatives (lash/compensators/): the LuGre observer and the Friedland-Park
+  // observer with their default parameters, 2000 samples each; their checksums are summed.
+  const lash::FrictionCompensation frictions[] = {lash::FrictionCompensation::lugre,
+                                                  lash::FrictionCompensation::friedland_park};
+  float friction_sum = 0.0f;
+  int friction_other = 0;
+  bool friction_finite = true;
+  for (const lash::FrictionCompensation f : frictions) {
+    lash::CompensationParams<float> cp;
+    cp.friction = f;
+    const RegulationRun fr = run_regulation(lash::StandstillParams<float>{}, 0.0f, 2000, false, cp);
+    if (!fr.configured) return 1;
+    friction_sum += fr.checksum;
+    friction_other += fr.n_other;
+    friction_finite = friction_finite && fr.checksum == fr.checksum && fr.theta_s == fr.theta_s;
+  }
+  Line fl;
+  fl.put("lash-fw-friction kinds=2 friction_sum=");
+  fl.put_fixed(friction_sum);
+  fl.put(" friction_hex=");
+  fl.put_hex(bits(friction_sum));
+  fl.put(" other=");
+  fl.put_int(friction_other);
+  fl.put("\n");
+  out(fl.buf);
+
+  Line dl;  // drive-firmware methods
+  dl.put("lash-fw-drive kinds=3 drive_sum=");
+  dl.put_fixed(drive_sum);
+  dl.put(" drive_hex=");
+  dl.put_hex(bits(drive_sum));
+  dl.put(" other=");
+  dl.put_int(drive_other);
+  dl.put("\n");
+  out(dl.buf);
+
   // The backlash inverses (backlash = inverse, smooth_inverse), friction observer, ideal encoders,
   // 2000 samples each; their checksums are summed.
   float inverse_sum = 0.0f;
@@ -392,6 +456,7 @@ extern "C" int lash_fw_main() {
   bi.put("\n");
   out(bi.buf);
   return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged &&
+          friction_finite && friction_other == 0 && drive_finite && drive_other == 0 &&
           inverse_finite && inverse_other == 0)
              ? 0
              : 1;

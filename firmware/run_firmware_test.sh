@@ -127,25 +127,27 @@ qemu)
     exit 1
   fi
   echo "MATCH: RLS estimates bit-identical on Cortex-M4F (qemu) and host (theta_hex $trls)"
-  # The standstill modes and the backlash inverses: the same libm calls as the default run, so the
-  # same tolerance. same_sum LABEL KEY: bit-identical KEY_hex, or KEY_sum within 1e-4 relative.
-  same_sum() {
-    local th hh tsum hsum
-    th=$(get "$2_hex" "$target") hh=$(get "$2_hex" "$hostline")
-    if [[ -n "$th" && "$th" == "$hh" ]]; then
-      echo "MATCH: $1 checksum bit-identical on Cortex-M4F (qemu) and host ($th)"
+  # A checksum of runs that call libm (tanhf, expf, expm1f, powf: newlib vs glibc may differ by an
+  # ulp): bit-identical, or within 1e-4 relative. $1 = key prefix (<prefix>_hex, <prefix>_sum), $2 = label.
+  match_sum() {
+    local t h ts hs
+    t=$(get "$1_hex" "$target") h=$(get "$1_hex" "$hostline")
+    if [[ -n "$t" && "$t" == "$h" ]]; then
+      echo "MATCH: $2 checksum bit-identical on Cortex-M4F (qemu) and host ($t)"
       return 0
     fi
-    tsum=$(get "$2_sum" "$target") hsum=$(get "$2_sum" "$hostline")
-    if [[ -n "$tsum" ]] && awk -v a="$tsum" -v b="$hsum" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
-      echo "MATCH: $1 checksum within 1e-4 relative (target $tsum, host $hsum; bits $th vs $hh)"
+    ts=$(get "$1_sum" "$target") hs=$(get "$1_sum" "$hostline")
+    if [[ -n "$ts" ]] && awk -v a="$ts" -v b="$hs" 'BEGIN { d = a - b; if (d < 0) d = -d; m = (b < 0 ? -b : b); exit !(d <= 1e-4 * m) }'; then
+      echo "MATCH: $2 checksum within 1e-4 relative (target $ts, host $hs; bits $t vs $h)"
       return 0
     fi
-    echo "FAIL: $1 checksums differ (target $tsum $th, host $hsum $hh)"
+    echo "FAIL: $2 checksums differ (target $ts $t, host $hs $h)"
     exit 1
   }
-  same_sum standstill-mode standstill
-  same_sum backlash-inverse inverse
+  match_sum standstill "standstill-mode"
+  match_sum friction "friction-slot"  # the friction slot's alternatives (lugre, friedland_park)
+  match_sum drive "drive-method"  # the drive-firmware friction methods (feedforward, karnopp, dob)
+  match_sum inverse "backlash-inverse"  # the backlash inverses (inverse, smooth_inverse)
   tb=$(get bits "$target") hb=$(get bits "$hostline")
   if [[ -n "$tb" && "$tb" == "$hb" ]]; then
     echo "MATCH: float checksum bit-identical on Cortex-M4F (qemu) and host ($tb)"
@@ -170,6 +172,8 @@ cost)
   c="$out/cost"
   mkdir -p "$c"
   COST=(-DLASH_FW_STEP_COST -DLASH_FW_SAMPLES=40000 -DLASH_FW_ICOUNT_SHIFT=10)
+  # LASH_FW_COST_FRICTION=lugre (any friction kind) measures that friction-slot configuration instead.
+  [[ -n "${LASH_FW_COST_FRICTION:-}" ]] && COST+=("-DLASH_FW_COST_FRICTION=$LASH_FW_COST_FRICTION")
   (cd "$c" && arm-none-eabi-g++ "${CFLAGS[@]}" "${COST[@]}" -fstack-usage -c "$src/firmware/harness.cpp" -o harness.o &&
      arm-none-eabi-g++ "${CFLAGS[@]}" "${COST[@]}" -c "$src/firmware/startup_cortex_m.cpp" -o startup.o) ||
     { echo "FAIL: cross-compilation (cost build)"; exit 1; }
