@@ -89,7 +89,6 @@ lash::sim::Scenario every_field_changed() {
   se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
   se.standstill.mode = lash::sim::StandstillChoice::hysteresis; se.standstill.velocity_band = 0.02;
   se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
-  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp)
   cp.friction = lash::FrictionCompensation::integral; cp.backlash = lash::BacklashCompensation::inverse;
   cp.integral.ki = 4.0; cp.integral.limit = 2.0; cp.integral.dead_band = 1e-3;
   // drive-firmware methods
@@ -100,6 +99,9 @@ lash::sim::Scenario every_field_changed() {
   cp.dob.g = 4.0; cp.dob.inertia = lash::DobInertia::motor; cp.dob.order = 2;
   cp.inverse.gap = 0.3; cp.inverse.hysteresis = 0.05;
   cp.smooth_inverse.gap = 0.25; cp.smooth_inverse.kappa = 20;
+  cp.lugre.sigma0 = 2e4; cp.lugre.sigma1 = 200; cp.lugre.v_d = 0.05; cp.lugre.sigma2 *= 1.5; cp.lugre.Fc *= 1.5;
+  cp.lugre.Fs *= 1.5; cp.lugre.v_s *= 1.5; cp.lugre.k = 1e-3;
+  cp.friedland_park.k = 12; cp.friedland_park.mu = 3; cp.friedland_park.eps = 2e-3; cp.friedland_park.a_hat0 = 0.5;
   return s;
 }
 
