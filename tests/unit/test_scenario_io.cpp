@@ -64,10 +64,6 @@ lash::sim::Scenario every_field_changed() {
   b.variant = lash::J0ObserverVariant::B; b.k2 = 0.03; b.k3 = 0.5; b.j0_hat0 = 0.15; b.c_mode = lash::CMode::oracle;
   b.j0_min = 2e-3; b.projection = true; b.j0_lower = 0.01; b.j0_upper = 0.9; b.sigma = 0.5; b.j0_nominal = 0.07; b.sigma_band = 0.02;
   b.form = lash::J0Form::integral;  // excludes regressor = true (validate()): RoundTripOfEveryKey covers it apart
-  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp): needs sample_rate > 0
-  cp.friction = lash::FrictionCompensation::integral;
-  cp.backlash = lash::BacklashCompensation::none;
-  cp.integral.ki = 4.0; cp.integral.limit = 30.0; cp.integral.dead_band = 1e-4;
   c.filters.omega_f = 150; c.filters.zeta = 0.8; c.filters.omega_a = 300;
   auto& r = s.reference;
   r.kind = lash::ReferenceKind::step; r.amplitude = 0.3; r.frequency = 0.2; r.phase = 0.4; r.offset = 0.05; r.t0 = 1.5;
@@ -89,9 +85,9 @@ lash::sim::Scenario every_field_changed() {
   se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
   se.standstill.mode = lash::sim::StandstillChoice::hysteresis; se.standstill.velocity_band = 0.02;
   se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
+  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp): needs sample_rate > 0
   cp.friction = lash::FrictionCompensation::integral; cp.backlash = lash::BacklashCompensation::inverse;
   cp.integral.ki = 4.0; cp.integral.limit = 2.0; cp.integral.dead_band = 1e-3;
-  // drive-firmware methods
   cp.feedforward.source = lash::FeedforwardSource::measured; cp.feedforward.shape = lash::FeedforwardShape::tanh;
   cp.feedforward.v_db = 0.02; cp.feedforward.Fc = 7.0; cp.feedforward.Fc_neg = 6.0; cp.feedforward.Fs = 9.0;
   cp.feedforward.v_s = 0.2; cp.feedforward.viscous = 12.0; cp.feedforward.rate_limit = 500.0;
