@@ -84,6 +84,15 @@ lash::sim::Scenario every_field_changed() {
   se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
   se.standstill.mode = lash::sim::StandstillChoice::hysteresis; se.standstill.velocity_band = 0.02;
   se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
+  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp)
+  cp.friction = lash::FrictionCompensation::lugre;
+  cp.backlash = lash::BacklashCompensation::none;
+  cp.integral.ki = 4.0; cp.integral.limit = 2.0; cp.integral.dead_band = 1e-3;
+  auto& lg = cp.lugre;
+  lg.sigma0 = 2e4; lg.sigma1 = 100.0; lg.v_d = 0.05; lg.sigma2 = 12.0; lg.Fc = 7.0; lg.Fs = 9.0; lg.v_s = 0.08;
+  lg.k = 1e-3;
+  auto& fp = cp.friedland_park;
+  fp.k = 20.0; fp.mu = 1.5; fp.eps = 2e-3; fp.a_hat0 = 1.0;
   return s;
 }
 
