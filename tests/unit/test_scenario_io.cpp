@@ -62,7 +62,12 @@ lash::sim::Scenario every_field_changed() {
   c.friction_observer.mu_hat0 = 0.1; c.friction_observer.eps = 5e-3;
   auto& b = c.backlash_observer;
   b.variant = lash::J0ObserverVariant::B; b.k2 = 0.03; b.k3 = 0.5; b.j0_hat0 = 0.15; b.c_mode = lash::CMode::oracle;
-  b.j0_min = 2e-3; b.projection = true; b.j0_max = 0.9; b.regressor = true;
+  b.j0_min = 2e-3; b.projection = true; b.j0_lower = 0.01; b.j0_upper = 0.9; b.sigma = 0.5; b.j0_nominal = 0.07; b.sigma_band = 0.02;
+  b.form = lash::J0Form::integral;  // excludes regressor = true (validate()): RoundTripOfEveryKey covers it apart
+  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp): needs sample_rate > 0
+  cp.friction = lash::FrictionCompensation::integral;
+  cp.backlash = lash::BacklashCompensation::none;
+  cp.integral.ki = 4.0; cp.integral.limit = 30.0; cp.integral.dead_band = 1e-4;
   c.filters.omega_f = 150; c.filters.zeta = 0.8; c.filters.omega_a = 300;
   auto& r = s.reference;
   r.kind = lash::ReferenceKind::step; r.amplitude = 0.3; r.frequency = 0.2; r.phase = 0.4; r.offset = 0.05; r.t0 = 1.5;
@@ -84,15 +89,20 @@ lash::sim::Scenario every_field_changed() {
   se.motor_filter_bandwidth = 200; se.load_filter_bandwidth = 150;
   se.standstill.mode = lash::sim::StandstillChoice::hysteresis; se.standstill.velocity_band = 0.02;
   se.standstill.band_factor = 1.5; se.standstill.position_hysteresis = 3;
-  auto& cp = s.compensation;  // [compensation] (lash/compensators/compensation_params.hpp)
-  cp.friction = lash::FrictionCompensation::lugre;
-  cp.backlash = lash::BacklashCompensation::none;
-  cp.integral.ki = 4.0; cp.integral.limit = 2.0; cp.integral.dead_band = 1e-3;
+  // [compensation]: the drive-firmware methods (the kinds and integral action are set above)
+  cp.feedforward.source = lash::FeedforwardSource::measured; cp.feedforward.shape = lash::FeedforwardShape::tanh;
+  cp.feedforward.v_db = 0.02; cp.feedforward.Fc = 7.0; cp.feedforward.Fc_neg = 6.0; cp.feedforward.Fs = 9.0;
+  cp.feedforward.v_s = 0.2; cp.feedforward.viscous = 12.0; cp.feedforward.rate_limit = 500.0;
+  cp.karnopp.dv = 0.02; cp.karnopp.Fc = 7.5; cp.karnopp.Fs = 10.0; cp.karnopp.v_s = 0.05; cp.karnopp.sigma2 = 15.0;
+  cp.dob.g = 4.0; cp.dob.inertia = lash::DobInertia::motor; cp.dob.order = 2;
+  // LuGre observer and Friedland-Park observer
   auto& lg = cp.lugre;
   lg.sigma0 = 2e4; lg.sigma1 = 100.0; lg.v_d = 0.05; lg.sigma2 = 12.0; lg.Fc = 7.0; lg.Fs = 9.0; lg.v_s = 0.08;
   lg.k = 1e-3;
   auto& fp = cp.friedland_park;
   fp.k = 20.0; fp.mu = 1.5; fp.eps = 2e-3; fp.a_hat0 = 1.0;
+  // backlash inverses
+  cp.inverse.gap = 0.3; cp.inverse.hysteresis = 0.2; cp.smooth_inverse.gap = 0.35; cp.smooth_inverse.kappa = 3.0;
   return s;
 }
 
@@ -117,7 +127,16 @@ TEST(ScenarioIo, RoundTripOfEveryKey) {
   // The test really changes every key.
   std::vector<std::string> same;
   unchanged_leaves(original, lash::io::scenario_to_json(lash::sim::Scenario{}), "", same);
-  EXPECT_TRUE(same.empty()) << "unchanged: " << ::testing::PrintToString(same);
+  // The one key that cannot change together with the others: the regressor multiplies the rate of
+  // (38), so it is invalid with form = integral. The rate form with the regressor on round-trips too.
+  EXPECT_EQ(same, std::vector<std::string>{"controller.backlash_observer.regressor"});
+  {
+    auto r = s;
+    r.controller.backlash_observer.form = lash::J0Form::rate;
+    r.controller.backlash_observer.regressor = true;
+    const auto json = lash::io::scenario_to_json(r);
+    EXPECT_EQ(lash::io::scenario_to_json(parse_scenario(lash::io::scenario_to_toml(r), "regressor.toml")), json);
+  }
 
   const std::string text = lash::io::scenario_to_toml(s);
   // Every key path of the format appears in the written file (runs and preset are file-level keys).
