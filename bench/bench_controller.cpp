@@ -428,6 +428,7 @@ BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode:
     ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper, lash::FrictionCompensation::dob>)
     ->Name("controller/RealtimeCompensator<double>::step(m,ref,out)/friction-dob")
+    ->Iterations(kCalls)->Repetitions(5)->ComputeStatistics("max", max_of);
 // The backlash inverses (backlash = inverse, smooth_inverse; lash/compensators/backlash_inverse.hpp).
 BENCHMARK(BM_RealtimeCompensator_step<double, true, false, lash::StandstillMode::paper, J0Bench::paper,
                                       lash::FrictionCompensation::observer, lash::BacklashCompensation::inverse>)
