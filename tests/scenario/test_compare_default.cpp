@@ -119,12 +119,60 @@ TEST(DefaultComparison, TheOrderingsTheDocsState) {
     EXPECT_LT(res_->mismatch[method("pid")].p95, res_->mismatch[method("paper")].p95);
   }
   {
+    SCOPED_TRACE("TheZooOnTheRegulation");
+    // Bounding j0_hat does not cure the overshoot: it grows (71 % against 56 %), and the static error
+    // with it (the bounded estimate no longer brakes the approach; docs/compensators.md).
+    for (const char* s : {"ideal", "encoders"}) {
+      EXPECT_GT(metric("regulation", s, "bounded", "overshoot"), metric("regulation", s, "paper", "overshoot") + 10.0) << s;
+      EXPECT_GT(metric("regulation", s, "bounded", "static_error"), 5.0 * metric("regulation", s, "paper", "static_error")) << s;
+      // the reference velocity is zero throughout: the feed-forward adds nothing (backlash_only exactly)
+      EXPECT_EQ(metric("regulation", s, "feedforward", "static_error"), metric("regulation", s, "backlash_only", "static_error")) << s;
+      // the disturbance observer is the only estimator with a small overshoot (below 10 %), at a
+      // static error near 0.1 rad
+      EXPECT_LT(metric("regulation", s, "dob", "overshoot"), 10.0) << s;
+      EXPECT_GT(metric("regulation", s, "dob", "static_error"), 0.05) << s;
+      // the inverses leave about 0.05 rad on the paper's sigmoid, ten times the observer's
+      for (const char* m : {"inverse", "smooth_inverse"})
+        EXPECT_GT(metric("regulation", s, m, "static_error"), 4.0 * metric("regulation", s, "paper", "static_error")) << s << " " << m;
+    }
+    // with ideal sensors Karnopp and the LuGre observer stop closer than the paper's observer; with the
+    // encoders the order turns, and their torque at rest is the noisiest of all (lugre, friedland_park)
+    EXPECT_LT(metric("regulation", "ideal", "karnopp", "static_error"), metric("regulation", "ideal", "paper", "static_error"));
+    EXPECT_LT(metric("regulation", "ideal", "lugre", "static_error"), metric("regulation", "ideal", "paper", "static_error"));
+    EXPECT_GT(metric("regulation", "encoders", "karnopp", "static_error"), metric("regulation", "encoders", "paper", "static_error"));
+    EXPECT_GT(metric("regulation", "encoders", "lugre", "static_error"), metric("regulation", "encoders", "paper", "static_error"));
+    for (const char* m : {"lugre", "friedland_park"})
+      EXPECT_GT(metric("regulation", "encoders", m, "u_std_window"), 100.0 * metric("regulation", "encoders", "paper", "u_std_window")) << m;
+  }
+  {
+    SCOPED_TRACE("TheZooOnTracking");
+    // the feed-forward from the reference velocity tracks best with ideal sensors, on every sine
+    for (const char* c : {"tracking", "low-velocity", "reversals"})
+      for (const auto& m : def_->methods)
+        if (m.name != "feedforward")
+          EXPECT_LE(metric(c, "ideal", "feedforward", "rms_e_s"), metric(c, "ideal", m.name.c_str(), "rms_e_s")) << c << " " << m.name;
+    // with the encoders the paper's observer with the switching inverse has the smallest rms error on
+    // the paper's sine, a tenth below the paper's law
+    for (const auto& m : def_->methods)
+      if (m.name != "inverse")
+        EXPECT_LE(metric("tracking", "encoders", "inverse", "rms_e_s"), metric("tracking", "encoders", m.name.c_str(), "rms_e_s")) << m.name;
+    EXPECT_LT(metric("tracking", "encoders", "inverse", "rms_e_s"), 0.95 * metric("tracking", "encoders", "paper", "rms_e_s"));
+    // the disturbance observer on encoder positions: the torque activity of the whole table, 20 times the paper law's
+    EXPECT_GT(metric("tracking", "encoders", "dob", "u_tv_per_s"), 20.0 * metric("tracking", "encoders", "paper", "u_tv_per_s"));
+  }
+  {
+    SCOPED_TRACE("TheZooUnderMismatch");
+    // the inverses and the bounded law have the worst tails of the static error (p95 above 0.9 rad)
+    for (const char* m : {"inverse", "smooth_inverse", "bounded"})
+      EXPECT_GT(res_->mismatch[method(m)].p95, 2.0 * res_->mismatch[method("paper")].p95) << m;
+  }
+  {
     SCOPED_TRACE("OverallRanking");
     EXPECT_EQ(sc_->rank[method("pure_pd")], 1u);
     EXPECT_EQ(sc_->rank[method("paper")], 2u);
-    EXPECT_EQ(sc_->rank[method("observers_off")], 3u);
-    EXPECT_EQ(sc_->rank[method("backlash_only")], 4u);
-    EXPECT_EQ(sc_->rank[method("pid")], 5u);
+    EXPECT_EQ(sc_->rank[method("feedforward")], 3u);
+    EXPECT_EQ(sc_->rank[method("pid")], def_->methods.size() - 1);
+    EXPECT_EQ(sc_->rank[method("lugre")], def_->methods.size());
   }
 }
 
