@@ -53,10 +53,11 @@ set_tests_properties(firmware.cortex_m4f_qemu PROPERTIES SKIP_RETURN_CODE 77 FIX
 # firmware.cortex_m4f_step_cost: the exact instruction count and the stack of every
 # RealtimeCompensator<float>::step over the whole paper experiment (40000 samples, 20 s at 2 kHz) under
 # qemu -icount (firmware/step_cost.hpp), checked against the budgets below. Measured (docs/realtime.md,
-# "Cost per step"): worst step 774 instructions (the first, which starts the estimators; 629 after it),
-# mean 477, stack 420 B. Budgets: about +55 % on each, room for the modes still being added to the step.
+# "Cost per step"): worst step 984 instructions (the first, which starts the estimators; 687 after it),
+# mean 535, stack 632 B (the step's frame grew from 160 to 232 B with the slots of the alternative
+# compensators). Budgets: +22 % on the instructions, +27 % on the stack.
 set(LASH_FW_STEP_INSN_BUDGET 1200)
-set(LASH_FW_STEP_STACK_BUDGET 640)
+set(LASH_FW_STEP_STACK_BUDGET 800)
 add_test(NAME firmware.cortex_m4f_step_cost
          COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/run_firmware_test.sh cost ${PROJECT_SOURCE_DIR} ${LASH_FW_OUT}
                  ${LASH_FW_STEP_INSN_BUDGET} ${LASH_FW_STEP_STACK_BUDGET})
