@@ -273,6 +273,53 @@ RegulationRun run_regulation(const lash::StandstillParams<float>& st, float quan
   return run;
 }
 
+/// A group of alternative-compensator runs of the regulation (2000 samples each, default standstill
+/// rule, encoders rounded to `quantum`): their checksums summed.
+struct GroupRun {
+  float sum = 0.0f;
+  int other = 0;
+  bool finite = true;
+  bool configured = true;
+  bool ok() const { return finite && other == 0; }
+};
+
+GroupRun run_group(const lash::CompensationParams<float>* configs, int n, float quantum) {
+  GroupRun g;
+  for (int i = 0; i < n; ++i) {
+    const RegulationRun r = run_regulation(lash::StandstillParams<float>{}, quantum, 2000, false, configs[i]);
+    if (!r.configured) {
+      g.configured = false;
+      return g;
+    }
+    g.sum += r.checksum;
+    g.other += r.n_other;
+    g.finite = g.finite && r.checksum == r.checksum && r.theta_s == r.theta_s;
+  }
+  return g;
+}
+
+/// "lash-fw-<name> kinds=<n> <key>_sum=... <key>_hex=... other=..." (checked against the host by
+/// run_firmware_test.sh, match_sum <key>).
+void put_group(const char* name, int n, const char* key, const GroupRun& g) {
+  Line l;
+  l.put("lash-fw-");
+  l.put(name);
+  l.put(" kinds=");
+  l.put_int(n);
+  l.put(" ");
+  l.put(key);
+  l.put("_sum=");
+  l.put_fixed(g.sum);
+  l.put(" ");
+  l.put(key);
+  l.put("_hex=");
+  l.put_hex(bits(g.sum));
+  l.put(" other=");
+  l.put_int(g.other);
+  l.put("\n");
+  out(l.buf);
+}
+
 }  // namespace
 
 extern "C" int lash_fw_main() {
@@ -342,22 +389,14 @@ extern "C" int lash_fw_main() {
   out(st.buf);
 
   // drive-firmware methods (friction slot: feed-forward from the measured velocity, Karnopp, the DOB)
-  // on the same 16384-count encoders, 2000 samples each; their checksums are summed.
-  const lash::FrictionCompensation drive_kinds[] = {lash::FrictionCompensation::feedforward,
-                                                    lash::FrictionCompensation::karnopp, lash::FrictionCompensation::dob};
-  float drive_sum = 0.0f;
-  int drive_other = 0;
-  bool drive_finite = true;
-  for (const lash::FrictionCompensation kind : drive_kinds) {
-    lash::CompensationParams<float> cp;
-    cp.friction = kind;
-    cp.feedforward.source = lash::FeedforwardSource::measured;
-    const RegulationRun r = run_regulation(lash::StandstillParams<float>{}, q, 2000, false, cp);
-    if (!r.configured) return 1;
-    drive_sum += r.checksum;
-    drive_other += r.n_other;
-    drive_finite = drive_finite && r.checksum == r.checksum && r.theta_s == r.theta_s;
-  }
+  // on the same 16384-count encoders.
+  lash::CompensationParams<float> drive_cfg[3];
+  drive_cfg[0].friction = lash::FrictionCompensation::feedforward;
+  drive_cfg[0].feedforward.source = lash::FeedforwardSource::measured;
+  drive_cfg[1].friction = lash::FrictionCompensation::karnopp;
+  drive_cfg[2].friction = lash::FrictionCompensation::dob;
+  const GroupRun drive = run_group(drive_cfg, 3, q);
+  if (!drive.configured) return 1;
 
   const RlsRun sym = run_rls(lash::RlsRegressor::symmetric);
   const RlsRun dir = run_rls(lash::RlsRegressor::per_direction);
@@ -395,69 +434,24 @@ extern "C" int lash_fw_main() {
   out(r.buf);
 
   // The friction slot's alternatives (lash/compensators/): the LuGre observer and the Friedland-Park
-  // observer with their default parameters, 2000 samples each; their checksums are summed.
-  const lash::FrictionCompensation frictions[] = {lash::FrictionCompensation::lugre,
-                                                  lash::FrictionCompensation::friedland_park};
-  float friction_sum = 0.0f;
-  int friction_other = 0;
-  bool friction_finite = true;
-  for (const lash::FrictionCompensation f : frictions) {
-    lash::CompensationParams<float> cp;
-    cp.friction = f;
-    const RegulationRun fr = run_regulation(lash::StandstillParams<float>{}, 0.0f, 2000, false, cp);
-    if (!fr.configured) return 1;
-    friction_sum += fr.checksum;
-    friction_other += fr.n_other;
-    friction_finite = friction_finite && fr.checksum == fr.checksum && fr.theta_s == fr.theta_s;
-  }
-  Line fl;
-  fl.put("lash-fw-friction kinds=2 friction_sum=");
-  fl.put_fixed(friction_sum);
-  fl.put(" friction_hex=");
-  fl.put_hex(bits(friction_sum));
-  fl.put(" other=");
-  fl.put_int(friction_other);
-  fl.put("\n");
-  out(fl.buf);
+  // observer with their default parameters, ideal encoders.
+  lash::CompensationParams<float> friction_cfg[2];
+  friction_cfg[0].friction = lash::FrictionCompensation::lugre;
+  friction_cfg[1].friction = lash::FrictionCompensation::friedland_park;
+  const GroupRun friction = run_group(friction_cfg, 2, 0.0f);
+  if (!friction.configured) return 1;
+  put_group("friction", 2, "friction", friction);
+  put_group("drive", 3, "drive", drive);
 
-  Line dl;  // drive-firmware methods
-  dl.put("lash-fw-drive kinds=3 drive_sum=");
-  dl.put_fixed(drive_sum);
-  dl.put(" drive_hex=");
-  dl.put_hex(bits(drive_sum));
-  dl.put(" other=");
-  dl.put_int(drive_other);
-  dl.put("\n");
-  out(dl.buf);
-
-  // The backlash inverses (backlash = inverse, smooth_inverse), friction observer, ideal encoders,
-  // 2000 samples each; their checksums are summed.
-  float inverse_sum = 0.0f;
-  int inverse_other = 0;
-  bool inverse_finite = true;
-  const lash::BacklashCompensation inverses[] = {lash::BacklashCompensation::inverse,
-                                                 lash::BacklashCompensation::smooth_inverse};
-  for (const lash::BacklashCompensation kind : inverses) {
-    lash::CompensationParams<float> cp;
-    cp.backlash = kind;
-    const RegulationRun ri = run_regulation(lash::StandstillParams<float>{}, 0.0f, 2000, false, cp);
-    if (!ri.configured) return 1;
-    inverse_sum += ri.checksum;
-    inverse_other += ri.n_other;
-    inverse_finite = inverse_finite && ri.checksum == ri.checksum && ri.theta_s == ri.theta_s;
-  }
-  Line bi;
-  bi.put("lash-fw-backlash-inverse kinds=2 inverse_sum=");
-  bi.put_fixed(inverse_sum);
-  bi.put(" inverse_hex=");
-  bi.put_hex(bits(inverse_sum));
-  bi.put(" other=");
-  bi.put_int(inverse_other);
-  bi.put("\n");
-  out(bi.buf);
+  // The backlash inverses (backlash = inverse, smooth_inverse), friction observer, ideal encoders.
+  lash::CompensationParams<float> inverse_cfg[2];
+  inverse_cfg[0].backlash = lash::BacklashCompensation::inverse;
+  inverse_cfg[1].backlash = lash::BacklashCompensation::smooth_inverse;
+  const GroupRun inverse = run_group(inverse_cfg, 2, 0.0f);
+  if (!inverse.configured) return 1;
+  put_group("backlash-inverse", 2, "inverse", inverse);
   return (finite && n_other == 0 && standstill_finite && standstill_other == 0 && sym.converged && dir.converged &&
-          friction_finite && friction_other == 0 && drive_finite && drive_other == 0 &&
-          inverse_finite && inverse_other == 0)
+          friction.ok() && drive.ok() && inverse.ok())
              ? 0
              : 1;
 }
