@@ -69,6 +69,8 @@ json eval_json(const tune::Evaluation& e, int samples) {
                                        : json(nullptr)},
             {"max_abs_e_s_compensated", e.max_abs_e_s_compensated},
             {"max_abs_e_s_baseline", e.max_abs_e_s_baseline},
+            {"overshoot_compensated", opt(e.overshoot_compensated)},
+            {"ripple_compensated", e.ripple_compensated},
             {"sampled_compensated", margins_json(e.sampled_compensated, e.margins_compensated)},
             {"sampled_baseline", margins_json(e.sampled_baseline, e.margins_baseline)}}},
           {"samples",
@@ -85,7 +87,11 @@ void eval_text(std::ostream& t, const char* label, const tune::Evaluation& e, in
     << cli::fmt_g(g.k0, 5) << "  k2 " << cli::fmt_g(g.k2, 5) << "  k3 " << cli::fmt_g(g.k3, 5) << "\n";
   auto se = [](const std::optional<double>& v) { return v ? cli::fmt_g(*v, 4) + " rad" : std::string("-"); };
   t << "    nominal plant: compensated " << (e.compensated_diverged ? "DIVERGED" : "completes") << ", static error "
-    << se(e.static_error_compensated) << ", max |e_s| " << cli::fmt_g(e.max_abs_e_s_compensated, 4) << " rad; baseline "
+    << se(e.static_error_compensated) << ", max |e_s| " << cli::fmt_g(e.max_abs_e_s_compensated, 4) << " rad";
+  if (e.overshoot_compensated)
+    t << ", overshoot " << cli::fmt_g(*e.overshoot_compensated, 3) << " %, ripple " << cli::fmt_g(e.ripple_compensated, 3)
+      << " N m";
+  t << "; baseline "
     << (e.baseline_diverged ? "DIVERGED" : "completes") << ", static error " << se(e.static_error_baseline);
   if (e.static_error_compensated && e.static_error_baseline && *e.static_error_baseline > 0)
     t << " (ratio " << cli::fmt_g(*e.static_error_compensated / *e.static_error_baseline, 3) << ")";
@@ -167,6 +173,8 @@ int run_tune(const TuneCliOptions& o) {
               {"min_modulus_margin", t.min_modulus_margin},
               {"torque_weight", t.torque_weight},
               {"static_ratio", t.static_ratio},
+              {"max_overshoot", cli::number_or_null(t.max_overshoot)},
+              {"max_ripple", cli::number_or_null(t.max_ripple)},
               {"baseline_mode", io::to_string(t.baseline_mode)}}},
             {"start_rule", r.start_rule ? json({{"omega_inner", r.start_rule->omega_inner},
                                                 {"omega_outer", r.start_rule->omega_outer},
@@ -181,7 +189,10 @@ int run_tune(const TuneCliOptions& o) {
   std::ostringstream text;
   text << "lash tune: " << f.source << " (preset " << f.preset << "), seed " << o.seed << ", " << t.samples
        << " plant samples (j0, K, a0, a1, a2, Js each x U(1 -+ " << t.uncertainty.relative << ")), sampled check at "
-       << cli::fmt_g(r.rate, 6) << " Hz with delay " << t.delay << ", modulus margin >= " << t.min_modulus_margin << "\n";
+       << cli::fmt_g(r.rate, 6) << " Hz with delay " << t.delay << ", modulus margin >= " << t.min_modulus_margin;
+  if (std::isfinite(t.max_overshoot)) text << ", overshoot <= " << cli::fmt_g(t.max_overshoot, 4) << " %";
+  if (std::isfinite(t.max_ripple)) text << ", ripple at rest <= " << cli::fmt_g(t.max_ripple, 4) << " N m";
+  text << "\n";
   if (r.start_rule)
     text << "  starting point: base-loop poles at " << cli::fmt_g(r.start_rule->omega_inner, 4) << " and "
          << cli::fmt_g(r.start_rule->omega_outer, 4) << " rad/s, zeta " << r.start_rule->zeta << "\n";
@@ -235,6 +246,10 @@ lash::cli::Command lash::cli::add_tune(CLI::App& root) {
   sub->add_option("--torque-weight", o->t.torque_weight, "weight w of the torque variation in the cost (default 0.1)");
   sub->add_option("--static-ratio", o->t.static_ratio,
                   "regulation: target of compensated / baseline static error (default 0.05)");
+  sub->add_option("--max-overshoot", o->t.max_overshoot,
+                  "regulation: overshoot limit of every sample's compensated run [% of the step] (default: none)");
+  sub->add_option("--max-ripple", o->t.max_ripple,
+                  "regulation: torque ripple limit at rest, max U - min U over the metrics window [N m] (default: none)");
   sub->add_flag("--from-scenario", o->t.from_scenario, "start from the scenario's gains instead of the pole placement");
   sub->add_flag("--no-figures", o->no_figures, "write no PNG");
   sub->add_flag("--json", o->json, "print tune.json instead of the text report");

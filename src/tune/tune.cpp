@@ -75,6 +75,13 @@ sim::Scenario run_scenario(const sim::Scenario& base, const PlantParams<double>&
   return s;
 }
 
+/// The overshoot and ripple limits of a regulation run (tune.hpp): 10 ln(value / limit) beyond each limit.
+double regulation_limits(const sim::Metrics& m, const TuneOptions& o) {
+  if (!m.overshoot) return 0.0;  // a tracking reference: no limits
+  auto beyond = [](double v, double limit) { return std::isfinite(limit) && v > limit ? 10.0 * std::log(v / limit) : 0.0; };
+  return beyond(*m.overshoot, o.max_overshoot) + beyond(m.u_p2p_window, o.max_ripple);
+}
+
 SampleResult run_sample(const sim::Scenario& sc, const ControllerParams<double>& c, const TuneOptions& o, int i,
                         double itae0, double tv0) {
   SampleResult r;
@@ -95,7 +102,7 @@ SampleResult run_sample(const sim::Scenario& sc, const ControllerParams<double>&
   r.completed = res.ok();
   itae_tv(res.trajectory, r.itae, r.tv);
   if (!res.trajectory.empty()) r.metrics = sim::compute_metrics(res.trajectory, s);
-  r.J = r.completed ? r.itae / itae0 + o.torque_weight * r.tv / tv0 : kDiverged;
+  r.J = r.completed ? r.itae / itae0 + o.torque_weight * r.tv / tv0 + regulation_limits(r.metrics, o) : kDiverged;
   return r;
 }
 
@@ -116,6 +123,8 @@ std::string TuneOptions::validate() const {
   if (!(min_modulus_margin > 0 && min_modulus_margin < 1)) return bad("min_modulus_margin", "must be in (0, 1)", min_modulus_margin);
   if (!(torque_weight >= 0) || !std::isfinite(torque_weight)) return bad("torque_weight", "must be finite and >= 0", torque_weight);
   if (!(static_ratio > 0 && static_ratio <= 1)) return bad("static_ratio", "must be in (0, 1]", static_ratio);
+  if (!(max_overshoot > 0)) return bad("max_overshoot", "must be > 0 (inf = off)", max_overshoot);
+  if (!(max_ripple > 0)) return bad("max_ripple", "must be > 0 (inf = off)", max_ripple);
   return "";
 }
 
@@ -170,6 +179,8 @@ Evaluation evaluate(const sim::Scenario& sc, const GainSet& g, const TuneOptions
   e.compensated_diverged = !n.completed;
   e.static_error_compensated = n.metrics.static_error;
   e.max_abs_e_s_compensated = n.metrics.max_abs_e_s;
+  e.overshoot_compensated = n.metrics.overshoot;
+  e.ripple_compensated = n.metrics.u_p2p_window;
   e.sampled_compensated = n.v_comp;
   e.sampled_baseline = n.v_base;
   e.margins_compensated = n.m_comp;

@@ -108,6 +108,40 @@ TEST(Tune, EvaluationIsTheSameOnOneOrTwoThreads) {
   EXPECT_EQ(a.samples_completed, b.samples_completed);
 }
 
+TEST(Tune, OvershootAndRippleLimitsAddTheirLogPenalty) {
+  // One sample (the nominal plant): the limits add exactly 10 ln(value / limit) for each value beyond
+  // its limit, and nothing when the value is within it.
+  io::ScenarioFile f = shipped("paper-experiment", {}, {{"simulation.duration", "6"}, {"simulation.sample_rate", "1000"}});
+  tune::TuneOptions o;
+  o.samples = 1;
+  o.threads = 1;
+  const tune::GainSet g = tune::GainSet::of(f.scenario.controller);
+  const tune::Evaluation free = tune::evaluate(f.scenario, g, o, 1.0, 1.0);
+  ASSERT_TRUE(free.overshoot_compensated);
+  const double os = *free.overshoot_compensated, ripple = free.ripple_compensated;
+  EXPECT_GT(os, 50.0);  // the paper's regulation overshoots by more than half the step
+  EXPECT_GT(ripple, 0.0);
+  o.max_overshoot = 10.0;
+  const tune::Evaluation capped = tune::evaluate(f.scenario, g, o, 1.0, 1.0);
+  EXPECT_NEAR(capped.cost - free.cost, 10.0 * std::log(os / 10.0), 1e-9 * capped.cost);
+  o.max_ripple = ripple / 2;
+  const tune::Evaluation both = tune::evaluate(f.scenario, g, o, 1.0, 1.0);
+  EXPECT_NEAR(both.cost - capped.cost, 10.0 * std::log(2.0), 1e-9 * both.cost);
+  o.max_overshoot = 2 * os;
+  o.max_ripple = 2 * ripple;
+  EXPECT_EQ(tune::evaluate(f.scenario, g, o, 1.0, 1.0).cost, free.cost);
+  // A tracking reference has no overshoot: the limits do not apply.
+  io::ScenarioFile tr = shipped("paper-simulation", {}, {{"simulation.duration", "2"}, {"simulation.sample_rate", "1000"}});
+  o.max_overshoot = 1e-3;
+  o.max_ripple = 1e-3;
+  const tune::Evaluation t = tune::evaluate(tr.scenario, tune::GainSet::of(tr.scenario.controller), o, 1.0, 1.0);
+  EXPECT_FALSE(t.overshoot_compensated);
+  o.max_overshoot = o.max_ripple = INFINITY;
+  EXPECT_EQ(tune::evaluate(tr.scenario, tune::GainSet::of(tr.scenario.controller), o, 1.0, 1.0).cost, t.cost);
+  o.max_overshoot = 0.0;
+  EXPECT_NE(o.validate().find("max_overshoot"), std::string::npos);
+}
+
 namespace {
 
 /// Point 3's criteria for the tuned gains on the nominal plant, in simulation and in the sampled check.

@@ -8,6 +8,9 @@
 //        J(x) = (1/N) sum_i J_i + 100 (1/N) sum_i (g_i,comp + g_i,base) + 1e3 [baseline diverges on the nominal plant]
 //               + 10 max(0, ln(e_comp / (rho_s e_base)))   (regulation: static errors on the nominal plant)
 //        J_i  = ITAE_i / ITAE_0 + w TV_i / TV_0      (1e3 when the compensated run i diverges)
+//               + 10 max(0, ln(OS_i / OS_max)) + 10 max(0, ln(R_i / R_max))   (regulation, both off by default)
+//      where OS_i is the compensated run's overshoot [% of the step] and R_i its torque ripple at rest
+//      (max U - min U over the metrics window [N m], lash/sim/metrics.hpp);
 //      over N Monte Carlo samples i of the plant (sample 0 nominal; lash/tune/plant_uncertainty.hpp), where
 //      ITAE = int t |e_s| dt and TV = sum |U_k+1 - U_k| of the compensated run on the scenario's reference,
 //      normalised by their values at the starting point on the nominal plant (ITAE_0, TV_0); w = torque_weight;
@@ -20,6 +23,7 @@
 // The controller's nominal model stays the scenario's (the controller does not know the sample).
 // Not real-time code; tune() throws std::invalid_argument for invalid options ("field: reason (got value)").
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +46,10 @@ struct TuneOptions {
   double min_modulus_margin = 0.3;  ///< m_min
   double torque_weight = 0.1;  ///< w
   double static_ratio = 0.05;  ///< rho_s: target of static error compensated / baseline (regulation)
+  /// OS_max: regulation overshoot limit of every sample's compensated run [% of the step]; inf = off.
+  double max_overshoot = std::numeric_limits<double>::infinity();
+  /// R_max: regulation torque-ripple limit at rest (u_p2p_window) of every sample's compensated run [N m]; inf = off.
+  double max_ripple = std::numeric_limits<double>::infinity();
   ControllerMode baseline_mode = ControllerMode::observers_off;
   bool from_scenario = false;  ///< start from the scenario's gains instead of the pole placement
   /// First invalid field, "field: reason (got value)", or "".
@@ -63,6 +71,8 @@ struct Evaluation {
   bool compensated_diverged = false, baseline_diverged = false;  ///< nominal
   std::optional<double> static_error_compensated, static_error_baseline;  ///< nominal, regulation [rad]
   double max_abs_e_s_compensated = 0.0, max_abs_e_s_baseline = 0.0;        ///< nominal [rad]
+  std::optional<double> overshoot_compensated;  ///< nominal, regulation [% of the step]
+  double ripple_compensated = 0.0;              ///< nominal: u_p2p_window of the compensated run [N m]
   analysis::SampledVerdict sampled_compensated = analysis::SampledVerdict::unstable;
   analysis::SampledVerdict sampled_baseline = analysis::SampledVerdict::unstable;
   analysis::LoopMargins margins_compensated, margins_baseline;  ///< nominal
