@@ -88,3 +88,33 @@ TEST(StandstillAcceptance, EveryModeQuietsTheRestTorque) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(StandstillAcceptance, TheReferenceRuleNotTheSensorsMakesTheBenchTrackBetter) {
+  // The paper's law tracks the paper's sine about 5x better on the encoder bench than with ideal
+  // sensors at 1 kHz. The difference is the rule auto picks (reference with a quantised load encoder):
+  // swap the rules and the figures swap (docs/compensators.md, verdict on tracking).
+  const std::vector<lash::io::Override> no_base = {{"runs.baseline", "false"}};
+  auto with = [&](std::vector<lash::io::Override> ov) {
+    ov.insert(ov.end(), no_base.begin(), no_base.end());
+    return ov;
+  };
+  const double ideal = run("paper-simulation.toml", with({{"simulation.sample_rate", "1000"}})).compensated.rms_e_s;
+  const double ideal_reference = run("paper-simulation.toml", with({{"simulation.sample_rate", "1000"},
+                                                                    {"sensors.standstill.mode", "reference"},
+                                                                    {"sensors.standstill.velocity_band", "0.005"}}))
+                                     .compensated.rms_e_s;
+  const double bench = run("paper-simulation-encoders.toml", no_base).compensated.rms_e_s;
+  const double bench_paper = run("paper-simulation-encoders.toml", with({{"sensors.standstill.mode", "paper"}})).compensated.rms_e_s;
+  record("rms_ideal", ideal);
+  record("rms_ideal_reference", ideal_reference);
+  record("rms_bench", bench);
+  record("rms_bench_paper", bench_paper);
+  EXPECT_GT(ideal, 4.0 * bench);               // measured 0.085 against 0.016 rad
+  EXPECT_NEAR(ideal_reference, bench, 0.1 * bench);  // measured 0.0163 and 0.0164 rad
+  EXPECT_GT(bench_paper, 4.0 * bench);         // measured 0.10 rad
+  EXPECT_NEAR(bench_paper, ideal, 0.3 * ideal);
+}
+
+}  // namespace
