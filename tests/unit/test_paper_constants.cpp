@@ -233,6 +233,32 @@ TEST(PaperConstants, ShippedVariantsChangeOnlyTheirOwnKeys) {
   EXPECT_FALSE(paper_obs.projection);
 }
 
+// The experiment with cascade gains placed for the compensated loop (docs/compensators.md): only the four
+// cascade gains, the sample rate and the amplifier limit differ from paper-experiment-bounded.toml.
+constexpr const char* kRetuned[] = {"paper-experiment-bounded-placed"};
+
+TEST(PaperConstants, RetunedVariantsChangeOnlyTheCascadeGains) {
+  const Scenario placed = shipped(kRetuned[0]);
+  const Scenario bounded = shipped("paper-experiment-bounded");
+  Scenario s = placed;
+  s.controller.gains.KP1 = bounded.controller.gains.KP1;
+  s.controller.gains.KD1 = bounded.controller.gains.KD1;
+  s.controller.gains.KP2 = bounded.controller.gains.KP2;
+  s.controller.gains.KD2 = bounded.controller.gains.KD2;
+  expect_experiment(s, "paper-experiment-bounded-placed.toml with the paper's four cascade gains");
+  EXPECT_NE(placed.controller.gains.KP2, bounded.controller.gains.KP2);
+  EXPECT_EQ(placed.simulation.sample_rate, 1000.0);
+  EXPECT_EQ(placed.sensors.torque_limit, 120.0);
+  const auto& a = placed.controller.backlash_observer;
+  const auto& b = bounded.controller.backlash_observer;
+  EXPECT_EQ(a.projection, b.projection);
+  EXPECT_EQ(a.j0_lower, b.j0_lower);
+  EXPECT_EQ(a.j0_upper, b.j0_upper);
+  EXPECT_EQ(a.form, b.form);
+  EXPECT_EQ(a.sigma, b.sigma);
+  EXPECT_EQ(placed.controller.friction_observer.k0, bounded.controller.friction_observer.k0);
+}
+
 // Scenarios of actuators that are not the paper's: every mechanical and friction value differs from
 // the paper's, so that a test passing on them does not lean on the paper's numbers.
 constexpr const char* kOwnActuators[] = {"identification-bench"};
@@ -302,10 +328,12 @@ TEST(PaperConstants, EveryShippedScenarioIsChecked) {
       for (const ShippedCase& c : kShipped) listed = listed || stem == c.name;
       for (const char* own : kOwnActuators) listed = listed || stem == own;
       for (const PhysicalCase& c : kPhysical) listed = listed || stem == c.name;
-      EXPECT_TRUE(listed) << stem << ".toml is not in kShipped, kOwnActuators or kPhysical";
+      for (const char* r : kRetuned) listed = listed || stem == r;
+      EXPECT_TRUE(listed) << stem << ".toml is not in kShipped, kOwnActuators, kPhysical or kRetuned";
       ++n;
     }
-  EXPECT_EQ(n, static_cast<int>(std::size(kShipped) + std::size(kOwnActuators) + std::size(kPhysical)));
+  EXPECT_EQ(n, static_cast<int>(std::size(kShipped) + std::size(kOwnActuators) + std::size(kPhysical) +
+                                std::size(kRetuned)));
 }
 
 }  // namespace
