@@ -1,11 +1,12 @@
 // lash tune SCENARIO.toml --out DIR [--preset NAME] [--set key=value]... [--seed N] [--samples N]
 //           [--evaluations N] [--threads N] [--uncertainty R] [--rate HZ] [--delay N] [--min-margin M]
-//           [--torque-weight W] [--from-scenario] [--no-figures] [--json]
+//           [--torque-weight W] [--static-ratio RHO] [--max-overshoot P] [--max-ripple R]
+//           [--from-scenario] [--no-figures] [--json]
 //
 // Gains and observer gains for the scenario's plant (lash/tune/tune.hpp, docs/tuning.md). Writes
 //   DIR/scenario.toml   the scenario with the tuned gains (preset and [runs] kept)
-//   DIR/tune.json       schema "lash.tune/1": options, the scenario's gains, the starting point and the
-//                       tuned gains, each with its cost and nominal-plant figures of merit
+//   DIR/tune.json       schema "lash.tune/1" (lash/io/tune_output.hpp): options, the scenario's gains, the
+//                       starting point and the tuned gains, each with its cost and nominal-plant figures
 //   DIR/tune.txt        the same as text (also printed)
 //   DIR/tune.csv, DIR/tune.png   e_s(t) and U(t) on the nominal plant before and after (figure:
 //                       python/lash_tune_figures.py)
@@ -22,6 +23,7 @@
 #include "format.hpp"
 #include "lash/io/output.hpp"
 #include "lash/io/scenario.hpp"
+#include "lash/io/tune_output.hpp"
 #include "lash/sim/simulator.hpp"
 #include "lash/tune/tune.hpp"
 #include "scenario_options.hpp"
@@ -39,46 +41,6 @@ struct TuneCliOptions {
   long long seed = 1;
   bool no_figures = false, json = false;
 };
-
-json gains_json(const tune::GainSet& g) {
-  return {{"KP1", g.KP1}, {"KD1", g.KD1}, {"KP2", g.KP2}, {"KD2", g.KD2},
-          {"k1", g.k1},   {"k0", g.k0},   {"k2", g.k2},   {"k3", g.k3}};
-}
-
-json margins_json(analysis::SampledVerdict v, const analysis::LoopMargins& m) {
-  return {{"verdict", analysis::to_string(v)},
-          {"modulus_margin", m.modulus_margin},
-          {"phase_margin_deg", cli::number_or_null(m.phase_margin)},
-          {"gain_margin_db", cli::number_or_null(20 * std::log10(m.gain_margin))},
-          {"delay_margin", cli::number_or_null(m.delay_margin)}};
-}
-
-json eval_json(const tune::Evaluation& e, int samples) {
-  auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
-  return {{"gains", gains_json(e.gains)},
-          {"cost", e.cost},
-          {"nominal",
-           {{"itae", e.itae},
-            {"torque_variation", e.tv},
-            {"compensated_diverged", e.compensated_diverged},
-            {"baseline_diverged", e.baseline_diverged},
-            {"static_error_compensated", opt(e.static_error_compensated)},
-            {"static_error_baseline", opt(e.static_error_baseline)},
-            {"static_error_ratio", e.static_error_compensated && e.static_error_baseline && *e.static_error_baseline > 0
-                                       ? json(*e.static_error_compensated / *e.static_error_baseline)
-                                       : json(nullptr)},
-            {"max_abs_e_s_compensated", e.max_abs_e_s_compensated},
-            {"max_abs_e_s_baseline", e.max_abs_e_s_baseline},
-            {"overshoot_compensated", opt(e.overshoot_compensated)},
-            {"ripple_compensated", e.ripple_compensated},
-            {"sampled_compensated", margins_json(e.sampled_compensated, e.margins_compensated)},
-            {"sampled_baseline", margins_json(e.sampled_baseline, e.margins_baseline)}}},
-          {"samples",
-           {{"count", samples},
-            {"sampled_stable", e.samples_sampled_stable},
-            {"completed", e.samples_completed},
-            {"worst_modulus_margin", e.worst_modulus_margin}}}};
-}
 
 void eval_text(std::ostream& t, const char* label, const tune::Evaluation& e, int samples) {
   const auto& g = e.gains;
@@ -100,18 +62,6 @@ void eval_text(std::ostream& t, const char* label, const tune::Evaluation& e, in
     << " (" << cli::fmt_g(e.margins_baseline.modulus_margin, 3) << ")\n    samples: " << e.samples_sampled_stable << "/"
     << samples << " pass the sampled check, " << e.samples_completed << "/" << samples
     << " compensated runs complete, worst modulus margin " << cli::fmt_g(e.worst_modulus_margin, 3) << "\n";
-}
-
-std::string tuned_toml(const io::ScenarioFile& f, const tune::TuneResult& r, const TuneCliOptions& o) {
-  std::ostringstream s;
-  s << "# Scenario with gains from `lash tune` (docs/tuning.md): seed " << o.seed << ", " << o.t.samples
-    << " plant samples at +-" << o.t.uncertainty.relative * 100 << " %, sampled check at " << r.rate << " Hz, delay "
-    << o.t.delay << ", modulus margin >= " << o.t.min_modulus_margin << ".\n# Tuned from " << f.source << ".\n";
-  s << "preset = \"" << f.preset << "\"\n\n";
-  s << io::scenario_to_toml(r.tuned_scenario);
-  s << "\n[runs]\nbaseline = " << (f.runs.baseline ? "true" : "false") << "\ncompensated = "
-    << (f.runs.compensated ? "true" : "false") << "\nbaseline_mode = \"" << io::to_string(f.runs.baseline_mode) << "\"\n";
-  return s.str();
 }
 
 std::string trajectories_csv(const sim::Scenario& sc, const tune::TuneResult& r, ControllerMode baseline_mode) {
@@ -160,32 +110,7 @@ int run_tune(const TuneCliOptions& o) {
     throw cli::UsageError(std::string("lash tune: ") + e.what());
   }
 
-  json j = {{"schema", "lash.tune/1"},
-            {"source", f.source},
-            {"preset", f.preset},
-            {"options",
-             {{"seed", o.seed},
-              {"samples", t.samples},
-              {"max_evaluations", t.max_evaluations},
-              {"uncertainty", t.uncertainty.relative},
-              {"rate", r.rate},
-              {"delay", t.delay},
-              {"min_modulus_margin", t.min_modulus_margin},
-              {"torque_weight", t.torque_weight},
-              {"static_ratio", t.static_ratio},
-              {"max_overshoot", cli::number_or_null(t.max_overshoot)},
-              {"max_ripple", cli::number_or_null(t.max_ripple)},
-              {"baseline_mode", io::to_string(t.baseline_mode)}}},
-            {"start_rule", r.start_rule ? json({{"omega_inner", r.start_rule->omega_inner},
-                                                {"omega_outer", r.start_rule->omega_outer},
-                                                {"zeta", r.start_rule->zeta}})
-                                        : json(nullptr)},
-            {"scenario", eval_json(r.scenario, t.samples)},
-            {"start", eval_json(r.start, t.samples)},
-            {"tuned", eval_json(r.tuned, t.samples)},
-            {"evaluations", r.evaluations},
-            {"iterations", r.iterations},
-            {"history", r.history}};
+  const json j = io::tune_json(r, t, f.source, f.preset);
   std::ostringstream text;
   text << "lash tune: " << f.source << " (preset " << f.preset << "), seed " << o.seed << ", " << t.samples
        << " plant samples (j0, K, a0, a1, a2, Js each x U(1 -+ " << t.uncertainty.relative << ")), sampled check at "
@@ -203,7 +128,7 @@ int run_tune(const TuneCliOptions& o) {
   eval_text(text, "  starting point", r.start, t.samples);
   eval_text(text, "  tuned", r.tuned, t.samples);
 
-  std::vector<io::FileContent> files = {{dir / "scenario.toml", tuned_toml(f, r, o)},
+  std::vector<io::FileContent> files = {{dir / "scenario.toml", io::tuned_scenario_toml(r, t, f)},
                                         {dir / "tune.json", j.dump(2) + "\n"},
                                         {dir / "tune.txt", text.str()},
                                         {dir / "tune.csv", trajectories_csv(f.scenario, r, t.baseline_mode)}};

@@ -348,4 +348,5 @@ PYBIND11_MODULE(_lash, m) {
   lp::init_analysis(m);
   lp::init_realtime(m);
   lp::init_identify(m);
+  lp::init_tune(m);
 }

@@ -316,6 +316,25 @@ def stability_map(
     params: Optional[Mapping[str, float]] = None,
 ) -> Dict[str, Any]: ...
 
+def tune(
+    scenario: _ScenarioLike,
+    *,
+    seed: int = 1,
+    samples: int = 16,
+    evaluations: int = 200,
+    threads: int = 0,
+    uncertainty: float = 0.2,
+    rate: float = 1000.0,
+    delay: int = 1,
+    min_margin: float = 0.3,
+    torque_weight: float = 0.1,
+    static_ratio: float = 0.05,
+    max_overshoot: float = ...,
+    max_ripple: float = ...,
+    from_scenario: bool = False,
+) -> Dict[str, Any]:
+    """The report of ``lash tune`` (tune.json, schema lash.tune/1) plus 'tuned_scenario': a Scenario."""
+
 # ------------------------------------------------------------------ real-time compensator
 class CompensatorStatus:
     ok: ClassVar[CompensatorStatus]

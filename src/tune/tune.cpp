@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -112,7 +113,9 @@ unsigned thread_count(const TuneOptions& o) { return sim::worker_count(o.threads
 
 std::string TuneOptions::validate() const {
   auto bad = [](const char* f, const char* why, double v) {
-    return std::string(f) + ": " + why + " (got " + std::to_string(v) + ")";
+    char got[32];
+    std::snprintf(got, sizeof got, "%.17g", v);
+    return std::string(f) + ": " + why + " (got " + got + ")";
   };
   if (samples < 1 || samples > 100000) return bad("samples", "must be in [1, 100000]", samples);
   if (max_evaluations < 1) return bad("max_evaluations", "must be >= 1", max_evaluations);
