@@ -349,4 +349,5 @@ PYBIND11_MODULE(_lash, m) {
   lp::init_realtime(m);
   lp::init_identify(m);
   lp::init_tune(m);
+  lp::init_compare(m);
 }

@@ -1,7 +1,7 @@
 """lash: friction and backlash compensation for geared electrical actuators.
 
 The Python interface of lash's C++ library (Merzouki, Cadiou & M'Sirdi 2004): scenarios, the
-simulator, the stability analysis, the real-time compensator, the identification and the tuning, with numpy
+simulator, the stability analysis, the real-time compensator, the identification, the tuning and the comparison of compensators, with numpy
 arrays. The numbers are those of the ``lash`` command-line tool. Guide and reference: docs/python.md.
 
     >>> import lash
@@ -34,6 +34,7 @@ from ._lash import (  # noqa: F401  (the public API)
     SimulationResult,
     StabilityResult,
     __version__,
+    compare,
     identify,
     parse_log,
     read_log,
@@ -53,6 +54,6 @@ __all__ = [
     "Command", "CompensatorRun", "CompensatorStatus", "ConfigError", "Diagnostics", "Error", "Estimate",
     "Identification", "LawSignals", "Log", "Measurement", "OutputError", "RealtimeCompensator",
     "ReferenceSample", "RouthResult", "Scenario", "SimulationResult", "StabilityResult",
-    "identify", "parse_log", "read_log", "refine_output_error", "routh", "shipped_scenarios", "simulate",
+    "compare", "identify", "parse_log", "read_log", "refine_output_error", "routh", "shipped_scenarios", "simulate",
     "stability", "stability_map", "tune", "validate", "version_info",
 ]

@@ -335,6 +335,17 @@ def tune(
 ) -> Dict[str, Any]:
     """The report of ``lash tune`` (tune.json, schema lash.tune/1) plus 'tuned_scenario': a Scenario."""
 
+def compare(
+    definition: Optional[_Path] = None,
+    *,
+    threads: int = 0,
+    mismatch: Optional[int] = None,
+    spread: Optional[float] = None,
+    mismatch_case: Optional[str] = None,
+    out: Optional[_Path] = None,
+) -> Dict[str, Any]:
+    """The compare.json document of ``lash compare`` plus 'table': the text table."""
+
 # ------------------------------------------------------------------ real-time compensator
 class CompensatorStatus:
     ok: ClassVar[CompensatorStatus]
