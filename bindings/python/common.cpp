@@ -350,4 +350,5 @@ PYBIND11_MODULE(_lash, m) {
   lp::init_identify(m);
   lp::init_tune(m);
   lp::init_compare(m);
+  lp::init_sweep(m);
 }

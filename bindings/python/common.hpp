@@ -289,5 +289,6 @@ void init_realtime(py::module_& m);
 void init_identify(py::module_& m);
 void init_tune(py::module_& m);
 void init_compare(py::module_& m);
+void init_sweep(py::module_& m);
 
 }  // namespace lash::python

@@ -1,8 +1,9 @@
 """lash: friction and backlash compensation for geared electrical actuators.
 
 The Python interface of lash's C++ library (Merzouki, Cadiou & M'Sirdi 2004): scenarios, the
-simulator, the stability analysis, the real-time compensator, the identification, the tuning and the comparison of compensators, with numpy
-arrays. The numbers are those of the ``lash`` command-line tool. Guide and reference: docs/python.md.
+simulator, the stability analysis, the real-time compensator, the identification, the tuning, the
+comparison of compensators and the sweeps, with numpy arrays. The numbers are those of the ``lash``
+command-line tool. Guide and reference: docs/python.md.
 
     >>> import lash
     >>> sc = lash.Scenario.shipped("paper-experiment")
@@ -44,6 +45,8 @@ from ._lash import (  # noqa: F401  (the public API)
     simulate,
     stability,
     stability_map,
+    sweep,
+    sweep_table,
     tune,
     validate,
     version_info,
@@ -55,5 +58,5 @@ __all__ = [
     "Identification", "LawSignals", "Log", "Measurement", "OutputError", "RealtimeCompensator",
     "ReferenceSample", "RouthResult", "Scenario", "SimulationResult", "StabilityResult",
     "compare", "identify", "parse_log", "read_log", "refine_output_error", "routh", "shipped_scenarios", "simulate",
-    "stability", "stability_map", "tune", "validate", "version_info",
+    "stability", "stability_map", "sweep", "sweep_table", "tune", "validate", "version_info",
 ]

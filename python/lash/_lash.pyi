@@ -346,6 +346,18 @@ def compare(
 ) -> Dict[str, Any]:
     """The compare.json document of ``lash compare`` plus 'table': the text table."""
 
+def sweep(
+    definition: _Path,
+    db: _Path,
+    *,
+    threads: int = 0,
+    progress: Optional[Callable[[Dict[str, Any]], None]] = None,
+) -> Dict[str, Any]:
+    """Run the missing samples of a sweep file into a resumable SQLite database (``lash sweep --db``)."""
+
+def sweep_table(db: _Path) -> Dict[str, Any]:
+    """The table of a sweep database, as ``lash sweep --export json``."""
+
 # ------------------------------------------------------------------ real-time compensator
 class CompensatorStatus:
     ok: ClassVar[CompensatorStatus]

@@ -89,8 +89,14 @@ Progress run_sweep(const SweepDefinition& def, SweepDatabase& db, WorkQueue& que
     pr.elapsed_s = std::chrono::duration<double>(last_commit - t0).count();
     if (report && options.progress) options.progress(pr);
   };
+  bool stopped = false;
   try {
     for (;;) {
+      if (!stopped && options.stop && options.stop()) {
+        stopped = true;
+        while (!queue.take(1 << 20).empty()) {  // hand out nothing more
+        }
+      }
       const bool outside = options.poll ? options.poll() : false;
       for (auto& r : queue.drain(options.poll ? 0.001 : 0.05)) batch.push_back(std::move(r));
       const bool done = running.load() == 0 && !outside;
@@ -110,7 +116,7 @@ Progress run_sweep(const SweepDefinition& def, SweepDatabase& db, WorkQueue& que
   }
   for (auto& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
-  pr.finished = true;
+  pr.finished = !stopped;
   pr.elapsed_s = std::chrono::duration<double>(clock::now() - t0).count();
   if (options.progress) options.progress(pr);
   return pr;

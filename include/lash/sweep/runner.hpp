@@ -49,7 +49,7 @@ struct Progress {
   std::uint64_t to_do = 0;       ///< rows that were missing when this run started
   std::uint64_t failed = 0;      ///< of this run: diverged or error
   double elapsed_s = 0.0;        ///< since this run started
-  bool finished = false;
+  bool finished = false;         ///< every sample of the sweep is stored (false after a stop)
 };
 
 struct RunOptions {
@@ -58,6 +58,10 @@ struct RunOptions {
   double commit_interval = 0.5;  ///< [s] between transactions
   std::function<void(const Progress&)> progress;  ///< called after every commit (from the writer)
   std::function<bool()> poll;    ///< see above; empty: no outside work
+  /// Called from the writer loop (about every 50 ms); once it returns true no more samples are handed
+  /// out, the workers finish the chunks they hold, those results are stored, and run_sweep() returns
+  /// with finished = false (run it again to continue). Empty: run to the end. Not for the MPI driver.
+  std::function<bool()> stop;
 };
 
 /// Compute and store every sample of `def` missing from `db`; returns the final progress.
