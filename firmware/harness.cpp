@@ -7,7 +7,8 @@
 //   * on the host (tests/firmware.cmake: lash_fw_harness_host), output via fputs;
 //   * on Cortex-M4F (arm-none-eabi-g++, -DLASH_FW_SEMIHOSTING, startup_cortex_m.cpp, mps2_an386.ld),
 //     output and exit through ARM semihosting, run under qemu-system-arm -M mps2-an386.
-// Both print the same three lines; tests/firmware.cmake compares the checksums.
+// Both print the same lines; tests/firmware.cmake compares the checksums. Built with -DLASH_FW_STEP_COST
+// (run_firmware_test.sh cost) it runs only the step-cost measurement of every configuration instead.
 //
 // Bench: the paper's experiment (docs/model.md §7.2, lash::paper::experiment: K = 2 N m/rad, j0 = 0.48 rad,
 // gains KP1 = 1, KD1 = 0.01, KP2 = 10, KD2 = 5, k2 = 0.02), regulation from theta_s = -pi/2 to 0, controller at 2 kHz from encoder
@@ -63,7 +64,6 @@ void out(const char* s) { std::fputs(s, stdout); }
 
 #if defined(LASH_FW_STEP_COST)
 #include "step_cost.hpp"  // instructions and stack of every step (run_firmware_test.sh cost)
-extern "C" void lash_fw_cost_report() { lash_fw_cost::report(out); }
 #endif
 
 extern "C" __attribute__((noinline)) void lash_fw_step(lash::RealtimeCompensator<float>& c,
@@ -168,7 +168,7 @@ struct RlsRun {
 };
 
 /// The RLS check (see the header comment): 3000 samples, one regressor.
-RlsRun run_rls(lash::RlsRegressor regressor) {
+[[maybe_unused]] RlsRun run_rls(lash::RlsRegressor regressor) {  // unused in the cost build
   lash::FrictionRlsParams<float> p;
   p.regressor = regressor;
   p.forgetting = 0.99f;
@@ -202,8 +202,9 @@ RlsRun run_rls(lash::RlsRegressor regressor) {
 
 /// One regulation run of the bench (see the header comment): `samples` controller periods with the
 /// standstill parameters `st`; with `quantum` > 0 both encoders read whole counts of `quantum` [rad].
-/// The default run steps through lash_fw_step (its size and cost are read from it); the standstill
-/// runs call step() directly, so the cost test counts the default configuration only.
+/// The default run steps through lash_fw_step (its size is read from it); the standstill and group
+/// runs call step() directly. The cost build steps every configuration it measures through
+/// lash_fw_step (run_cost_cases).
 struct RegulationRun {
   float checksum = 0.0f;
   float theta_s = 0.0f;
@@ -283,7 +284,7 @@ struct GroupRun {
   bool ok() const { return finite && other == 0; }
 };
 
-GroupRun run_group(const lash::CompensationParams<float>* configs, int n, float quantum) {
+[[maybe_unused]] GroupRun run_group(const lash::CompensationParams<float>* configs, int n, float quantum) {
   GroupRun g;
   for (int i = 0; i < n; ++i) {
     const RegulationRun r = run_regulation(lash::StandstillParams<float>{}, quantum, 2000, false, configs[i]);
@@ -300,7 +301,7 @@ GroupRun run_group(const lash::CompensationParams<float>* configs, int n, float 
 
 /// "lash-fw-<name> kinds=<n> <key>_sum=... <key>_hex=... other=..." (checked against the host by
 /// run_firmware_test.sh, match_sum <key>).
-void put_group(const char* name, int n, const char* key, const GroupRun& g) {
+[[maybe_unused]] void put_group(const char* name, int n, const char* key, const GroupRun& g) {
   Line l;
   l.put("lash-fw-");
   l.put(name);
@@ -320,6 +321,40 @@ void put_group(const char* name, int n, const char* key, const GroupRun& g) {
   out(l.buf);
 }
 
+#if defined(LASH_FW_STEP_COST)
+/// The cost build (run_firmware_test.sh cost): the regulation of `samples` periods through lash_fw_step
+/// for each configuration in turn, one "lash-fw-cost config=<name> ..." line each: the default law
+/// ("default"), every other friction kind with the paper's backlash observer (named by its scenario
+/// value; feedforward from the measured velocity, as drive firmware runs it, since the regulation's
+/// reference velocity is zero), and the backlash inverses with the paper's friction observer. The
+/// friction kinds come from the scenario's list of names, so a new kind is measured (and needs a
+/// budget in tests/firmware.cmake) without an edit here.
+int run_cost_cases(int samples) {
+  bool ok = true;
+  const auto measure = [&](const char* name, const lash::CompensationParams<float>& c) {
+    lash_fw_cost::clear();
+    const RegulationRun r = run_regulation(lash::StandstillParams<float>{}, 0.0f, samples, true, c);
+    ok = ok && r.configured && r.n_other == 0 && r.checksum == r.checksum;
+    lash_fw_cost::report(out, name);
+  };
+  measure("default", lash::CompensationParams<float>{});
+  for (const auto& kind : lash::kFrictionCompensationNames) {
+    if (kind.value == lash::FrictionCompensation::observer) continue;
+    lash::CompensationParams<float> c;
+    c.friction = kind.value;
+    c.feedforward.source = lash::FeedforwardSource::measured;
+    measure(kind.name, c);
+  }
+  for (const auto& kind : lash::kBacklashCompensationNames) {
+    if (kind.value == lash::BacklashCompensation::observer || kind.value == lash::BacklashCompensation::none) continue;
+    lash::CompensationParams<float> c;
+    c.backlash = kind.value;
+    measure(kind.name, c);
+  }
+  return ok ? 0 : 1;
+}
+#endif
+
 }  // namespace
 
 extern "C" int lash_fw_main() {
@@ -327,14 +362,10 @@ extern "C" int lash_fw_main() {
 #define LASH_FW_SAMPLES 4000
 #endif
   constexpr int kSamples = LASH_FW_SAMPLES;
-  // -DLASH_FW_COST_FRICTION=<kind> puts a friction-slot alternative in the default run, so that the cost
-  // build (run_firmware_test.sh cost) measures that configuration's step instead (docs/compensators.md).
-#ifndef LASH_FW_COST_FRICTION
-#define LASH_FW_COST_FRICTION observer
-#endif
-  lash::CompensationParams<float> cost_config;
-  cost_config.friction = lash::FrictionCompensation::LASH_FW_COST_FRICTION;
-  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true, cost_config);
+#if defined(LASH_FW_STEP_COST)
+  return run_cost_cases(kSamples);
+#else
+  const RegulationRun reg = run_regulation(lash::StandstillParams<float>{}, 0.0f, kSamples, true);
   if (!reg.configured) return 1;
   const float checksum = reg.checksum;
   const int n_ok = reg.n_ok, n_sat = reg.n_sat, n_other = reg.n_other;
@@ -454,6 +485,7 @@ extern "C" int lash_fw_main() {
           friction.ok() && drive.ok() && inverse.ok())
              ? 0
              : 1;
+#endif
 }
 
 // The start-up code of the target calls lash_fw_main(); on the host main() does. Under -ffreestanding

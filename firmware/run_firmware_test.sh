@@ -8,11 +8,13 @@
 #       run the cross-compiled harness under qemu-system-arm -M mps2-an386 (Cortex-M4F) with
 #       semihosting and compare its checksums with the host float run of the same source: the
 #       compensator's (bit-identical, or within 1e-4 relative: libm) and the RLS's (bit-identical).
-#   run_firmware_test.sh cost <src-dir> <out-dir> <max-instructions> <max-stack-bytes>
-#       cross-compile the harness with -DLASH_FW_STEP_COST (firmware/step_cost.hpp) over the whole paper
-#       experiment (40000 samples = 20 s at 2 kHz), run it under qemu -icount shift=10, and check the
-#       exact instruction count of the worst step and its stack use against the budgets (the static
-#       -fstack-usage figures of the step's functions are printed too).
+#   run_firmware_test.sh cost <src-dir> <out-dir> <config>:<max-insn>:<max-mean-insn>:<max-stack-bytes>...
+#       cross-compile the harness with -DLASH_FW_STEP_COST (firmware/step_cost.hpp), which runs the whole
+#       paper experiment (40000 samples = 20 s at 2 kHz) once per configuration (the default law, every
+#       other friction kind, the backlash inverses: firmware/harness.cpp, run_cost_cases), run it once
+#       under qemu -icount shift=10, and check each configuration's exact instruction count of the worst
+#       step, its mean instruction count and its stack use against its budgets. A configuration measured without a budget, or a
+#       budget without a measurement, fails. The static -fstack-usage figures are printed too.
 set -uo pipefail
 mode=$1 src=$2 out=$3
 SKIP=77
@@ -163,7 +165,8 @@ qemu)
   exit 1
   ;;
 cost)
-  max_insn=$4 max_stack=$5
+  shift 3
+  [[ $# -gt 0 ]] || { echo "usage: $0 cost <src-dir> <out-dir> <config>:<max-insn>:<max-mean-insn>:<max-stack-bytes>..."; exit 2; }
   for t in arm-none-eabi-g++ arm-none-eabi-gcc qemu-system-arm; do
     command -v "$t" >/dev/null || { echo "SKIP: $t not found"; exit $SKIP; }
   done
@@ -172,8 +175,6 @@ cost)
   c="$out/cost"
   mkdir -p "$c"
   COST=(-DLASH_FW_STEP_COST -DLASH_FW_SAMPLES=40000 -DLASH_FW_ICOUNT_SHIFT=10)
-  # LASH_FW_COST_FRICTION=lugre (any friction kind) measures that friction-slot configuration instead.
-  [[ -n "${LASH_FW_COST_FRICTION:-}" ]] && COST+=("-DLASH_FW_COST_FRICTION=$LASH_FW_COST_FRICTION")
   (cd "$c" && arm-none-eabi-g++ "${CFLAGS[@]}" "${COST[@]}" -fstack-usage -c "$src/firmware/harness.cpp" -o harness.o &&
      arm-none-eabi-g++ "${CFLAGS[@]}" "${COST[@]}" -c "$src/firmware/startup_cortex_m.cpp" -o startup.o) ||
     { echo "FAIL: cross-compilation (cost build)"; exit 1; }
@@ -181,26 +182,50 @@ cost)
     { echo "FAIL: link (cost build)"; exit 1; }
   echo "static stack (-fstack-usage, bytes) of the step's functions:"
   grep -E "step|lash_fw_step|fast_tanh|next" "$c/harness.su" | sed 's/^/  /' || true
+  # One run measures every configuration in turn (firmware/harness.cpp, run_cost_cases).
   result=$(timeout 600 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
            -icount shift=10 -semihosting-config enable=on,target=native -kernel "$c/harness_cost.elf" 2>&1)
   rc=$?
   echo "$result"
   [[ $rc -eq 0 ]] || { echo "FAIL: the cost harness failed on the target (exit $rc)"; exit 1; }
-  line=$(grep '^lash-fw-cost ' <<<"$result")
-  get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<"$line"; }
-  samples=$(get samples) calib=$(get calibration) imax=$(get insn_max) imean=$(get insn_mean) imin=$(get insn_min)
-  stack=$(get stack_max) worst=$(get worst_sample)
-  [[ "$samples" == 40000 ]] || { echo "FAIL: expected 40000 measured steps, got '$samples'"; exit 1; }
-  [[ "$calib" == 1000 ]] || { echo "FAIL: calibration: 1000 nops counted as '$calib' (the count is not exact)"; exit 1; }
-  echo "STEP COST (Cortex-M4F, -Os, qemu -icount): instructions per step min $imin, mean $imean, max $imax" \
-       "(sample $worst of 40000); stack $stack B; budgets $max_insn instructions, $max_stack B"
   fail=0
-  [[ "$imax" -le "$max_insn" ]] || { echo "FAIL: worst step $imax instructions > budget $max_insn"; fail=1; }
-  [[ "$stack" -le "$max_stack" ]] || { echo "FAIL: step stack $stack B > budget $max_stack B"; fail=1; }
+  declare -A budget_insn budget_mean budget_stack
+  for b in "$@"; do
+    IFS=: read -r name bi bm bs <<<"$b"
+    [[ "$bi" =~ ^[0-9]+$ && "$bm" =~ ^[0-9]+$ && "$bs" =~ ^[0-9]+$ ]] ||
+      { echo "FAIL: budget '$b': expected <config>:<max-insn>:<max-mean-insn>:<max-stack-bytes>"; exit 2; }
+    budget_insn[$name]=$bi budget_mean[$name]=$bm budget_stack[$name]=$bs
+  done
+  printf 'STEP COST (Cortex-M4F, -Os, qemu -icount, 40000 steps each):\n'
+  printf '  %-16s %8s %8s %8s %10s %8s   %s\n' config insn_min insn_mean insn_max max_after1 stack 'budgets (max/mean/stack)'
+  seen=()
+  while IFS= read -r line; do
+    [[ "$line" == "lash-fw-cost "* ]] || continue
+    get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<"$line"; }
+    name=$(get config) samples=$(get samples) calib=$(get calibration) imax=$(get insn_max) imean=$(get insn_mean)
+    imin=$(get insn_min) irun=$(get insn_max_running) stack=$(get stack_max)
+    seen+=("$name")
+    printf '  %-16s %8s %8s %8s %10s %8s   %s\n' "$name" "$imin" "$imean" "$imax" "$irun" "$stack" \
+           "${budget_insn[$name]:-none}/${budget_mean[$name]:-none}/${budget_stack[$name]:-none}"
+    [[ "$samples" == 40000 ]] || { echo "FAIL: $name: expected 40000 measured steps, got '$samples'"; fail=1; }
+    [[ "$calib" == 1000 ]] || { echo "FAIL: $name: calibration: 1000 nops counted as '$calib' (the count is not exact)"; fail=1; }
+    if [[ -z "${budget_insn[$name]:-}" ]]; then
+      echo "FAIL: $name: measured but no budget given (tests/firmware.cmake, LASH_FW_STEP_BUDGETS)"; fail=1; continue
+    fi
+    [[ "$imax" -le "${budget_insn[$name]}" ]] ||
+      { echo "FAIL: $name: worst step $imax instructions > budget ${budget_insn[$name]}"; fail=1; }
+    [[ "$imean" -le "${budget_mean[$name]}" ]] ||
+      { echo "FAIL: $name: mean step $imean instructions > budget ${budget_mean[$name]}"; fail=1; }
+    [[ "$stack" -le "${budget_stack[$name]}" ]] ||
+      { echo "FAIL: $name: step stack $stack B > budget ${budget_stack[$name]} B"; fail=1; }
+  done <<<"$result"
+  for name in "${!budget_insn[@]}"; do
+    [[ " ${seen[*]} " == *" $name "* ]] || { echo "FAIL: $name: budget given but not measured"; fail=1; }
+  done
   exit $fail
   ;;
 *)
-  echo "usage: $0 cross|qemu|cost <src-dir> <out-dir> [host-harness | max-instructions max-stack-bytes]"
+  echo "usage: $0 cross|qemu|cost <src-dir> <out-dir> [host-harness | <config>:<max-instructions>:<max-stack-bytes>...]"
   exit 2
   ;;
 esac

@@ -8,7 +8,6 @@ extern std::uint32_t _estack, _sidata, _sdata, _edata, _sbss, _ebss;
 extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
 int lash_fw_main();
-void lash_fw_cost_report();
 [[noreturn]] void lash_fw_exit(int code);
 [[noreturn]] void Reset_Handler();
 [[noreturn]] void Fault_Handler();
@@ -21,13 +20,7 @@ extern "C" [[noreturn]] void lash_fw_start() {
   for (std::uint32_t *s = &_sidata, *d = &_sdata; d < &_edata;) *d++ = *s++;
   for (std::uint32_t* d = &_sbss; d < &_ebss;) *d++ = 0u;
   for (auto f = __init_array_start; f < __init_array_end; ++f) (*f)();
-#if defined(LASH_FW_STEP_COST)
-  const int rc = lash_fw_main();
-  lash_fw_cost_report();  // firmware/step_cost.hpp
-  lash_fw_exit(rc);
-#else
   lash_fw_exit(lash_fw_main());
-#endif
 }
 
 extern "C" __attribute__((naked, noreturn)) void Reset_Handler() {

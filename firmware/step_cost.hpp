@@ -15,6 +15,9 @@
 // Stack: before each step the 4 KiB below the stack pointer are painted with a pattern; after it the
 // lowest word no longer holding the pattern gives the bytes the step used (its frame and everything
 // it calls). A step that used all 4 KiB would be reported as 4096 (the test fails long before).
+//
+// One build measures several configurations in turn: clear() starts a new set of statistics (the
+// calibration is kept), report(out, name) prints the current set under its name.
 #include <cstdint>
 
 #ifndef LASH_FW_ICOUNT_SHIFT
@@ -41,6 +44,16 @@ struct Stats {
   bool started = false;
 };
 inline Stats g_stats;
+
+/// Start the statistics of a new configuration; the timer and its calibration stay.
+inline void clear() {
+  Stats fresh;
+  fresh.overhead_ticks = g_stats.overhead_ticks;
+  fresh.calibration = g_stats.calibration;
+  fresh.calibration_ticks = g_stats.calibration_ticks;
+  fresh.started = g_stats.started;
+  g_stats = fresh;
+}
 
 __attribute__((always_inline)) inline std::uint32_t stack_pointer() {
   std::uint32_t sp;
@@ -105,11 +118,11 @@ __attribute__((always_inline)) inline void end(std::uint32_t sp_at_call) {
   ++g_stats.samples;
 }
 
-/// "lash-fw-cost samples=N insn_min=.. insn_max=.. insn_max_running=.. insn_mean=.. worst_sample=..
-/// stack_max=.. calibration=1000": insn_max over every step, insn_max_running over the steps after
-/// the first (worst_sample is where that one happened).
+/// "lash-fw-cost config=<name> samples=N insn_min=.. insn_max=.. insn_max_running=.. insn_mean=..
+/// worst_sample=.. stack_max=.. calibration=1000": insn_max over every step since clear(),
+/// insn_max_running over the steps after the first (worst_sample is where that one happened).
 template <class Out>
-void report(Out out) {
+void report(Out out, const char* name) {
   char buf[256];
   int n = 0;
   auto put = [&](const char* s) {
@@ -125,7 +138,9 @@ void report(Out out) {
     while (k > 0 && n < 255) buf[n++] = t[--k];
   };
   const Stats& s = g_stats;
-  put("lash-fw-cost samples=");
+  put("lash-fw-cost config=");
+  put(name);
+  put(" samples=");
   num(s.samples);
   put(" insn_min=");
   num(s.min);

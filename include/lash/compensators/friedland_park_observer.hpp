@@ -21,6 +21,19 @@
 // factor exp(-b Ts) on zeta, stable for every Ts and every gain (explicit Euler needs b Ts < 2). At
 // w = 0 (exactly) zeta is held (sgn(0) = 0 removes the whole right-hand side).
 //
+// Projection: a Coulomb level is never negative, so the estimate is kept in [0, inf). After each
+// update zeta is clipped to zeta >= k |w|^mu (a_hat(w) >= 0 at the update's velocity); the update starts
+// from the same clipped value, and a_hat(w) reads max(0, zeta - k |w|^mu), because between samples the
+// velocity changes and with it the offset k |w|^mu. Why this never makes the error larger: with w and u
+// held, the exact step maps a_hat to c + exp(-b Ts) (a_hat - c), c = sgn(w) (u - a2 w) the level that
+// balances the held torque; on the load with level a (c = a) |a - a_hat| shrinks by exp(-b Ts). The
+// clip is the projection onto the convex set [0, inf), which contains a (a >= 0), and a projection
+// onto a closed convex set containing a is non-expansive: |a - max(0, x)| <= |a - x| for every x. So
+// the projected update contracts the error whenever the unprojected one does, and ends no farther from
+// a. The clip acts when the inputs imply a negative level (an assisting disturbance torque, the dead
+// zone's torque in the proxy, noise): the unprojected estimate would follow it below zero and have to
+// climb back from there.
+//
 // Units: k [N m (s/rad)^mu], mu [-], eps [rad/s], a_hat0 [N m]; zeta, a_hat [N m].
 //
 // Real-time: configure() validates; reset(), terms(), update() are noexcept, allocation-free, O(1).
@@ -87,14 +100,19 @@ class FriedlandParkObserver {
     const T w = in.dtheta_s;
     if (w == T(0)) return;  // sgn(0) = 0: zeta' = 0
     const T aw = std::fabs(w);
+    const T floor = p_.k * power(aw);  // the zeta at which a_hat(w) = 0
     const T b = gain_ * power_m1(aw);
     const T u = S_ * in.z;
-    const T f = b * (sign(w) * (u - a2_ * w) + p_.k * power(aw));
-    zeta_ = held_linear_step(zeta_, Ts_ * f, Ts_ * b);
+    const T f = b * (sign(w) * (u - a2_ * w) + floor);
+    zeta_ = held_linear_step(zeta_ < floor ? floor : zeta_, Ts_ * f, Ts_ * b);  // from the a_hat terms() used
+    if (zeta_ < floor) zeta_ = floor;  // the projection a_hat >= 0 (NaN passes)
   }
 
-  /// a_hat at load velocity w [N m].
-  T a_hat(T w) const noexcept { return zeta_ - p_.k * power(std::fabs(w)); }
+  /// a_hat at load velocity w, projected onto [0, inf) [N m].
+  T a_hat(T w) const noexcept {
+    const T a = zeta_ - p_.k * power(std::fabs(w));
+    return a < T(0) ? T(0) : a;
+  }
   /// The convergence rate b(w) = (k mu / J) |w|^(mu-1) of the error a - a_hat [1/s].
   T rate(T w) const noexcept { return w == T(0) ? T(0) : gain_ * power_m1(std::fabs(w)); }
   T zeta() const noexcept { return zeta_; }
