@@ -23,7 +23,8 @@
 //
 // What a user should know (docs/compensators.md): both estimates are good in sliding, but both make U
 // chatter around the reversals on encoders (16.6 and 39.3 N m rms change per sample, against 0.92 with
-// the paper's observer), and Friedland-Park's tracking error stays 7.8 times the paper observer's.
+// the paper's observer), and Friedland-Park's tracking error stays 7.8 times the paper observer's
+// (1.25 times when the paper's observer too takes its friction sign from the measured velocity).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -130,38 +131,53 @@ void expect_completes(const LoopRun& r, const lash::sim::Scenario& sc) {
   EXPECT_TRUE(std::isfinite(r.m.rms_e_s));
 }
 
+/// `base` with more overrides.
+std::vector<lash::io::Override> with(std::vector<lash::io::Override> base, const std::vector<lash::io::Override>& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+// The paper's standstill rule: the law's friction sign and viscous velocity from the measured velocity.
+// The bench's default ("auto") picks "reference" for a quantised load encoder, which takes them from
+// the reference velocity while the reference moves (docs/standstill.md). The rule acts on the paper's
+// friction observer only: the alternatives read the measured velocity either way.
+const std::vector<lash::io::Override> kPaperRule = {{"sensors.standstill.mode", "\"paper\""}};
+
 TEST(FrictionObserversOnEncoders, LugreObserverTracksOnTheLugrePlant) {
   const lash::sim::Scenario sc = bench(kLugrePlant);
   const LoopRun none = run(sc, FrictionCompensation::none);
   const LoopRun paper = run(sc, FrictionCompensation::observer);
   const LoopRun lugre = run(sc, FrictionCompensation::lugre);
-  const LoopRun ideal = run(bench([] {
-                          auto o = kLugrePlant;
-                          o.insert(o.end(), kIdealSensors.begin(), kIdealSensors.end());
-                          return o;
-                        }()),
-                        FrictionCompensation::lugre);
+  const LoopRun paper_pr = run(bench(with(kLugrePlant, kPaperRule)), FrictionCompensation::observer);
+  const LoopRun lugre_pr = run(bench(with(kLugrePlant, kPaperRule)), FrictionCompensation::lugre);
+  const LoopRun ideal = run(bench(with(kLugrePlant, kIdealSensors)), FrictionCompensation::lugre);
   print("lugre plant, none", none);
   print("lugre plant, paper observer", paper);
+  print("lugre plant, paper observer, paper standstill rule", paper_pr);
   print("lugre plant, lugre", lugre);
   print("lugre plant, lugre, ideal sensors", ideal);
   expect_completes(lugre, sc);
+  EXPECT_EQ(lugre_pr.m.rms_e_s, lugre.m.rms_e_s);  // the standstill rule does not reach it
   // Measured: rms e_s 0.0146 rad against 0.172 without a friction estimate (0.085) and 0.0160 with the
-  // paper's observer (0.91); max 0.033 against 0.274 rad.
+  // paper's observer (0.91), whose bench figure owes most to the reference standstill rule: with the
+  // paper's rule (measured velocity, as the LuGre observer reads it) the paper's observer gives 0.0795
+  // (LuGre 0.18 times that). Max 0.033 against 0.274 rad.
   EXPECT_LT(lugre.m.rms_e_s, 0.12 * none.m.rms_e_s);
   EXPECT_LT(lugre.m.max_abs_e_s, 0.15 * none.m.max_abs_e_s);
   EXPECT_LT(lugre.m.rms_e_s, 1.0 * paper.m.rms_e_s);
+  EXPECT_LT(lugre.m.rms_e_s, 0.25 * paper_pr.m.rms_e_s);
   // The estimate in sliding: mean |F_hat - F| 0.032 N m (0.4 % of the 8 N m level), worst 0.15 N m.
   EXPECT_LT(lugre.err_late, 0.1);
   EXPECT_LT(lugre.err_late_max, 0.3);
-  // Ripple: 1.68 N m per sample in sliding against 0.31 without a friction estimate (5.4 times);
-  // around the reversals 16.6 N m against the paper observer's 0.91 (18 times); TV(U) 2520 N m/s
-  // against the paper law's 283 (8.9 times). With exact sensors: 0.004 and 0.19 N m per sample and
-  // rms e_s 0.0077 rad, so the chatter is the encoders' noise and delay, amplified.
+  // Ripple: 1.68 N m per sample in sliding against 0.31 without a friction estimate (5.4 times), the
+  // same as the paper's observer on the measured velocity (1.68); around the reversals 16.6 N m
+  // against 0.91 (reference rule) and 1.99 (paper rule), 8.3 times the latter; TV(U) 2520 N m/s
+  // against 283 and 1445. With exact sensors: 0.004 and 0.19 N m per sample and rms e_s 0.0077 rad:
+  // the chatter is the encoders' noise and delay, amplified.
   EXPECT_LT(lugre.ripple, 8.0 * none.ripple);
   EXPECT_GT(lugre.ripple, 3.0 * none.ripple);
+  EXPECT_LT(lugre.ripple, 1.1 * paper_pr.ripple);
   EXPECT_LT(lugre.ripple_reversal, 25.0);
-  EXPECT_GT(lugre.ripple_reversal, 5.0 * paper.ripple_reversal);
+  EXPECT_GT(lugre.ripple_reversal, 5.0 * paper_pr.ripple_reversal);
   EXPECT_LT(lugre.m.u_tv_per_s_window, 12.0 * paper.m.u_tv_per_s_window);
   EXPECT_LT(ideal.ripple, 0.02);
   EXPECT_LT(ideal.ripple_reversal, 1.0);
@@ -173,33 +189,43 @@ TEST(FrictionObserversOnEncoders, FriedlandParkTracksButLosesToThePaperObserver)
   const LoopRun none = run(sc, FrictionCompensation::none);
   const LoopRun paper = run(sc, FrictionCompensation::observer);
   const LoopRun fp = run(sc, FrictionCompensation::friedland_park);
+  const LoopRun paper_pr = run(bench(kPaperRule), FrictionCompensation::observer);
+  const LoopRun fp_pr = run(bench(kPaperRule), FrictionCompensation::friedland_park);
   const LoopRun fp_ideal = run(bench(kIdealSensors), FrictionCompensation::friedland_park);
   const LoopRun paper_ideal = run(bench(kIdealSensors), FrictionCompensation::observer);
   print("tustin plant, none", none);
   print("tustin plant, paper observer", paper);
+  print("tustin plant, paper observer, paper standstill rule", paper_pr);
   print("tustin plant, friedland_park", fp);
   print("tustin plant, friedland_park, ideal sensors", fp_ideal);
   print("tustin plant, paper observer, ideal sensors", paper_ideal);
   expect_completes(fp, sc);
+  EXPECT_EQ(fp_pr.m.rms_e_s, fp.m.rms_e_s);  // the standstill rule does not reach it
   // The estimate converges from a_hat0 = 0: mean |F_hat - F| in sliding 2.11 N m in the first 5 s,
   // 0.27 N m after 20 s (3.4 % of the 8 N m level; the Tustin level varies with the velocity, the
   // estimate is one constant), worst 0.48 N m. The paper's observer: 0.39 N m after 20 s.
   EXPECT_GT(fp.err_early, 4.0 * fp.err_late);
   EXPECT_LT(fp.err_late, 0.5);
   EXPECT_LT(fp.err_late_max, 1.0);
-  // Tracking: rms e_s 0.128 rad against 0.173 without a friction estimate (0.74) but 0.0164 with the
-  // paper's observer (7.8 times); the error is spread over the period (0.114 rad rms in sliding, 0.132
-  // around the reversals). With exact sensors it equals the paper's observer (0.084 / 0.085 rad).
+  // Tracking: rms e_s 0.128 rad against 0.173 without a friction estimate (0.74), 0.0164 with the
+  // paper's observer and its reference standstill rule (7.8 times), 0.102 with the paper's observer on
+  // the measured velocity (1.25 times). The error is spread over the period (0.114 rad rms in sliding,
+  // 0.132 around the reversals). With exact sensors it equals the paper's observer (0.084 / 0.085 rad).
   EXPECT_LT(fp.m.rms_e_s, 0.85 * none.m.rms_e_s);
   EXPECT_GT(fp.m.rms_e_s, 5.0 * paper.m.rms_e_s);
+  EXPECT_GT(fp.m.rms_e_s, 1.1 * paper_pr.m.rms_e_s);
+  EXPECT_LT(fp.m.rms_e_s, 1.4 * paper_pr.m.rms_e_s);
   EXPECT_LT(fp_ideal.m.rms_e_s, 1.1 * paper_ideal.m.rms_e_s);
   EXPECT_GT(fp.m.rms_e_s, 1.3 * fp_ideal.m.rms_e_s);
-  // Ripple: 1.04 N m per sample in sliding against 0.31 (3.3 times); around the reversals 39.3 N m
-  // against the paper observer's 0.92 (43 times; 3.7 N m with exact sensors); TV(U) 3230 N m/s
-  // against the paper law's 286 (11 times).
+  // Ripple: 1.04 N m per sample in sliding against 0.31 without a friction estimate (3.3 times) and
+  // 1.73 with the paper's observer on the measured velocity; around the reversals 39.3 N m against
+  // 0.92 (reference rule) and 3.2 (paper rule), 12 times the latter (3.7 N m with exact sensors);
+  // TV(U) 3230 N m/s against 286 and 2000.
   EXPECT_LT(fp.ripple, 5.0 * none.ripple);
+  EXPECT_LT(fp.ripple, paper_pr.ripple);
   EXPECT_LT(fp.ripple_reversal, 60.0);
   EXPECT_GT(fp.ripple_reversal, 10.0 * paper.ripple_reversal);
+  EXPECT_GT(fp.ripple_reversal, 8.0 * paper_pr.ripple_reversal);
   EXPECT_GT(fp.ripple_reversal, 5.0 * fp_ideal.ripple_reversal);
   EXPECT_LT(fp.m.u_tv_per_s_window, 15.0 * paper.m.u_tv_per_s_window);
   EXPECT_GT(fp.m.u_tv_per_s_window, 5.0 * paper.m.u_tv_per_s_window);
