@@ -15,11 +15,9 @@
 // Observers: friction (11)  mu_hat' = -j mu_hat + j mu_c sgn_eps(theta_s') - k0 e_s,  F_hat = G mu_hat + a2 theta_s'
 //            backlash (38)  j0_hat' = -k2 e_s - k3 e_s' (A) | -k2 e_s' - k3 e_s (B),
 //                           w_hat = -4 K j0_hat tanh(c_hat dtheta / 2)  (35)
-//            bounded j0_hat (docs/model.md §4.4, BacklashObserverParams): the rate minus the sigma-modification
-//                           sigma_s (j0_hat - j0_nominal); projection onto [j0_lower, j0_upper] (the rate is
-//                           zeroed where it would leave the interval, and callers clip the state after every
-//                           step with project_j0()); form = integral: j0_hat = clamp(I - k_p e_s),
-//                           I' = -k_i e_s - sigma_s (j0_hat - j0_nominal), I itself clipped (anti-wind-up).
+//            bounded j0_hat (docs/model.md §4.4): projection, sigma-modification and the integral form,
+//                           BoundedJ0Observer (lash/control/bounded_j0_observer.hpp, which states them);
+//                           callers clip the state after every step with project_j0().
 //
 // Controller state xc = [mu_hat, j0_hat, x1 (= z_f), x2 (= z_f'), y (accel filter)]; with form = integral
 // the second slot holds I (ControllerOutput::j0_hat is always the estimate the law uses).
@@ -38,6 +36,7 @@
 #include <cmath>
 
 #include "lash/compensators/compensation.hpp"
+#include "lash/control/bounded_j0_observer.hpp"
 #include "lash/control/controller_params.hpp"
 #include "lash/control/reference.hpp"
 #include "lash/core/fast_tanh.hpp"
@@ -158,18 +157,10 @@ class CompensatingController {
     neg_j_ = -j_;
     neg_KP1_ = -p.gains.KP1;
     neg_4K_ = -T(4) * m.K;
-    neg_k2_ = -p.backlash_observer.k2;
     c_const_ = p.backlash_observer.c_mode == CMode::oracle ? c_true_ : c_fixed_;
     half_c_const_ = c_const_ / T(2);
     inv_eps_ = sw_.sign_smooth ? T(1) / p.friction_observer.eps : T(0);
-    const BacklashObserverParams<T>& b = p.backlash_observer;
-    j0_lo_ = b.j0_lower;
-    j0_hi_ = b.j0_upper;
-    sigma_ = b.sigma;
-    j0_nom_ = b.j0_nominal;
-    inv_band_ = b.sigma_band > T(0) ? T(1) / b.sigma_band : T(0);
-    neg_kp_ = -b.k_p();
-    neg_ki_ = -b.k_i();
+    j0_ = BoundedJ0Observer<T>(p.backlash_observer);
   }
 
   const Params& params() const noexcept { return p_; }
@@ -366,44 +357,25 @@ class CompensatingController {
     return half_c_const_;
   }
 
+  /// The backlash-magnitude observer (rate (38), projection, sigma-modification, integral form).
+  const BoundedJ0Observer<T>& j0_observer() const noexcept { return j0_; }
   /// Clip the observer state (j0_hat, or I in the integral form) to [j0_lower, j0_upper] when projection
   /// is on: the Euclidean projection after every integration step or controller sample.
-  T project_j0(T state) const noexcept { return project_j0(sw_, state); }
+  T project_j0(T state) const noexcept { return j0_.project(sw_, state); }
   template <typename S>
   T project_j0(const S& sw, T state) const noexcept {
-    if (!sw.projection) return state;
-    return clip_j0(state);
+    return j0_.project(sw, state);
   }
-
-  /// The estimate the law uses from the observer state: the state (rate form) or I - k_p e_s (integral
-  /// form), clipped to [j0_lower, j0_upper] when projection is on. The clip makes the interval hold for
-  /// the law at every evaluation, also at the stages of an integrator step that crosses a bound.
+  /// The estimate the law uses from the observer state (BoundedJ0Observer::estimate()). The clip makes
+  /// the interval hold for the law at every evaluation, also at the stages of an integrator step that
+  /// crosses a bound.
   template <typename S>
   T j0_estimate(const S& sw, T state, T e_s) const noexcept {
-    const T j = sw.j0_integral ? state + neg_kp_ * e_s : state;
-    return sw.projection ? clip_j0(j) : j;
+    return j0_.estimate(sw, state, e_s);
   }
-
-  /// The sigma-modification term sigma_s d, d = j0_hat - j0_nominal: sigma d, or with sigma_band = M0 > 0
-  /// the switching sigma_s = sigma clamp(|d| / M0 - 1, 0, 1) (no leak inside the band, all of it beyond 2 M0).
-  T j0_leak(T d) const noexcept {
-    if (inv_band_ > T(0)) {
-      T a = std::fabs(d) * inv_band_ - T(1);
-      a = a < T(0) ? T(0) : (a > T(1) ? T(1) : a);
-      return sigma_ * a * d;
-    }
-    return sigma_ * d;
-  }
-  /// d(j0_leak)/dd (the analytic Jacobian's j0 row): sigma; with the band 0 inside it, sigma (a + |d| / M0) on
-  /// the ramp, sigma beyond it.
-  T j0_leak_slope(T d) const noexcept {
-    if (inv_band_ > T(0)) {
-      const T ad = std::fabs(d) * inv_band_, a = ad - T(1);
-      if (a <= T(0)) return T(0);
-      return a >= T(1) ? sigma_ : sigma_ * (a + ad);
-    }
-    return sigma_;
-  }
+  /// The sigma-modification term sigma_s (j0_hat - j0_nominal) and its slope (BoundedJ0Observer).
+  T j0_leak(T d) const noexcept { return j0_.leak(d); }
+  T j0_leak_slope(T d) const noexcept { return j0_.leak_slope(d); }
 
   T friction_pole() const noexcept { return j_; }
   T mu_c() const noexcept { return mu_c_; }
@@ -429,38 +401,20 @@ class CompensatingController {
     out.z_d = (m.Js * ref.ddtheta_sd + out.F_hat) * inv_scale_ - out.w_hat;
   }
 
-  /// Rate of the observer state: (38), optionally times the regressor th = tanh(c_hat dtheta / 2), or
-  /// I' = -k_i e_s (integral form); minus the sigma-modification; zeroed where it would take the state
-  /// out of [j0_lower, j0_upper] (projection). docs/model.md §4.4.
+  /// Rate of the observer state (BoundedJ0Observer::rate(), docs/model.md §4.4).
   template <typename S>
   T j0_hat_rate(const S& sw, const ControllerOutput<T>& out, T th, T state) const noexcept {
-    const BacklashObserverParams<T>& b = p_.backlash_observer;
-    T r;
-    if (sw.j0_integral) {
-      r = neg_ki_ * out.e_s;
-    } else {
-      r = sw.variant_a ? neg_k2_ * out.e_s - b.k3 * out.de_s : neg_k2_ * out.de_s - b.k3 * out.e_s;
-      if (sw.regressor) r *= th;
-    }
-    if (sw.j0_sigma) r -= j0_leak(out.j0_hat - j0_nom_);
-    if (sw.projection) {
-      if (state <= j0_lo_ && r < T(0)) r = T(0);
-      if (state >= j0_hi_ && r > T(0)) r = T(0);
-    }
-    return r;
+    return j0_.rate(sw, out.e_s, out.de_s, th, out.j0_hat, state);
   }
-
-  T clip_j0(T v) const noexcept { return v < j0_lo_ ? j0_lo_ : (v > j0_hi_ ? j0_hi_ : v); }
 
   Params p_{};
   T j_ = T(10), mu_c_ = T(0.5), c_fixed_ = T(10), c_true_ = T(5), inv_scale_ = T(1);
   // Parameter products and reciprocals used by evaluate() (constructor).
   T inv_K_ = T(1), Jm_K_ = T(0), fm_K_ = T(0), ff_acc_ = T(0), ff_vel_ = T(0), wf2_ = T(0), two_zeta_wf_ = T(0);
   T j_mu_c_ = T(0), inv_eps_ = T(0);
-  // Negated gains (-j, -KP1, -4 K, -k2: the leading factors of their products) and the constant c_hat.
-  T neg_j_ = T(-10), neg_KP1_ = T(0), neg_4K_ = T(0), neg_k2_ = T(0), c_const_ = T(10), half_c_const_ = T(5);
-  // Bounded j0_hat (docs/model.md §4.4): interval, leak, 1 / sigma_band (0: no band), -k_p, -k_i.
-  T j0_lo_ = T(0), j0_hi_ = T(1), sigma_ = T(0), j0_nom_ = T(0), inv_band_ = T(0), neg_kp_ = T(0), neg_ki_ = T(0);
+  // Negated gains (-j, -KP1, -4 K: the leading factors of their products) and the constant c_hat.
+  T neg_j_ = T(-10), neg_KP1_ = T(0), neg_4K_ = T(0), c_const_ = T(10), half_c_const_ = T(5);
+  BoundedJ0Observer<T> j0_{};
   LawSwitches sw_{};
 };
 
