@@ -349,29 +349,14 @@ class RealtimeCompensator {
     return o.next;
   }
 
+  // The sample's bookkeeping (defined in compensator_inputs_and_diagnostics.hpp).
   /// What an alternative compensator reads at this sample (lash/compensators/compensation.hpp).
-  CompensationInputs<T> compensation_inputs(const ControllerInput<T>& in, const ReferenceSample<T>& ref) const
-      noexcept {
-    const NominalModel<T>& m = p_.law.model;
-    typename Law::MotorReference o;  // the law's errors and motor-side reference (before any offset)
-    law_.motor_reference(law_.switches(), x_, in, ref, o);
-    CompensationInputs<T> ci;
-    ci.theta_e = in.theta_e;
-    ci.dtheta_e = in.dtheta_e;
-    ci.theta_s = in.theta_s;
-    ci.dtheta_s = in.dtheta_s;
-    ci.ddtheta_s = o.ddtheta_s;
-    ci.e_s = o.e_s;
-    ci.de_s = o.de_s;
-    ci.theta_eref = o.theta_eref;
-    ci.dtheta_eref = o.dtheta_eref;
-    ci.theta_sd = ref.theta_sd;
-    ci.dtheta_sd = ref.dtheta_sd;
-    ci.ddtheta_sd = ref.ddtheta_sd;
-    ci.z = m.K * (in.theta_e - m.N0 * in.theta_s);
-    ci.U_prev = U_last_;
-    return ci;
-  }
+  inline CompensationInputs<T> compensation_inputs(const ControllerInput<T>& in, const ReferenceSample<T>& ref) const
+      noexcept;
+
+  /// Everything in the diagnostics but `law` (which evaluate() wrote in place).
+  inline void fill(Diagnostics<T>& d, const ControllerInput<T>& in, const typename Law::Nonlinear& nl,
+                   std::uint16_t faults, bool mu_frozen, bool j0_frozen) const noexcept;
 
   /// 0 when the reading is usable, else the one fault bit saying why.
   static std::uint16_t check_bits(T theta, bool valid, const EncoderVelocityEstimator<T>& f,
@@ -412,23 +397,6 @@ class RealtimeCompensator {
   /// No state is advanced. Out of line: the fault paths stay off step()'s hot path.
   LASH_RT_COLD inline void safe(Command<T>& c, CompensatorStatus st, std::uint16_t faults, SafeCommand sc) noexcept;
 
-  /// Everything in the diagnostics but `law` (which evaluate() wrote in place).
-  void fill(Diagnostics<T>& d, const ControllerInput<T>& in, const typename Law::Nonlinear& nl, std::uint16_t faults,
-            bool mu_frozen, bool j0_frozen) const noexcept {
-    d.theta_s = in.theta_s;
-    d.v_f = nl.v_f;
-    d.friction_sign = nl.sgn;
-    d.dtheta_e = in.dtheta_e;
-    d.dtheta_s = in.dtheta_s;
-    d.ddtheta_s = in.ddtheta_s;
-    d.dtheta_e_est = motor_.velocity();
-    d.dtheta_s_est = load_.velocity();
-    d.faults = faults;
-    d.mu_frozen = mu_frozen;
-    d.j0_frozen = j0_frozen;
-    d.sample = sample_;
-  }
-
   Params p_{};
   Law law_{};
   EncoderVelocityEstimator<T> motor_{}, load_{};
@@ -450,6 +418,7 @@ class RealtimeCompensator {
 
 }  // namespace lash
 
+#include "lash/realtime/compensator_inputs_and_diagnostics.hpp"
 #include "lash/realtime/compensator_start_and_faults.hpp"
 
 #undef LASH_RT_LIKELY
