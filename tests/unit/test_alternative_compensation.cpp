@@ -12,21 +12,14 @@
 #include "lash/realtime/compensator.hpp"
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
-#include "support/allocation_counter.hpp"
+#include "support/compensator_step_test.hpp"
 
 namespace {
 
 using lash::BacklashCompensation;
 using lash::CompensatorStatus;
 using lash::FrictionCompensation;
-
-template <typename T>
-lash::Measurement<T> reading(T theta_e, T theta_s) {
-  lash::Measurement<T> m;
-  m.theta_e = theta_e;
-  m.theta_s = theta_s;
-  return m;
-}
+using lash::test_support::reading;
 
 lash::sim::Scenario sampled_experiment() {
   lash::sim::Scenario sc = lash::io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + "/paper-experiment.toml").scenario;
@@ -154,32 +147,16 @@ TEST(AlternativeCompensation, ScenarioNeedsASampledController) {
 }
 
 template <typename T>
-class AlternativeTyped : public ::testing::Test {};
-using Types = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(AlternativeTyped, Types);
+class AlternativeTyped : public lash::test_support::CompensatorStepTest<T> {};
+TYPED_TEST_SUITE(AlternativeTyped, lash::test_support::RealTypes);
 
 TYPED_TEST(AlternativeTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
-  lash::RealtimeCompensator<T> c;
-  lash::Command<T> out;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, out)), "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::integral;
   p.compensation.backlash = BacklashCompensation::none;
   p.compensation.integral.limit = T(0.5);
-  T sum = T(0);
-  lash::test_support::CountingScope scope;
-  (void)c.configure(p);
-  (void)c.reset(reading(T(0), T(0)), {});
-  for (int k = 0; k < 20000; ++k) {
-    const T t = T(k) * p.sample_period;
-    lash::ReferenceSample<T> ref{};
-    ref.theta_sd = T(0.4) * std::sin(T(0.6) * t);
-    c.step(reading(T(59) * T(0.38) * std::sin(T(0.6) * t), T(0.38) * std::sin(T(0.6) * t)), ref, out);
-    sum += out.U;
-  }
-  EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(std::isfinite(sum));
+  this->expect_allocation_free_steps(p);
 }
 
 }  // namespace

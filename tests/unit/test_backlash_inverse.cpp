@@ -12,13 +12,14 @@
 #include "lash/compensators/alternative_compensation.hpp"
 #include "lash/model/transmission.hpp"
 #include "lash/realtime/compensator.hpp"
-#include "support/allocation_counter.hpp"
+#include "support/compensator_step_test.hpp"
 
 namespace {
 
 using lash::BacklashCompensation;
 using lash::CompensatorStatus;
 using lash::FrictionCompensation;
+using lash::test_support::reading;
 
 /// Inputs whose requested link torque K (theta_eref - N0 theta_s) is tau (theta_s = 0.3 rad).
 lash::CompensationInputs<double> demand(double tau, const lash::NominalModel<double>& m, double dtau = 0.0) {
@@ -28,14 +29,6 @@ lash::CompensationInputs<double> demand(double tau, const lash::NominalModel<dou
   in.theta_eref = m.N0 * in.theta_s + tau / m.K;
   in.dtheta_eref = m.N0 * in.dtheta_s + dtau / m.K;
   return in;
-}
-
-template <typename T>
-lash::Measurement<T> reading(T theta_e, T theta_s) {
-  lash::Measurement<T> m;
-  m.theta_e = theta_e;
-  m.theta_s = theta_s;
-  return m;
 }
 
 TEST(BacklashInverse, OffsetSequenceOfADemandSequenceWithHysteresis) {
@@ -281,34 +274,20 @@ TEST(BacklashInverse, ConfigureNamesTheKey) {
 }
 
 template <typename T>
-class BacklashInverseTyped : public ::testing::Test {};
-using Types = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(BacklashInverseTyped, Types);
+class BacklashInverseTyped : public lash::test_support::CompensatorStepTest<T> {};
+TYPED_TEST_SUITE(BacklashInverseTyped, lash::test_support::RealTypes);
 
 TYPED_TEST(BacklashInverseTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
   for (BacklashCompensation kind : {BacklashCompensation::inverse, BacklashCompensation::smooth_inverse}) {
     for (FrictionCompensation fr : {FrictionCompensation::observer, FrictionCompensation::none}) {
-      lash::RealtimeCompensator<T> c;
-      lash::Command<T> out;
-      static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, out)), "step is noexcept");
       lash::RealtimeParams<T> p;
       p.compensation.friction = fr;
       p.compensation.backlash = kind;
-      T sum = T(0), offsets = T(0);
-      lash::test_support::CountingScope scope;
-      (void)c.configure(p);
-      (void)c.reset(reading(T(0), T(0)), {});
-      for (int k = 0; k < 20000; ++k) {
-        const T t = T(k) * p.sample_period;
-        lash::ReferenceSample<T> ref{};
-        ref.theta_sd = T(0.4) * std::sin(T(0.6) * t);
-        c.step(reading(T(59) * T(0.38) * std::sin(T(0.6) * t), T(0.38) * std::sin(T(0.6) * t)), ref, out);
-        sum += out.U;
+      T offsets = T(0);
+      this->expect_allocation_free_steps(p, [&](const lash::Command<T>& out) {
         offsets += std::fabs(out.diag.law.theta_eref);
-      }
-      EXPECT_EQ(scope.count(), 0);
-      EXPECT_TRUE(std::isfinite(sum));
+      });
       EXPECT_GT(offsets, T(0));
     }
   }

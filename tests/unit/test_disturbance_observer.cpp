@@ -10,7 +10,6 @@
 #include <complex>
 #include <cstdio>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "lash/compensators/disturbance_observer.hpp"
@@ -18,8 +17,7 @@
 #include "lash/realtime/compensator.hpp"
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
-#include "support/allocation_counter.hpp"
-#include "support/compensation_steps.hpp"
+#include "support/compensator_step_test.hpp"
 
 namespace {
 
@@ -277,23 +275,15 @@ TEST(DisturbanceObserver, RegulationWithoutOvershootAndAStaticErrorBelowThePaper
 }
 
 template <typename T>
-class DobTyped : public ::testing::Test {};
-using Types = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(DobTyped, Types);
+class DobTyped : public lash::test_support::CompensatorStepTest<T> {};
+TYPED_TEST_SUITE(DobTyped, lash::test_support::RealTypes);
 
 TYPED_TEST(DobTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
-  lash::RealtimeCompensator<T> c;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, std::declval<lash::Command<T>&>())),
-                "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::dob;
   p.compensation.dob.order = 2;
-  lash::test_support::CountingScope scope;
-  const auto r = lash::test_support::run_compensation_steps(c, p);
-  EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(r.configured);
-  EXPECT_TRUE(std::isfinite(r.sum_U));
+  this->expect_allocation_free_steps(p);
 }
 
 }  // namespace

@@ -6,15 +6,13 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <utility>
 
 #include "lash/compensators/friction_feedforward.hpp"
 #include "lash/io/scenario.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
-#include "support/allocation_counter.hpp"
-#include "support/compensation_steps.hpp"
+#include "support/compensator_step_test.hpp"
 
 namespace {
 
@@ -160,26 +158,18 @@ TEST(FrictionFeedforward, TrackingFromTheReferenceBeatsNone) {
 }
 
 template <typename T>
-class FeedforwardTyped : public ::testing::Test {};
-using Types = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(FeedforwardTyped, Types);
+class FeedforwardTyped : public lash::test_support::CompensatorStepTest<T> {};
+TYPED_TEST_SUITE(FeedforwardTyped, lash::test_support::RealTypes);
 
 TYPED_TEST(FeedforwardTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
-  lash::RealtimeCompensator<T> c;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, std::declval<lash::Command<T>&>())),
-                "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::feedforward;
   p.compensation.feedforward.shape = FeedforwardShape::tanh;
   p.compensation.feedforward.Fs = T(10.5);
   p.compensation.feedforward.rate_limit = T(5000);
-  lash::test_support::CountingScope scope;
-  const auto r = lash::test_support::run_compensation_steps(c, p);
-  EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(r.configured);
-  EXPECT_TRUE(std::isfinite(r.sum_U));
-  EXPECT_NE(c.alternative().feedforward().last(), T(0));
+  this->expect_allocation_free_steps(p);
+  EXPECT_NE(this->c_.alternative().feedforward().last(), T(0));
 }
 
 }  // namespace

@@ -6,15 +6,13 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <utility>
 
 #include "lash/compensators/karnopp_compensator.hpp"
 #include "lash/io/scenario.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/sim/metrics.hpp"
 #include "lash/sim/simulator.hpp"
-#include "support/allocation_counter.hpp"
-#include "support/compensation_steps.hpp"
+#include "support/compensator_step_test.hpp"
 
 namespace {
 
@@ -90,23 +88,15 @@ TEST(KarnoppCompensator, RegulationStaticErrorBelowThePaperLaw) {
 }
 
 template <typename T>
-class KarnoppTyped : public ::testing::Test {};
-using Types = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(KarnoppTyped, Types);
+class KarnoppTyped : public lash::test_support::CompensatorStepTest<T> {};
+TYPED_TEST_SUITE(KarnoppTyped, lash::test_support::RealTypes);
 
 TYPED_TEST(KarnoppTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
-  lash::RealtimeCompensator<T> c;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, std::declval<lash::Command<T>&>())),
-                "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::karnopp;
   p.compensation.karnopp.Fs = T(10.5);
-  lash::test_support::CountingScope scope;
-  const auto r = lash::test_support::run_compensation_steps(c, p);
-  EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(r.configured);
-  EXPECT_TRUE(std::isfinite(r.sum_U));
+  this->expect_allocation_free_steps(p);
 }
 
 }  // namespace

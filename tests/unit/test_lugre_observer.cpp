@@ -13,7 +13,7 @@
 #include "lash/io/scenario.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/sim/simulator.hpp"
-#include "support/allocation_counter.hpp"
+#include "support/compensator_step_test.hpp"
 #include "support/regulation_numbers.hpp"
 
 namespace {
@@ -205,35 +205,15 @@ TEST(LugreObserver, ClosedLoopOnTheLugrePlant) {
 }
 
 template <typename T>
-class LugreObserverTyped : public ::testing::Test {};
-using Types = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(LugreObserverTyped, Types);
+class LugreObserverTyped : public lash::test_support::CompensatorStepTest<T> {};
+TYPED_TEST_SUITE(LugreObserverTyped, lash::test_support::RealTypes);
 
 TYPED_TEST(LugreObserverTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
-  lash::RealtimeCompensator<T> c;
-  lash::Command<T> out;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, out)), "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::lugre;
-  T sum = T(0);
-  lash::test_support::CountingScope scope;
-  ASSERT_TRUE(c.configure(p).ok());
-  lash::Measurement<T> m0;
-  (void)c.reset(m0, {});
-  for (int k = 0; k < 20000; ++k) {
-    const T t = T(k) * p.sample_period;
-    lash::ReferenceSample<T> ref{};
-    ref.theta_sd = T(0.4) * std::sin(T(0.6) * t);
-    lash::Measurement<T> m;
-    m.theta_s = T(0.38) * std::sin(T(0.6) * t);
-    m.theta_e = T(59) * m.theta_s;
-    c.step(m, ref, out);
-    sum += out.U;
-  }
-  EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(std::isfinite(sum));
-  EXPECT_LE(std::fabs(c.alternative().lugre().z_hat()), T(1));
+  this->expect_allocation_free_steps(p);
+  EXPECT_LE(std::fabs(this->c_.alternative().lugre().z_hat()), T(1));
 }
 
 }  // namespace
