@@ -1,5 +1,6 @@
 // identify_two_mass(): the motor and load equations of lash's two-mass plant by the inverse dynamic
-// model and separable least squares (docs/identification.md, "Two-mass model").
+// model and separable least squares (docs/identification.md, "Two-mass model"); the regression itself
+// (columns, weights, the coarse grid, the separable problem) is in two_mass_regression.{hpp,cpp}.
 //   motor  U = Jm theta_e'' + fm theta_e' + K DZ(dtheta - delta; h)
 //   load   0 = Js theta_s'' + a0 sign(theta_s') + (a1 - a0) s(theta_s'; v_s) + a2 theta_s' - N0 K DZ(dtheta - delta; h)
 //   dtheta = theta_e - N0 theta_s (the log's encoders), DZ(x; h) = x - h sat(x / h).
@@ -18,6 +19,7 @@
 #include "models.hpp"
 #include "preprocessing.hpp"
 #include "separable.hpp"
+#include "two_mass_regression.hpp"
 
 namespace lash::identify {
 namespace detail {
@@ -74,238 +76,21 @@ TorqueRows predict_two_mass(const TwoMassModel& m, const Prepared& p) {
 
 namespace {
 
+using detail::kA0;
+using detail::kA2;
+using detail::kDelta;
+using detail::kExcess;
+using detail::kFm;
+using detail::kH;
+using detail::kJm;
+using detail::kJs;
+using detail::kK;
+using detail::kVs;
 using detail::Prepared;
+using detail::TwoMassRegression;
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-
-enum Lin : Index { kJm = 0, kFm, kK, kJs, kA0, kA2, kExcess };
-enum Nonlin : Index { kH = 0, kDelta, kVs };
-
-/// The exact dead zone DZ(x; h) = x - h sat(x / h) (lash/model/transmission.hpp).
-double dz(double x, double h) noexcept { return lash::deadzone(x, h); }
-
-/// The regression data and the separable problem of the two equations stacked.
-class TwoMassRegression {
- public:
-  TwoMassRegression(const Prepared& p, double N0) : p_(p), N0_(N0) {
-    const std::size_t n = p.size();
-    defl_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) defl_[i] = p.motor.position[i] - N0 * p.load.position[i];
-    const std::vector<char> moving = p.moving_rows(p.load.velocity, p.settings.velocity_threshold);
-    for (std::size_t j = 0; j < moving.size(); ++j)
-      if (moving[j]) load_rows_.push_back(j);
-    m_ = p.rows().size();
-    // The columns that do not depend on phi, decimated once.
-    acc_e_ = p.decimate(p.motor.acceleration);
-    vel_e_ = p.decimate(p.motor.velocity);
-    acc_s_ = p.decimate(p.load.acceleration);
-    vel_s_ = p.decimate(p.load.velocity);
-    std::vector<double> s(n);
-    for (std::size_t i = 0; i < n; ++i) s[i] = detail::sgn(p.load.velocity[i]);
-    sgn_s_ = p.decimate(s);
-    U_ = p.decimate(p.torque);
-    // The coarse search's approximation: the same signals at the rows without the decimation filter,
-    // the torque through the position filter (the regressor's filter).
-    acc_e_r_ = p.at_rows(p.motor.acceleration);
-    vel_e_r_ = p.at_rows(p.motor.velocity);
-    acc_s_r_ = p.at_rows(p.load.acceleration);
-    vel_s_r_ = p.at_rows(p.load.velocity);
-    defl_r_ = p.at_rows(defl_);
-    U_r_ = p.at_rows(filtfilt(p.position_filter, p.torque));
-  }
-
-  std::size_t motor_rows() const noexcept { return m_; }
-  std::size_t load_rows() const noexcept { return load_rows_.size(); }
-  Index rows() const noexcept { return static_cast<Index>(m_ + load_rows_.size()); }
-  const std::vector<double>& deflection_at_rows() const noexcept { return defl_r_; }
-  const std::vector<std::size_t>& load_row_index() const noexcept { return load_rows_; }
-
-  void set_weights(double wm, double wl) noexcept {
-    wm_ = wm;
-    wl_ = wl;
-  }
-  double motor_weight() const noexcept { return wm_; }
-  double load_weight() const noexcept { return wl_; }
-
-  /// Weighted exact system at phi (stribeck: with the a1 - a0 column and phi[kVs]).
-  void system(const VectorXd& phi, bool stribeck, MatrixXd& A, VectorXd& y) const {
-    const std::vector<double> dzd = decimated_dz(phi[kH], phi[kDelta]);
-    std::vector<double> str;
-    if (stribeck) str = decimated_stribeck(phi[kVs]);
-    fill(A, y, acc_e_, vel_e_, dzd, U_, acc_s_, sgn_s_, vel_s_, stribeck ? &str : nullptr);
-  }
-
-  /// d(A theta)/dphi, weighted.
-  MatrixXd jacobian(const VectorXd& phi, const VectorXd& theta, bool stribeck) const {
-    const std::size_t n = p_.size();
-    const double h = phi[kH], delta = phi[kDelta];
-    std::vector<double>& w = scratch_;
-    w.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double x = defl_[i] - delta;
-      w[i] = std::fabs(x) > h ? -detail::sgn(x) : 0.0;  // d DZ / dh
-    }
-    const std::vector<double> dhd = p_.decimate(w);
-    for (std::size_t i = 0; i < n; ++i) w[i] = std::fabs(defl_[i] - delta) > h ? -1.0 : 0.0;  // d DZ / d delta
-    const std::vector<double> ddd = p_.decimate(w);
-    const Index q = stribeck ? 3 : 2;
-    MatrixXd G = MatrixXd::Zero(rows(), q);
-    const double K = theta[kK];
-    for (std::size_t j = 0; j < m_; ++j) {
-      G(static_cast<Index>(j), kH) = wm_ * K * dhd[j];
-      G(static_cast<Index>(j), kDelta) = wm_ * K * ddd[j];
-    }
-    for (std::size_t r = 0; r < load_rows_.size(); ++r) {
-      const std::size_t j = load_rows_[r];
-      const Index row = static_cast<Index>(m_ + r);
-      G(row, kH) = -wl_ * N0_ * K * dhd[j];
-      G(row, kDelta) = -wl_ * N0_ * K * ddd[j];
-    }
-    if (stribeck) {
-      for (std::size_t i = 0; i < n; ++i) w[i] = detail::stribeck_shape_dvs(p_.load.velocity[i], phi[kVs]);
-      const std::vector<double> dvd = p_.decimate(w);
-      for (std::size_t r = 0; r < load_rows_.size(); ++r)
-        G(static_cast<Index>(m_ + r), kVs) = wl_ * theta[kExcess] * dvd[load_rows_[r]];
-    }
-    return G;
-  }
-
-  /// The coarse search on the approximate system (no decimation filter, no Stribeck term): the cost
-  /// at every (h, delta) of the grid. Only the K column depends on (h, delta), so the normal equations
-  /// of the column-scaled fixed columns are formed once and bordered by that column at each point.
-  class Coarse {
-   public:
-    explicit Coarse(const TwoMassRegression& r) : r_(r) {
-      const std::size_t m = r.m_, l = r.load_rows_.size();
-      const Index n = static_cast<Index>(m + l);
-      F_ = MatrixXd::Zero(n, 5);  // Jm, fm | Js, a0, a2
-      y_ = VectorXd::Zero(n);
-      for (std::size_t j = 0; j < m; ++j) {
-        const Index i = static_cast<Index>(j);
-        F_(i, 0) = r.wm_ * r.acc_e_r_[j];
-        F_(i, 1) = r.wm_ * r.vel_e_r_[j];
-        y_[i] = r.wm_ * r.U_r_[j];
-      }
-      for (std::size_t k = 0; k < l; ++k) {
-        const std::size_t j = r.load_rows_[k];
-        const Index i = static_cast<Index>(m + k);
-        F_(i, 2) = r.wl_ * r.acc_s_r_[j];
-        F_(i, 3) = r.wl_ * detail::sgn(r.vel_s_r_[j]);
-        F_(i, 4) = r.wl_ * r.vel_s_r_[j];
-      }
-      scale_ = F_.colwise().norm().cwiseMax(1e-300).cwiseInverse().transpose();
-      F_ = F_ * scale_.asDiagonal();
-      FF_ = F_.transpose() * F_;
-      Fy_ = F_.transpose() * y_;
-      yy_ = y_.squaredNorm();
-      k_.resize(n);
-    }
-    double cost(double h, double delta) {
-      const std::size_t m = r_.m_;
-      for (std::size_t j = 0; j < m; ++j) k_[static_cast<Index>(j)] = r_.wm_ * dz(r_.defl_r_[j] - delta, h);
-      for (std::size_t k = 0; k < r_.load_rows_.size(); ++k)
-        k_[static_cast<Index>(m + k)] = -r_.wl_ * r_.N0_ * dz(r_.defl_r_[r_.load_rows_[k]] - delta, h);
-      const double kn = k_.norm();
-      Eigen::Matrix<double, 6, 6> G;
-      Eigen::Matrix<double, 6, 1> b;
-      G.topLeftCorner<5, 5>() = FF_;
-      b.head<5>() = Fy_;
-      if (kn > 0.0) {
-        const VectorXd fk = F_.transpose() * k_ / kn;
-        G.block<5, 1>(0, 5) = fk;
-        G.block<1, 5>(5, 0) = fk.transpose();
-        G(5, 5) = 1.0;
-        b[5] = k_.dot(y_) / kn;
-      } else {  // no deflection outside the dead zone: the K column vanishes
-        G.block<5, 1>(0, 5).setZero();
-        G.block<1, 5>(5, 0).setZero();
-        G(5, 5) = 1.0;
-        b[5] = 0.0;
-      }
-      const Eigen::Matrix<double, 6, 1> theta = G.ldlt().solve(b);
-      return yy_ - b.dot(theta);
-    }
-
-   private:
-    const TwoMassRegression& r_;
-    MatrixXd F_, FF_;
-    VectorXd y_, Fy_, k_, scale_;
-    double yy_ = 0.0;
-  };
-  Coarse coarse() const { return Coarse(*this); }
-
-  /// Unweighted residual std of the motor and the load equation for residual r of the weighted system.
-  std::pair<double, double> equation_std(const VectorXd& r) const {
-    const Index m = static_cast<Index>(m_), l = static_cast<Index>(load_rows_.size());
-    const double sm = std::sqrt(r.head(m).squaredNorm() / static_cast<double>(m)) / wm_;
-    const double sl = std::sqrt(r.tail(l).squaredNorm() / static_cast<double>(l)) / wl_;
-    return {sm, sl};
-  }
-
-  detail::SeparableProblem problem(bool stribeck, const VectorXd& lower, const VectorXd& upper) const {
-    detail::SeparableProblem sp;
-    sp.system = [this, stribeck](const VectorXd& phi, MatrixXd& A, VectorXd& y) { system(phi, stribeck, A, y); };
-    sp.jacobian = [this, stribeck](const VectorXd& phi, const VectorXd& theta) { return jacobian(phi, theta, stribeck); };
-    sp.lower = lower;
-    sp.upper = upper;
-    return sp;
-  }
-
-  // The decimated signals, for the diagnostics.
-  const std::vector<double>& U() const noexcept { return U_; }
-  const std::vector<double>& acc_e() const noexcept { return acc_e_; }
-  const std::vector<double>& vel_e() const noexcept { return vel_e_; }
-  const std::vector<double>& acc_s() const noexcept { return acc_s_; }
-  std::vector<double> decimated_dz(double h, double delta) const {
-    std::vector<double>& z = scratch_;
-    z.resize(defl_.size());
-    for (std::size_t i = 0; i < z.size(); ++i) z[i] = dz(defl_[i] - delta, h);
-    return p_.decimate(z);
-  }
-
- private:
-  std::vector<double> decimated_stribeck(double v_s) const {
-    std::vector<double>& s = scratch_;
-    s.resize(defl_.size());
-    for (std::size_t i = 0; i < s.size(); ++i) s[i] = detail::stribeck_shape(p_.load.velocity[i], v_s);
-    return p_.decimate(s);
-  }
-
-  void fill(MatrixXd& A, VectorXd& y, const std::vector<double>& acc_e, const std::vector<double>& vel_e,
-            const std::vector<double>& dzv, const std::vector<double>& U, const std::vector<double>& acc_s,
-            const std::vector<double>& sgn_s, const std::vector<double>& vel_s, const std::vector<double>* str) const {
-    const Index cols = str ? 7 : 6;
-    A = MatrixXd::Zero(rows(), cols);
-    y = VectorXd::Zero(rows());
-    for (std::size_t j = 0; j < m_; ++j) {
-      const Index r = static_cast<Index>(j);
-      A(r, kJm) = wm_ * acc_e[j];
-      A(r, kFm) = wm_ * vel_e[j];
-      A(r, kK) = wm_ * dzv[j];
-      y[r] = wm_ * U[j];
-    }
-    for (std::size_t k = 0; k < load_rows_.size(); ++k) {
-      const std::size_t j = load_rows_[k];
-      const Index r = static_cast<Index>(m_ + k);
-      A(r, kK) = -wl_ * N0_ * dzv[j];
-      A(r, kJs) = wl_ * acc_s[j];
-      A(r, kA0) = wl_ * sgn_s[j];
-      A(r, kA2) = wl_ * vel_s[j];
-      if (str) A(r, kExcess) = wl_ * (*str)[j];
-    }
-  }
-
-  const Prepared& p_;
-  double N0_;
-  double wm_ = 1.0, wl_ = 1.0;
-  std::size_t m_ = 0;
-  std::vector<std::size_t> load_rows_;
-  std::vector<double> defl_;
-  std::vector<double> acc_e_, vel_e_, acc_s_, vel_s_, sgn_s_, U_;
-  std::vector<double> acc_e_r_, vel_e_r_, acc_s_r_, vel_s_r_, defl_r_, U_r_;
-  mutable std::vector<double> scratch_;  ///< a full-rate column before decimation, reused
-};
 
 double quantile(std::vector<double> v, double q) {
   const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
