@@ -38,6 +38,7 @@
 #include "lash/io/error.hpp"
 #include "scenario_reader.hpp"
 #include "scenario_schema.hpp"
+#include "toml_parse.hpp"
 
 namespace lash::io {
 namespace {
@@ -47,6 +48,7 @@ using detail::describe;
 using detail::kBaselineModeNames;
 using detail::enum_text;
 using detail::join;
+using detail::parse_toml;
 using detail::quote_str;
 using detail::Reader;
 using detail::describe_node;
@@ -60,16 +62,6 @@ using detail::value_text;
 constexpr std::array<std::string_view, 3> kFileLevelKeys = {"preset", "runs", "baseline"};
 
 // ------------------------------------------------------------------ parsing
-toml::table parse_toml(std::string_view text, const std::string& source) {
-  try {
-    return toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw ConfigError(source + ":" + std::to_string(b.line) + ":" + std::to_string(b.column),
-                      "TOML syntax error: " + std::string(e.description()), "");
-  }
-}
-
 /// Merge one --set override into the document (creating tables along the path).
 void insert_override(toml::table& doc, const Override& o) {
   // Split the key path.

@@ -95,14 +95,4 @@ const nlohmann::json* at_path(const nlohmann::json& j, const std::string& key) {
   }
 }
 
-toml::table parse_toml(std::string_view text, const std::string& source) {
-  try {
-    return toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw ConfigError(source + ":" + std::to_string(b.line) + ":" + std::to_string(b.column),
-                      "TOML syntax error: " + std::string(e.description()), "");
-  }
-}
-
 }  // namespace lash::sweep::fields

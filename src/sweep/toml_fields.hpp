@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../io/toml_parse.hpp"
+
 namespace lash::sweep::fields {
 
 /// A node as messages spell it: string "a", 3, 0.5, true, an array, a table.
@@ -31,6 +33,6 @@ std::string read_text(const std::filesystem::path& path, const std::string& key)
 /// The value at a dotted key path of a JSON object (nullptr when absent): "plant.backlash.j0".
 const nlohmann::json* at_path(const nlohmann::json& j, const std::string& key);
 /// Parse TOML text; a syntax error is ConfigError("source:line:column", "TOML syntax error: ...").
-toml::table parse_toml(std::string_view text, const std::string& source);
+using io::detail::parse_toml;
 
 }  // namespace lash::sweep::fields
