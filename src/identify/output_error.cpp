@@ -25,7 +25,7 @@ using detail::fail;
 using detail::idx;
 using detail::is_stribeck;
 using detail::kMinSamples;
-using detail::num;
+using detail::number;
 using detail::Problem;
 using detail::Run;
 using Eigen::Index;
@@ -251,7 +251,7 @@ Identification refine_output_error(const Log& log, const sim::Scenario& loop, co
   if (!evaluate(pb, s)) {
     const std::string what = s.cur.diverged_state.empty()
                                  ? std::string("produced no trajectory")
-                                 : "diverged at t = " + num(s.cur.t_end) + " s (state " + s.cur.diverged_state + ")";
+                                 : "diverged at t = " + number(s.cur.t_end) + " s (state " + s.cur.diverged_state + ")";
     fail("output error: the closed-loop simulation of the log" +
          (log.source.empty() ? std::string() : " " + log.source) + " at the start parameters " + what);
   }
@@ -322,7 +322,7 @@ Identification refine_output_error(const Log& log, const sim::Scenario& loop, co
     e.std = (singular || dead) ? std::numeric_limits<double>::infinity() : e.value * std::sqrt(var[idx(j)]);
     if (e.std < std::fabs(e.value)) {
       e.note = "output error (closed-loop simulation); std includes the residual correlation factor sqrt(tau), tau = " +
-               num(tau);
+               number(tau);
     } else {
       e.identifiable = false;
       e.note = "output error: standard deviation not below the value (the closed-loop log does not determine it)";

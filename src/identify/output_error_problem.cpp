@@ -185,35 +185,35 @@ void Problem::check_options() const {
   if (o.max_iterations < 0)
     fail("output error: option max_iterations must be >= 0 (got " + std::to_string(o.max_iterations) + ")");
   if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance))
-    fail("output error: option tolerance must be finite and >= 0 (got " + num(o.tolerance) + ")");
+    fail("output error: option tolerance must be finite and >= 0 (got " + number(o.tolerance) + ")");
   if (!(o.torque_weight >= 0.0) || !std::isfinite(o.torque_weight))
-    fail("output error: option torque_weight must be finite and >= 0 (got " + num(o.torque_weight) + ")");
+    fail("output error: option torque_weight must be finite and >= 0 (got " + number(o.torque_weight) + ")");
   if (!(o.position_weight >= 0.0) || !std::isfinite(o.position_weight))
-    fail("output error: option position_weight must be finite and >= 0 (got " + num(o.position_weight) + ")");
+    fail("output error: option position_weight must be finite and >= 0 (got " + number(o.position_weight) + ")");
   if (o.torque_weight == 0.0 && o.position_weight == 0.0)
     fail("output error: options torque_weight and position_weight are both 0 (nothing to fit)");
   if (!(o.relative_step > 0.0 && o.relative_step < 0.5))
-    fail("output error: option relative_step must be in (0, 0.5) (got " + num(o.relative_step) + ")");
+    fail("output error: option relative_step must be in (0, 0.5) (got " + number(o.relative_step) + ")");
   if (!(o.filter_cutoff_hz >= 0.0) || !std::isfinite(o.filter_cutoff_hz))
-    fail("output error: option filter_cutoff_hz must be finite and >= 0 (got " + num(o.filter_cutoff_hz) + ")");
+    fail("output error: option filter_cutoff_hz must be finite and >= 0 (got " + number(o.filter_cutoff_hz) + ")");
   if (o.horizons.empty()) fail("output error: option horizons is empty (give at least 1.0)");
   for (std::size_t i = 0; i < o.horizons.size(); ++i) {
     const double h = o.horizons[i];
     if (!(h > 0.0 && h <= 1.0))
-      fail("output error: option horizons[" + std::to_string(i) + "] must be in (0, 1] (got " + num(h) + ")");
+      fail("output error: option horizons[" + std::to_string(i) + "] must be in (0, 1] (got " + number(h) + ")");
     if (i > 0 && !(h > o.horizons[i - 1]))
-      fail("output error: option horizons must increase (horizons[" + std::to_string(i) + "] = " + num(h) +
-           " after " + num(o.horizons[i - 1]) + ")");
+      fail("output error: option horizons must increase (horizons[" + std::to_string(i) + "] = " + number(h) +
+           " after " + number(o.horizons[i - 1]) + ")");
   }
   if (o.horizons.back() != 1.0)
-    fail("output error: option horizons must end with 1 (the whole log; got " + num(o.horizons.back()) + ")");
+    fail("output error: option horizons must end with 1 (the whole log; got " + number(o.horizons.back()) + ")");
 }
 
 void Problem::check_start() const {
   if (start_.model != "two-mass")
     fail("output error: the start must be a two-mass identification (model is \"" + start_.model + "\")");
   if (!(start_.gear_ratio > 0.0) || !std::isfinite(start_.gear_ratio))
-    fail("output error: the start's gear_ratio must be finite and > 0 (got " + num(start_.gear_ratio) + ")");
+    fail("output error: the start's gear_ratio must be finite and > 0 (got " + number(start_.gear_ratio) + ")");
   (void)plant_of(start_);  // every parameter the plant needs is there and finite
 }
 
@@ -227,8 +227,8 @@ void Problem::check_log(const Log& log) {
   check_signal(log.t, "t", n_, src_);
   for (std::size_t i = 1; i < n_; ++i)
     if (!(log.t[i] > log.t[i - 1]))
-      fail("log" + src_ + ": t is not increasing at row " + std::to_string(i) + " (" + num(log.t[i - 1]) +
-           " then " + num(log.t[i]) + ")");
+      fail("log" + src_ + ": t is not increasing at row " + std::to_string(i) + " (" + number(log.t[i - 1]) +
+           " then " + number(log.t[i]) + ")");
   check_signal(log.motor_position, "motor_position", n_, src_);
   check_signal(log.load_position, "load_position", n_, src_);
   check_signal(log.torque, "torque", n_, src_);
@@ -249,7 +249,7 @@ void Problem::choose_parameters() {
     if (!(e->value > 0.0)) {
       for (const char* p : kPositive)
         if (std::string_view(p) == name)
-          fail(std::string("output error: the start's ") + name + " must be > 0 (got " + num(e->value) + ")");
+          fail(std::string("output error: the start's ") + name + " must be > 0 (got " + number(e->value) + ")");
       held_.push_back(static_cast<std::size_t>(e - start_.parameters.data()));
       continue;  // a friction coefficient at 0: held (log coordinates need a positive value)
     }
@@ -299,8 +299,8 @@ void Problem::setup_targets(const Log& log, const sim::Scenario& loop) {
   const double fc = options_.filter_cutoff_hz;
   if (fc > 0.0) {
     if (!(fc < 0.45 * fs))
-      fail("output error: option filter_cutoff_hz must be below 0.45 x the log's sample rate " + num(fs) +
-           " Hz (got " + num(fc) + ")");
+      fail("output error: option filter_cutoff_hz must be below 0.45 x the log's sample rate " + number(fs) +
+           " Hz (got " + number(fc) + ")");
     filter_ = ZeroPhaseLowPass(fc, fs);
   }
 }
@@ -310,7 +310,7 @@ void Problem::setup_scenario(const sim::Scenario& loop) {
   sim::SimulationParams& sp = base_.simulation;
   sampled_ = sp.sample_rate > 0.0;
   if (!(sp.dt > 0.0) || !std::isfinite(sp.dt))
-    fail("loop scenario: simulation.dt must be finite and > 0 (got " + num(sp.dt) + ")");
+    fail("loop scenario: simulation.dt must be finite and > 0 (got " + number(sp.dt) + ")");
   const double Ts = t_.back() / static_cast<double>(n_ - 1);
   const double ratio = Ts / sp.dt;
   const long k = std::lround(ratio);

@@ -7,7 +7,6 @@
 // naming what is wrong with an option, the start, the log or the loop scenario.
 #include <Eigen/Dense>
 #include <cstddef>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -18,6 +17,7 @@
 #include "lash/identify/output_error.hpp"
 #include "lash/sim/parallel_for.hpp"
 #include "lash/sim/scenario.hpp"
+#include "number_text.hpp"
 #include "zero_phase_low_pass.hpp"
 
 namespace lash::identify::detail {
@@ -31,13 +31,6 @@ inline bool is_stribeck(const char* name) noexcept {
 }
 
 [[noreturn]] inline void fail(const std::string& what) { throw std::invalid_argument(what); }
-
-/// v with 6 significant digits, for messages.
-inline std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 inline Eigen::Index idx(std::size_t i) noexcept { return static_cast<Eigen::Index>(i); }
 

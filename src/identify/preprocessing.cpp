@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace lash::identify::detail {
@@ -149,11 +148,6 @@ Prepared build(const Log& log, const Preprocessing& r, Encoders enc, bool resolv
 
 }  // namespace
 
-std::string number(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 void require_rows(std::size_t have, std::size_t needed, const std::string& what) {
   if (have < needed)

@@ -11,6 +11,7 @@
 #include "lash/identify/identification.hpp"
 #include "lash/identify/log.hpp"
 #include "lash/identify/signal_processing.hpp"
+#include "number_text.hpp"
 
 namespace lash::identify::detail {
 
@@ -61,7 +62,5 @@ Prepared prepare_resolved(const Log& log, const Preprocessing& resolved, Encoder
 /// Throws std::invalid_argument when fewer than `needed` rows are left for `what`.
 void require_rows(std::size_t have, std::size_t needed, const std::string& what);
 
-/// "%.6g".
-std::string number(double v);
 
 }  // namespace lash::identify::detail

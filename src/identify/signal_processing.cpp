@@ -1,20 +1,17 @@
 #include "lash/identify/signal_processing.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "number_text.hpp"
+
 namespace lash::identify {
 namespace {
 
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+using detail::number;
 
 /// Runs the cascade over x in place, every section starting from the steady state of input level x0
 /// (steady = false: from rest).
@@ -49,12 +46,12 @@ std::complex<double> LowPass::response(double f_hz) const noexcept {
 
 LowPass butterworth_lowpass(int order, double cutoff_hz, double sample_rate_hz) {
   if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz))
-    throw std::invalid_argument("low-pass: sample rate must be finite and > 0 (got " + num(sample_rate_hz) + " Hz)");
+    throw std::invalid_argument("low-pass: sample rate must be finite and > 0 (got " + number(sample_rate_hz) + " Hz)");
   if (order < 1 || order > 12)
     throw std::invalid_argument("preprocessing.filter_order: must be between 1 and 12 (got " + std::to_string(order) + ")");
   if (!(cutoff_hz > 0.0) || !(cutoff_hz < 0.5 * sample_rate_hz))
     throw std::invalid_argument("preprocessing.cutoff_hz: must be > 0 and below half the sample rate " +
-                                num(0.5 * sample_rate_hz) + " Hz (got " + num(cutoff_hz) + " Hz)");
+                                number(0.5 * sample_rate_hz) + " Hz (got " + number(cutoff_hz) + " Hz)");
   LowPass f;
   f.order = order;
   f.cutoff_hz = cutoff_hz;
