@@ -40,16 +40,7 @@ SimulationResult run(const Scenario& sc, const RunHooks& hooks, Stepper& stepper
   auto record = [&](double t, const ClosedLoopState& xs) {
     ClosedLoopEval e;
     sys.evaluate(xs, dx, t, e);
-    const Trajectory::Row row = hooks.make_row(t, xs, e);
-    const int bad = hooks.first_nonfinite(row);
-    if (bad >= 0) {
-      res.status = RunStatus::diverged;
-      res.diverged_state = std::string(column_names()[static_cast<std::size_t>(bad)]);
-      res.diverged_value = row[static_cast<std::size_t>(bad)];
-      return false;
-    }
-    res.trajectory.push(row);
-    return true;
+    return hooks.push_row(res, hooks.make_row(t, xs, e));
   };
 
   stepper.initialize(x, 0.0);
@@ -87,11 +78,7 @@ SimulationResult run(const Scenario& sc, const RunHooks& hooks, Stepper& stepper
       return finish();
     }
     stepper.current_state(x);
-    const int bad = hooks.first_bad_state(x, sp);
-    if (bad >= 0) {
-      res.status = RunStatus::diverged;
-      res.diverged_state = state_name(bad);
-      res.diverged_value = x[static_cast<std::size_t>(bad)];
+    if (!hooks.states_ok(res, x, sp)) {
       res.t_end = stepper.time();
       return finish();
     }

@@ -31,7 +31,10 @@ inline ClosedLoopSystem closed_loop(const Scenario& sc) {
 struct RunHooks {
   Trajectory::Row (*make_row)(double t, const ClosedLoopState& x, const ClosedLoopEval& e);
   int (*first_bad_state)(const ClosedLoopState& x, const SimulationParams& s);  ///< -1 when all good
-  int (*first_nonfinite)(const Trajectory::Row& r);                              ///< -1 when all finite
+  /// Append the row, or mark the run diverged on its first non-finite column (false, nothing recorded).
+  bool (*push_row)(SimulationResult& res, const Trajectory::Row& r);
+  /// Mark the run diverged on the first bad state of x (false); true when every state is good.
+  bool (*states_ok)(SimulationResult& res, const ClosedLoopState& x, const SimulationParams& s);
 };
 
 /// Continuous-controller run with an adaptive integrator: RODAS4 (Integrator::rosenbrock4,

@@ -87,6 +87,20 @@ int first_nonfinite(const Trajectory::Row& r) noexcept {
   return -1;
 }
 
+/// Append the row to the result, or mark the run diverged on its first non-finite column (then
+/// nothing is recorded and false is returned).
+bool push_row(SimulationResult& res, const Trajectory::Row& r) {
+  const int bad = first_nonfinite(r);
+  if (bad >= 0) {
+    res.status = RunStatus::diverged;
+    res.diverged_state = std::string(column_names()[static_cast<std::size_t>(bad)]);
+    res.diverged_value = r[static_cast<std::size_t>(bad)];
+    return false;
+  }
+  res.trajectory.push(r);
+  return true;
+}
+
 /// Append the row of (t, x, e) to the result, or mark the run diverged on its first non-finite column
 /// (then nothing is recorded and false is returned). `reading`, when given, is the encoder reading the
 /// controller used at its latest sample (theta_e_meas, theta_s_meas); otherwise those columns hold the
@@ -98,15 +112,7 @@ bool record_row(SimulationResult& res, double t, const ClosedLoopState& x, const
     r[static_cast<std::size_t>(Column::theta_e_meas)] = reading->theta_e;
     r[static_cast<std::size_t>(Column::theta_s_meas)] = reading->theta_s;
   }
-  const int bad = first_nonfinite(r);
-  if (bad >= 0) {
-    res.status = RunStatus::diverged;
-    res.diverged_state = std::string(column_names()[static_cast<std::size_t>(bad)]);
-    res.diverged_value = r[static_cast<std::size_t>(bad)];
-    return false;
-  }
-  res.trajectory.push(r);
-  return true;
+  return push_row(res, r);
 }
 
 /// Mark the run diverged on the first bad state of x (bounds of SimulationParams); false if there is one.
@@ -280,7 +286,7 @@ SimulationResult simulate(const Scenario& scenario) {
       return run<Dopri5Stepper>(scenario, 6);
     case Integrator::rosenbrock4:  // adaptive integrators, src/sim/adaptive_run.cpp
     case Integrator::auto_switch:
-      return detail::run_adaptive(scenario, {&make_row, &first_bad_state, &first_nonfinite});
+      return detail::run_adaptive(scenario, {&make_row, &first_bad_state, &push_row, &states_ok});
     case Integrator::rk4:
     default:
       return run<Rk4Stepper>(scenario, 4);
