@@ -148,14 +148,18 @@ TEST(DefaultComparison, TheOrderingsTheDocsState) {
     SCOPED_TRACE("TheZooOnTracking");
     // the feed-forward from the reference velocity tracks best with ideal sensors, on every sine
     for (const char* c : {"tracking", "low-velocity", "reversals"})
-      for (const auto& m : def_->methods)
-        if (m.name != "feedforward")
+      for (const auto& m : def_->methods) {
+        if (m.name != "feedforward") {
           EXPECT_LE(metric(c, "ideal", "feedforward", "rms_e_s"), metric(c, "ideal", m.name.c_str(), "rms_e_s")) << c << " " << m.name;
+        }
+      }
     // with the encoders the paper's observer with the switching inverse has the smallest rms error on
     // the paper's sine, a tenth below the paper's law
-    for (const auto& m : def_->methods)
-      if (m.name != "inverse")
+    for (const auto& m : def_->methods) {
+      if (m.name != "inverse") {
         EXPECT_LE(metric("tracking", "encoders", "inverse", "rms_e_s"), metric("tracking", "encoders", m.name.c_str(), "rms_e_s")) << m.name;
+      }
+    }
     EXPECT_LT(metric("tracking", "encoders", "inverse", "rms_e_s"), 0.95 * metric("tracking", "encoders", "paper", "rms_e_s"));
     // the disturbance observer on encoder positions: the torque activity of the whole table, 20 times the paper law's
     EXPECT_GT(metric("tracking", "encoders", "dob", "u_tv_per_s"), 20.0 * metric("tracking", "encoders", "paper", "u_tv_per_s"));
