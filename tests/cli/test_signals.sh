@@ -81,7 +81,9 @@ for delay in 0.3 1 2 3 5; do
     want=$((128 + $(kill -l "$sig")))
     O="$TMP/rep-$i"
     interrupt "reproduce SIG$sig at ${delay} s" "$sig" "$delay" reproduce --out "$O" --no-figures
-    if [ "$RC" -eq "$want" ] || { [ "$RC" -eq 0 ] && [ "$ALIVE" = 0 ]; }; then
+    # Exit 0 means the run completed: also when it was alive at the check and ended before the signal
+    # was sent (a run near the delay races the kill); the files are checked below either way.
+    if [ "$RC" -eq "$want" ] || [ "$RC" -eq 0 ]; then
       ok "reproduce SIG$sig at ${delay} s: exit $RC"
     else
       bad "reproduce SIG$sig at ${delay} s: exit $RC (expected $want): $(head -c 2000 "$TMP/stderr")"
