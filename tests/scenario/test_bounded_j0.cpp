@@ -274,6 +274,14 @@ TEST(BoundedJ0, PlacedGainsOnTheBenchEncoders) {
   const Numbers paper_gains = compensated(bench);
   EXPECT_LT(paper_gains.ripple, 1.0);
   for (const Numbers* n : {&t.paper, &t.rate, &t.integral}) EXPECT_GT(n->ripple, 10.0);
+  // The encoders dither the load out of stiction: here the paper's (38) meets the static target too.
+  EXPECT_LT(t.paper.static_error, 0.0043);
+  // No standstill mode (docs/standstill.md) removes the hunting: it is the gains', not the friction sign's.
+  for (const char* mode : {"paper", "dead_band", "hysteresis"}) {
+    const Numbers n = compensated(bench, gains + bound + std::vector<lash::io::Override>{{"sensors.standstill.mode", mode}});
+    record(std::string("bounded_rate_placed_encoders_") + mode, n);
+    EXPECT_GT(n.ripple, 10.0) << mode;
+  }
 }
 
 TEST(BoundedJ0, BenchTunedGainsMeetTheTargetWithLessRippleButOnlyOnTheBench) {
