@@ -250,7 +250,7 @@ TEST(BoundedJ0, PlacedGainsMeetTheTargetContinuous) {
 
 TEST(BoundedJ0, PlacedGainsOnTheBenchEncoders) {
   // The same gains and bound on paper-experiment-encoders.toml's bench (2 kHz, quantised, noisy, delayed,
-  // 100 N m). The target is met, but the torque hunts at rest by 17-35 N m peak to peak (the paper's
+  // 100 N m). The target is met, but the torque hunts at rest by 19-35 N m peak to peak (the paper's
   // gains: 0.4 N m): KP2 = 3263 turns one count of the 16-bit load encoder into 0.31 rad of motor
   // reference, a sixth of the dead zone, and the motor crosses the gap. The paper's (38) hunts the same way.
   const auto f = lash::io::load_scenario_file(std::string(LASH_SCENARIO_DIR) + "/" + kPlaced);
