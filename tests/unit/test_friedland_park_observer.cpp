@@ -14,7 +14,7 @@
 #include "lash/io/scenario.hpp"
 #include "lash/realtime/compensator.hpp"
 #include "lash/sim/simulator.hpp"
-#include "support/allocation_counter.hpp"
+#include "support/compensator_step_test.hpp"
 #include "support/regulation_numbers.hpp"
 
 namespace {
@@ -279,35 +279,16 @@ TEST(FriedlandPark, ClosedLoopOnThePaperExperiment) {
 }
 
 template <typename T>
-class FriedlandParkTyped : public ::testing::Test {};
-using Types = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(FriedlandParkTyped, Types);
+class FriedlandParkTyped : public lash::test_support::CompensatorStepTest<T> {};
+TYPED_TEST_SUITE(FriedlandParkTyped, lash::test_support::RealTypes);
 
 TYPED_TEST(FriedlandParkTyped, StepIsNoexceptAndAllocationFree) {
   using T = TypeParam;
-  lash::RealtimeCompensator<T> c;
-  lash::Command<T> out;
-  static_assert(noexcept(c.step(lash::Measurement<T>{}, lash::ReferenceSample<T>{}, out)), "step is noexcept");
   lash::RealtimeParams<T> p;
   p.compensation.friction = FrictionCompensation::friedland_park;
   p.compensation.friedland_park.mu = T(1.5);  // the pow() path
-  T sum = T(0);
-  lash::test_support::CountingScope scope;
-  ASSERT_TRUE(c.configure(p).ok());
-  (void)c.reset(lash::Measurement<T>{}, {});
-  for (int k = 0; k < 20000; ++k) {
-    const T t = T(k) * p.sample_period;
-    lash::ReferenceSample<T> ref{};
-    ref.theta_sd = T(0.4) * std::sin(T(0.6) * t);
-    lash::Measurement<T> m;
-    m.theta_s = T(0.38) * std::sin(T(0.6) * t);
-    m.theta_e = T(59) * m.theta_s;
-    c.step(m, ref, out);
-    sum += out.U;
-  }
-  EXPECT_EQ(scope.count(), 0);
-  EXPECT_TRUE(std::isfinite(sum));
-  EXPECT_TRUE(std::isfinite(c.alternative().friedland_park().zeta()));
+  this->expect_allocation_free_steps(p);
+  EXPECT_TRUE(std::isfinite(this->c_.alternative().friedland_park().zeta()));
 }
 
 }  // namespace
