@@ -253,7 +253,7 @@ int run_stability(const StabilityOptions& o) {
   j["polynomial"]["det_coefficients"] = Pdet.descending();
   j["polynomial"]["det_max_relative_difference"] = det_diff;
   j["verdict"] = to_string(a.verdict);
-  j["max_real_part"] = cli::number_or_null(maxre);
+  j["max_real_part"] = io::json_number(maxre);
   j["base_loop"] = cli::routh_json(B, ab);
   j["paper_printed"] = cli::routh_json(Q, aq);
   j["paper_printed"]["max_relative_difference_to_corrected"] = max_relative_difference(Q, P);

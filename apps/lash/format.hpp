@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "lash/io/json_number.hpp"
+
 namespace lash::cli {
 
 /// printf "%.<digits>g" of v.
@@ -32,8 +34,6 @@ inline std::string fmt_value(const std::optional<double>& v, const char* f = "%.
   return buf;
 }
 
-/// JSON number, or null for a non-finite value (JSON has no NaN or infinity).
-inline nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 /// [{"re": .., "im": ..}, ...]
 inline nlohmann::json complex_list_json(const std::vector<std::complex<double>>& z) {

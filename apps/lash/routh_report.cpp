@@ -55,7 +55,7 @@ nlohmann::json routh_json(const analysis::Polynomial& P, const analysis::Stabili
     const auto ec = analysis::count_roots(roots, 1e-9);
     j["roots"] = complex_list_json(roots);
     j["eigen_counts"] = {{"rhp", ec.rhp}, {"imag", ec.imag}, {"lhp", ec.lhp}};
-    j["max_real_part"] = number_or_null(analysis::max_real_part(roots));
+    j["max_real_part"] = io::json_number(analysis::max_real_part(roots));
   } catch (const std::range_error&) {  // roots outside the range of double: no cross-check
     j["roots"] = nullptr;
     j["eigen_counts"] = nullptr;

@@ -26,7 +26,7 @@ json mode_json(const analysis::SampledMode& m) {
           {"abs", std::abs(m.z)},
           {"p", m.at_origin ? json(nullptr) : json({m.p.real(), m.p.imag()})},
           {"damping", m.at_origin ? json(nullptr) : json(m.damping)},
-          {"natural_frequency", number_or_null(m.natural_frequency)}};
+          {"natural_frequency", io::json_number(m.natural_frequency)}};
 }
 
 std::string filter_text(const VelocityFilterParams<double>& f) {
@@ -90,14 +90,14 @@ int run_sampled_stability(const SampledOptions& o, const SampledSetup& s, bool a
   json ce = json::array();
   for (const cd& p : a.continuous) ce.push_back({p.real(), p.imag()});
   j["continuous"] = {{"states", loop.continuous_states}, {"eigenvalues", ce}, {"error_system_verdict", s.continuous_verdict}};
-  j["margins"] = {{"gain_margin", number_or_null(m.gain_margin)},
-                  {"gain_margin_db", number_or_null(20 * std::log10(m.gain_margin))},
-                  {"gain_margin_frequency", number_or_null(m.gain_margin_frequency)},
+  j["margins"] = {{"gain_margin", io::json_number(m.gain_margin)},
+                  {"gain_margin_db", io::json_number(20 * std::log10(m.gain_margin))},
+                  {"gain_margin_frequency", io::json_number(m.gain_margin_frequency)},
                   {"gain_reduction_margin", m.gain_reduction_margin},
-                  {"phase_margin_deg", number_or_null(m.phase_margin)},
-                  {"crossover_frequency", number_or_null(m.crossover_frequency)},
-                  {"delay_margin", number_or_null(m.delay_margin)},
-                  {"delay_margin_samples", number_or_null(m.delay_margin / T)},
+                  {"phase_margin_deg", io::json_number(m.phase_margin)},
+                  {"crossover_frequency", io::json_number(m.crossover_frequency)},
+                  {"delay_margin", io::json_number(m.delay_margin)},
+                  {"delay_margin_samples", io::json_number(m.delay_margin / T)},
                   {"modulus_margin", m.modulus_margin},
                   {"modulus_frequency", m.modulus_frequency},
                   {"open_loop_unstable", m.open_loop_unstable},

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "lash/io/json_number.hpp"
 #include "lash/version.hpp"
 
 namespace lash::compare {
@@ -15,7 +16,6 @@ std::string csv_num(double v) {
   return std::isfinite(v) ? io::format_csv_number(v, 0) : "";
 }
 std::string csv_opt(const std::optional<double>& v) { return v ? csv_num(*v) : ""; }
-nlohmann::json json_num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 /// A short number for the table: 4 significant digits, "-" when absent.
 std::string cell(const std::optional<double>& v) {
@@ -118,16 +118,16 @@ nlohmann::json compare_json(const CompareDefinition& def, const CompareResult& r
                              {"sensor", def.sensors[s].name},
                              {"status", std::string(io::to_string(r.summary.status))},
                              {"behaviour", r.summary.behaviour()},
-                             {"t_end", json_num(r.summary.t_end)},
+                             {"t_end", io::json_number(r.summary.t_end)},
                              {"diverged_state", r.summary.completed() ? nlohmann::json(nullptr) : nlohmann::json(r.summary.diverged_state)},
                              {"metrics", r.summary.metrics ? io::metrics_to_json(*r.summary.metrics) : nlohmann::json(nullptr)},
-                             {"accuracy", json_num(sc.accuracy[c * def.sensors.size() + s][m])},
-                             {"effort", json_num(sc.effort[c * def.sensors.size() + s][m])},
-                             {"score", json_num(sc.row[c * def.sensors.size() + s][m])}});
+                             {"accuracy", io::json_number(sc.accuracy[c * def.sensors.size() + s][m])},
+                             {"effort", io::json_number(sc.effort[c * def.sensors.size() + s][m])},
+                             {"score", io::json_number(sc.row[c * def.sensors.size() + s][m])}});
       }
   for (std::size_t m = 0; m < def.methods.size(); ++m) {
-    nlohmann::json mj = {{"method", def.methods[m].name}, {"overall", json_num(sc.overall[m])}, {"rank", sc.rank[m]}};
-    if (!sc.robustness.empty()) mj["robustness"] = json_num(sc.robustness[m]);
+    nlohmann::json mj = {{"method", def.methods[m].name}, {"overall", io::json_number(sc.overall[m])}, {"rank", sc.rank[m]}};
+    if (!sc.robustness.empty()) mj["robustness"] = io::json_number(sc.robustness[m]);
     j["ranking"].push_back(mj);
   }
   if (!res.mismatch.empty()) {
@@ -138,8 +138,8 @@ nlohmann::json compare_json(const CompareDefinition& def, const CompareResult& r
       j["mismatch"]["methods"].push_back({{"method", def.methods[mr.method_index].name},
                                           {"stable", mr.stable},
                                           {"fraction_stable", mr.fraction_stable},
-                                          {"p50", json_num(mr.p50)},
-                                          {"p95", json_num(mr.p95)}});
+                                          {"p50", io::json_number(mr.p50)},
+                                          {"p95", io::json_number(mr.p95)}});
   }
   return j;
 }

@@ -8,12 +8,12 @@
 #include "identification_detail.hpp"
 #include "lash/identify/plant_of.hpp"
 #include "lash/io/identification_output.hpp"
+#include "lash/io/json_number.hpp"
 #include "lash/io/scenario.hpp"
 
 namespace lash::io {
 namespace {
 
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 std::string scenario_name(const std::string& source) {
   std::string stem = source.empty() ? std::string() : std::filesystem::path(source).stem().string();
@@ -32,13 +32,13 @@ nlohmann::json identification_json(const identify::Identification& id, const std
   j["model"] = id.model;
   j["units"] = id.units;
   if (!source.empty()) j["source"] = source;
-  if (id.model == "two-mass") j["gear_ratio"] = num(id.gear_ratio);
+  if (id.model == "two-mass") j["gear_ratio"] = json_number(id.gear_ratio);
   nlohmann::json params = nlohmann::json::object();
   for (const auto& e : id.parameters) {
     nlohmann::json p = nlohmann::json::object();
-    p["value"] = e.identifiable ? num(e.value) : nlohmann::json(nullptr);
-    p["std"] = num(e.std);
-    p["rel_std_percent"] = e.identifiable ? num(e.rel_std_percent()) : nlohmann::json(nullptr);
+    p["value"] = e.identifiable ? json_number(e.value) : nlohmann::json(nullptr);
+    p["std"] = json_number(e.std);
+    p["rel_std_percent"] = e.identifiable ? json_number(e.rel_std_percent()) : nlohmann::json(nullptr);
     p["unit"] = e.unit;
     p["identifiable"] = e.identifiable;
     p["note"] = e.note;
@@ -46,10 +46,10 @@ nlohmann::json identification_json(const identify::Identification& id, const std
   }
   j["parameters"] = std::move(params);
   nlohmann::json fit = nlohmann::json::object();
-  fit["relative_error_percent"] = num(id.fit.relative_error_percent);
-  fit["condition_number"] = num(id.fit.condition_number);
+  fit["relative_error_percent"] = json_number(id.fit.relative_error_percent);
+  fit["condition_number"] = json_number(id.fit.condition_number);
   fit["iterations"] = id.fit.iterations;
-  fit["residual_std"] = num(id.fit.residual_std);
+  fit["residual_std"] = json_number(id.fit.residual_std);
   fit["samples"] = id.fit.samples;
   fit["method"] = id.fit.method;
   j["fit"] = std::move(fit);
@@ -57,9 +57,9 @@ nlohmann::json identification_json(const identify::Identification& id, const std
     const identify::Validation& v = *id.validation;
     nlohmann::json val = nlohmann::json::object();
     val["source"] = v.source;
-    val["relative_error_percent"] = num(v.relative_error_percent);
-    val["position_rms_error"] = num(v.position_rms_error);
-    val["position_max_error"] = num(v.position_max_error);
+    val["relative_error_percent"] = json_number(v.relative_error_percent);
+    val["position_rms_error"] = json_number(v.position_rms_error);
+    val["position_max_error"] = json_number(v.position_max_error);
     val["position_method"] = v.position_method;
     j["validation"] = std::move(val);
   }

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "lash/io/interrupt.hpp"
+#include "lash/io/json_number.hpp"
 #include "lash/model/transmission.hpp"
 
 namespace lash::io {
@@ -201,34 +202,27 @@ std::string transmission_csv(double range, int points) {
   return out;
 }
 
-namespace {
-nlohmann::json opt(const std::optional<double>& v) {
-  return (v && std::isfinite(*v)) ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-}  // namespace
-
 nlohmann::json metrics_to_json(const sim::Metrics& m) {
   nlohmann::json j;
   j["kind"] = m.kind;
-  j["window_start"] = num(m.window_start);
-  j["window_end"] = num(m.window_end);
-  j["max_abs_e_s"] = num(m.max_abs_e_s);
-  j["rms_e_s"] = num(m.rms_e_s);
-  j["static_error"] = opt(m.static_error);
-  j["overshoot"] = opt(m.overshoot);
-  j["hysteresis_width"] = opt(m.hysteresis_width);
-  j["hysteresis_area"] = opt(m.hysteresis_area);
-  j["hysteresis_width_desired"] = opt(m.hysteresis_width_desired);
-  j["u_tv_per_s"] = num(m.u_tv_per_s);
-  j["u_tv_per_s_window"] = num(m.u_tv_per_s_window);
-  j["u_std_window"] = num(m.u_std_window);
-  j["u_p2p_window"] = num(m.u_p2p_window);
-  j["max_abs_U"] = num(m.max_abs_U);
-  j["energy"] = num(m.energy);
-  j["final_e_s"] = num(m.final_e_s);
-  j["final_j0_hat"] = num(m.final_j0_hat);
-  j["final_mu_hat"] = num(m.final_mu_hat);
+  j["window_start"] = json_number(m.window_start);
+  j["window_end"] = json_number(m.window_end);
+  j["max_abs_e_s"] = json_number(m.max_abs_e_s);
+  j["rms_e_s"] = json_number(m.rms_e_s);
+  j["static_error"] = json_number(m.static_error);
+  j["overshoot"] = json_number(m.overshoot);
+  j["hysteresis_width"] = json_number(m.hysteresis_width);
+  j["hysteresis_area"] = json_number(m.hysteresis_area);
+  j["hysteresis_width_desired"] = json_number(m.hysteresis_width_desired);
+  j["u_tv_per_s"] = json_number(m.u_tv_per_s);
+  j["u_tv_per_s_window"] = json_number(m.u_tv_per_s_window);
+  j["u_std_window"] = json_number(m.u_std_window);
+  j["u_p2p_window"] = json_number(m.u_p2p_window);
+  j["max_abs_U"] = json_number(m.max_abs_U);
+  j["energy"] = json_number(m.energy);
+  j["final_e_s"] = json_number(m.final_e_s);
+  j["final_j0_hat"] = json_number(m.final_j0_hat);
+  j["final_mu_hat"] = json_number(m.final_mu_hat);
   return j;
 }
 
@@ -239,9 +233,9 @@ std::string_view to_string(sim::RunStatus s) noexcept {
 nlohmann::json run_status_json(const sim::SimulationResult& r) {
   nlohmann::json j;
   j["status"] = std::string(to_string(r.status));
-  j["t_end"] = num(r.t_end);
+  j["t_end"] = json_number(r.t_end);
   j["diverged_state"] = r.ok() ? nlohmann::json(nullptr) : nlohmann::json(r.diverged_state);
-  j["diverged_value"] = r.ok() ? nlohmann::json(nullptr) : num(r.diverged_value);
+  j["diverged_value"] = r.ok() ? nlohmann::json(nullptr) : json_number(r.diverged_value);
   j["steps"] = r.steps;
   j["rows"] = r.trajectory.size();
   return j;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "lash/io/json_number.hpp"
 #include "lash/io/scenario.hpp"
 
 namespace lash::io {
@@ -12,8 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
 json gains_json(const tune::GainSet& g) {
   return {{"KP1", g.KP1}, {"KD1", g.KD1}, {"KP2", g.KP2}, {"KD2", g.KD2},
@@ -23,9 +22,9 @@ json gains_json(const tune::GainSet& g) {
 json margins_json(analysis::SampledVerdict v, const analysis::LoopMargins& m) {
   return {{"verdict", analysis::to_string(v)},
           {"modulus_margin", m.modulus_margin},
-          {"phase_margin_deg", number_or_null(m.phase_margin)},
-          {"gain_margin_db", number_or_null(20 * std::log10(m.gain_margin))},
-          {"delay_margin", number_or_null(m.delay_margin)}};
+          {"phase_margin_deg", json_number(m.phase_margin)},
+          {"gain_margin_db", json_number(20 * std::log10(m.gain_margin))},
+          {"delay_margin", json_number(m.delay_margin)}};
 }
 
 json eval_json(const tune::Evaluation& e, int samples) {
@@ -36,14 +35,14 @@ json eval_json(const tune::Evaluation& e, int samples) {
             {"torque_variation", e.tv},
             {"compensated_diverged", e.compensated_diverged},
             {"baseline_diverged", e.baseline_diverged},
-            {"static_error_compensated", opt(e.static_error_compensated)},
-            {"static_error_baseline", opt(e.static_error_baseline)},
+            {"static_error_compensated", json_number(e.static_error_compensated)},
+            {"static_error_baseline", json_number(e.static_error_baseline)},
             {"static_error_ratio", e.static_error_compensated && e.static_error_baseline && *e.static_error_baseline > 0
                                        ? json(*e.static_error_compensated / *e.static_error_baseline)
                                        : json(nullptr)},
             {"max_abs_e_s_compensated", e.max_abs_e_s_compensated},
             {"max_abs_e_s_baseline", e.max_abs_e_s_baseline},
-            {"overshoot_compensated", opt(e.overshoot_compensated)},
+            {"overshoot_compensated", json_number(e.overshoot_compensated)},
             {"ripple_compensated", e.ripple_compensated},
             {"sampled_compensated", margins_json(e.sampled_compensated, e.margins_compensated)},
             {"sampled_baseline", margins_json(e.sampled_baseline, e.margins_baseline)}}},
@@ -70,8 +69,8 @@ json tune_json(const tune::TuneResult& r, const tune::TuneOptions& t, const std:
             {"min_modulus_margin", t.min_modulus_margin},
             {"torque_weight", t.torque_weight},
             {"static_ratio", t.static_ratio},
-            {"max_overshoot", number_or_null(t.max_overshoot)},
-            {"max_ripple", number_or_null(t.max_ripple)},
+            {"max_overshoot", json_number(t.max_overshoot)},
+            {"max_ripple", json_number(t.max_ripple)},
             {"baseline_mode", to_string(t.baseline_mode)}}},
           {"start_rule", r.start_rule ? json({{"omega_inner", r.start_rule->omega_inner},
                                               {"omega_outer", r.start_rule->omega_outer},
